@@ -1,0 +1,20 @@
+"""The MeshCoder geometry library (``from bpy_lib import *``), implemented on Blender's bpy.
+
+Imports Blender: only worker processes (or Blender itself) import this module.
+"""
+
+import bpy  # isort: skip  (bpy must come first: it makes bmesh and mathutils importable)
+
+import copy
+import math
+from math import pi, radians
+
+import bmesh
+import mathutils
+import numpy as np
+from mathutils import Quaternion, Vector
+
+USE_MINIMUM_FACE = True
+AVERAGE_EDGE_LENGTH = None
+
+# The families register here as they are written; every public name is star-exported.
