@@ -18,3 +18,17 @@ USE_MINIMUM_FACE = True
 AVERAGE_EDGE_LENGTH = None
 
 # The families register here as they are written; every public name is star-exported.
+from .placement import *
+from .scene_ops import *
+from .modifiers import *
+from .bridge import *
+from .booleans import *
+from .deforms import *
+from .arrays import *
+from .utensils import *
+from .geometry_math import *
+from .primitives import *
+from .curves import *
+from .arcs import *
+from .sections import *
+from .revolve import *

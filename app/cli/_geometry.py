@@ -1,0 +1,89 @@
+"""Geometry sources for the CLI: mesh files, point files and shape programs (run by the executor)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app.cli._common import InputError, ScriptFailed, input_file
+from inference.pointcloud import SUFFIXES, PointCloudError, is_mesh_file, load_mesh, read_cloud
+
+SCRIPT_SUFFIXES = frozenset({".py"})
+SOURCE_SUFFIXES = SUFFIXES | SCRIPT_SUFFIXES
+
+
+@dataclass
+class Geometry:
+    """A mesh (``faces`` set) or a point cloud (``faces`` None, ``vertices`` are the points)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray | None = None
+    normals: np.ndarray | None = None
+
+    @property
+    def is_mesh(self) -> bool:
+        return self.faces is not None
+
+
+def read_script(path: Path) -> str:
+    input_file(path, SCRIPT_SUFFIXES, "script")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: not a UTF-8 text file (byte {exc.start})") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
+
+
+def describe_error(path: Path, error) -> str:
+    """``file: line N: Type: message`` for a ScriptError (no line part when the error has none)."""
+    where = f"line {error.line}: " if error.line else f"{error.kind} error: "
+    kind = f"{error.type}: " if getattr(error, "type", None) else ""
+    return f"{path}: {where}{kind}{error.message}"
+
+
+def run_script(executor, path: Path, source: str):
+    """Run ``source`` (the program read from ``path``); the successful Result, or ScriptFailed naming file and line."""
+    result = executor.run(source)
+    if not result.ok:
+        raise ScriptFailed(describe_error(path, result.error))
+    return result
+
+
+def merge_parts(parts: dict) -> tuple[np.ndarray, np.ndarray]:
+    """All parts' triangles in one vertex/face array pair."""
+    vertices, faces, offset = [], [], 0
+    for part in parts.values():
+        vertices.append(np.asarray(part.vertices, dtype=np.float32).reshape(-1, 3))
+        faces.append(np.asarray(part.faces, dtype=np.int64).reshape(-1, 3) + offset)
+        offset += len(vertices[-1])
+    return np.concatenate(vertices), np.concatenate(faces).astype(np.int32)
+
+
+def load_geometry(path: Path, timeout: float = 60.0, trusted: bool = False) -> Geometry:
+    """The geometry of a mesh file, point file or shape program."""
+    input_file(path, SOURCE_SUFFIXES, "input")
+    if path.suffix.lower() in SCRIPT_SUFFIXES:
+        from shape_api.executor import Executor
+
+        source = read_script(path)
+        with Executor(timeout=timeout, trusted=trusted, incremental=False) as executor:
+            result = run_script(executor, path, source)
+        if not result.parts:
+            raise ScriptFailed(f"{path}: the program left no mesh objects in the scene")
+        vertices, faces = merge_parts(result.parts)
+        if len(faces) == 0:
+            raise ScriptFailed(f"{path}: the program's meshes have no faces")
+        return Geometry(vertices, faces)
+    try:
+        if is_mesh_file(path):
+            vertices, faces = load_mesh(path)
+            return Geometry(vertices, faces)
+        cloud = read_cloud(path)
+    except PointCloudError as exc:
+        raise InputError(str(exc)) from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
+    return Geometry(cloud.points, None, cloud.normals)

@@ -1,0 +1,84 @@
+"""``meshcoder run``: execute a shape program and optionally write its parts to a mesh or .blend file."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from app.cli._common import ScriptFailed, Stages, output_file, positive_float
+from app.cli._geometry import read_script, run_script
+
+OUTPUT_SUFFIXES = (".glb", ".obj", ".stl", ".ply", ".blend")
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "run", help="execute a shape program (Blender Python) and export its parts",
+        description="Execute SCRIPT (a MeshCoder program: 'from bpy_lib import *' and part calls) in an isolated "
+                    "Blender worker, list its parts and optionally write them to OUT. Exit code 1 and "
+                    "'SCRIPT: line N: message' on stderr when the program fails.")
+    parser.add_argument("script", type=Path, metavar="SCRIPT.py", help="the shape program to execute")
+    parser.add_argument("-o", "--output", type=Path, metavar="OUT",
+                        help="write the parts here; format from the suffix: .glb (one named node per part, "
+                             "Y-up as written), .obj, .stl, .ply (merged) or .blend (the Blender scene)")
+    parser.add_argument("--json", action="store_true",
+                        help='print {"parts": [{"name", "vertices", "faces", "bbox"}], "seconds"} as JSON')
+    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
+                        help="stop the program after S seconds (default: 60)")
+    parser.add_argument("--trusted", action="store_true",
+                        help="run without the sandbox's import and file restrictions (your own scripts only)")
+    parser.set_defaults(handler=handle, command="run")
+
+
+def handle(args: argparse.Namespace) -> int:
+    from shape_api.executor import Executor
+    from shape_api.export import export_parts
+
+    source = read_script(args.script)  # checks the file before a worker starts
+    out = output_file(args.output, OUTPUT_SUFFIXES, "output") if args.output else None
+    with Stages(["executing", "exporting"]) as stages, \
+            Executor(timeout=args.timeout, trusted=args.trusted, incremental=False) as executor:
+        stages.next(f"executing {args.script.name}")
+        result = run_script(executor, args.script, source)
+        _forward(result, sys.stderr if args.json else sys.stdout)
+        if out is not None:
+            stages.next(f"writing {out.name}")
+            if out.suffix.lower() == ".blend":
+                executor.save_blend(out)
+            elif not result.parts:
+                raise ScriptFailed(f"{args.script}: the program left no mesh objects, nothing to write to {out}")
+            else:
+                export_parts(result.parts, out)
+    summary = _summary(result)
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for part in summary["parts"]:
+            low, high = part["bbox"]
+            print(f"{part['name']}: {part['vertices']} vertices, {part['faces']} triangles, "
+                  f"bbox {_fmt(low)} .. {_fmt(high)}")
+        print(f"{len(summary['parts'])} parts in {summary['seconds']:.2f} s" + (f", written to {out}" if out else ""))
+    return 0
+
+
+def _forward(result, stream) -> None:
+    if result.stdout:
+        stream.write(result.stdout)
+    if result.stderr:
+        sys.stderr.write(result.stderr)
+
+
+def _summary(result) -> dict:
+    parts = []
+    for name, part in result.parts.items():
+        vertices = part.vertices
+        bbox = [vertices.min(axis=0).tolist(), vertices.max(axis=0).tolist()] if len(vertices) else [[], []]
+        parts.append({"name": name, "vertices": int(len(vertices)), "faces": int(len(part.faces)),
+                      "bbox": [[round(float(v), 6) for v in corner] for corner in bbox]})
+    return {"parts": parts, "seconds": round(float(result.seconds), 4)}
+
+
+def _fmt(corner: list[float]) -> str:
+    return "(" + ", ".join(f"{v:.3f}" for v in corner) + ")"

@@ -1,0 +1,68 @@
+"""``meshcoder sample``: area-uniform surface points (and normals) from a mesh, GLB or shape program."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from app.cli._common import InputError, Stages, output_file, positive_float, positive_int
+from app.cli._geometry import load_geometry
+
+OUTPUT_SUFFIXES = (".npz", ".ply")
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "sample", help="sample a point cloud from a mesh or shape program",
+        description="Sample N points uniformly by area from the surface of INPUT (a mesh: .obj .stl .off .glb "
+                    ".gltf .ply, or a shape program .py, executed first) and write them as the model's input "
+                    "files: .npz with float32 'points' (and 'normals'), or binary .ply. A point file as INPUT "
+                    "(.pcd .xyz .txt .npy .npz, .ply without faces) is subsampled to N points instead.")
+    parser.add_argument("input", type=Path, metavar="INPUT", help="mesh, point file or shape program")
+    parser.add_argument("-n", "--points", type=positive_int, default=16384, metavar="N",
+                        help="number of points (default: 16384)")
+    parser.add_argument("--normals", action="store_true", help="also write unit surface normals")
+    parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
+    parser.add_argument("-o", "--output", type=Path, required=True, metavar="OUT",
+                        help="output file, .npz or .ply")
+    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
+                        help="time limit for a shape program, seconds (default: 60)")
+    parser.add_argument("--trusted", action="store_true", help="run a shape program without the sandbox")
+    parser.set_defaults(handler=handle, command="sample")
+
+
+def handle(args: argparse.Namespace) -> int:
+    from inference.pointcloud import PointCloud, sample_surface, save_points
+
+    out = output_file(args.output, OUTPUT_SUFFIXES, "output")
+    with Stages(["loading", "sampling", "writing"]) as stages:
+        stages.next(f"loading {args.input.name}")
+        geometry = load_geometry(args.input, timeout=args.timeout, trusted=args.trusted)
+        stages.next(f"sampling {args.points} points")
+        if geometry.is_mesh:
+            try:
+                points, normals = sample_surface(geometry.vertices, geometry.faces, args.points, seed=args.seed,
+                                                 normals=args.normals)
+            except ValueError as exc:
+                raise InputError(f"{args.input}: {exc}") from None
+            cloud = PointCloud(points, normals)
+        else:
+            cloud = _subsample(args, PointCloud(geometry.vertices, geometry.normals))
+        stages.next(f"writing {out.name}")
+        save_points(out, cloud)
+    print(f"wrote {len(cloud)} points{' with normals' if cloud.normals is not None else ''} to {out}")
+    return 0
+
+
+def _subsample(args: argparse.Namespace, cloud):
+    if len(cloud) < args.points:
+        raise InputError(f"{args.input}: holds {len(cloud)} points, fewer than the {args.points} asked for")
+    if args.normals and cloud.normals is None:
+        raise InputError(f"{args.input}: stores no normals, so --normals cannot be honoured")
+    index = np.sort(np.random.default_rng(args.seed).choice(len(cloud), args.points, replace=False))
+    cloud = cloud.subset(index)
+    if not args.normals:
+        cloud.normals = None
+    return cloud

@@ -1,0 +1,112 @@
+"""Export of the current meshes: the options dialog, and the export job that runs on the executor's thread."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QFormLayout,
+    QHBoxLayout,
+    QLineEdit,
+    QPushButton,
+    QRadioButton,
+    QWidget,
+)
+
+from app import dialogs
+
+FORMATS = {"glb": "glTF binary (*.glb)", "obj": "Wavefront OBJ (*.obj)", "stl": "STL (*.stl)",
+           "ply": "PLY (*.ply)", "blend": "Blender (*.blend)"}
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    path: Path
+    merged: bool = True
+    only_visible: bool = False
+
+    @property
+    def format(self) -> str:
+        return self.path.suffix.lower().lstrip(".")
+
+
+def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str]) -> Callable[[Any], list[Path]]:
+    """A job for ``Runner.call``: writes the parts (minus ``hidden`` when asked) and returns the files written.
+
+    ``.blend`` saves the executor's scene of the last successful run (Executor.save_blend), always whole
+    and merged: a .blend is the scene itself.
+    """
+    chosen = {n: p for n, p in parts.items() if not (options.only_visible and n in hidden)}
+    if options.format not in FORMATS:
+        raise ValueError(f"cannot export to {options.path.name!r}: the format must be one of "
+                         + ", ".join(f".{f}" for f in FORMATS))
+    if not chosen and options.format != "blend":
+        raise ValueError("nothing to export: no visible parts")
+
+    def run(executor: Any) -> list[Path]:
+        options.path.parent.mkdir(parents=True, exist_ok=True)
+        if options.format == "blend":
+            executor.save_blend(options.path)
+            return [options.path]
+        from shape_api.export import export_parts
+
+        return export_parts(chosen, options.path, merged=options.merged)
+
+    return run
+
+
+class ExportDialog(QDialog):
+    def __init__(self, parent: QWidget | None, default_path: Path) -> None:
+        super().__init__(parent)
+        self.setWindowTitle("Export meshes")
+        self.format = QComboBox()
+        for key, label in FORMATS.items():
+            self.format.addItem(label, key)
+        self.path = QLineEdit(str(default_path))
+        browse = QPushButton("…")
+        browse.clicked.connect(self._browse)
+        path_row = QHBoxLayout()
+        path_row.addWidget(self.path, 1)
+        path_row.addWidget(browse)
+        self.merged = QRadioButton("All parts in one file")
+        self.per_part = QRadioButton("One file per part")
+        self.merged.setChecked(True)
+        self.only_visible = QCheckBox("Only visible parts")
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel)
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form = QFormLayout(self)
+        form.addRow("Format", self.format)
+        form.addRow("File", path_row)
+        form.addRow(self.merged)
+        form.addRow(self.per_part)
+        form.addRow(self.only_visible)
+        form.addRow(buttons)
+        self.format.currentIndexChanged.connect(self._sync_suffix)
+        suffix = default_path.suffix.lower().lstrip(".")
+        if suffix in FORMATS:
+            self.format.setCurrentIndex(list(FORMATS).index(suffix))
+
+    def _sync_suffix(self) -> None:
+        key = self.format.currentData()
+        self.path.setText(str(Path(self.path.text()).with_suffix(f".{key}")))
+        blend = key == "blend"
+        for widget in (self.merged, self.per_part, self.only_visible):
+            widget.setEnabled(not blend)
+
+    def _browse(self) -> None:
+        key = self.format.currentData()
+        chosen = dialogs.choose_file(self, "save", "Export to", self.path.text(), FORMATS[key])
+        if chosen:
+            self.path.setText(chosen)
+
+    def options(self) -> ExportOptions:
+        return ExportOptions(Path(self.path.text()).with_suffix(f".{self.format.currentData()}"),
+                             merged=self.merged.isChecked(), only_visible=self.only_visible.isChecked())

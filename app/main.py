@@ -1,0 +1,44 @@
+"""``meshcoder-studio [SCRIPT.py] [POINTS]``: open the studio (the bundled demo when no file is given)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from app import files
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="meshcoder-studio", description="Edit MeshCoder object scripts live.")
+    parser.add_argument("files", nargs="*", type=Path, metavar="FILE",
+                        help="an object script (.py) and/or a point cloud or mesh "
+                             f"({', '.join(files.POINT_SUFFIXES)}); none opens the demo")
+    args = parser.parse_args(argv)
+    args.script = next((f for f in args.files if files.is_script(f)), None)
+    args.points = next((f for f in args.files if not files.is_script(f)), None)
+    unknown = [f for f in args.files if not files.is_script(f) and not files.is_points(f)]
+    if unknown:
+        parser.error(f"{unknown[0]}: not a script (.py) or a point cloud/mesh ({', '.join(files.POINT_SUFFIXES)})")
+    if len(args.files) > 2 or sum(files.is_script(f) for f in args.files) > 1:
+        parser.error("give at most one script and one point cloud")
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    from PySide6.QtWidgets import QApplication
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setApplicationName("MeshCoder Studio")
+    app.setOrganizationName("MeshCoder")
+    from app.window import StudioWindow
+
+    window = StudioWindow()
+    window.show()
+    window.start(args.script, args.points, demo=not args.files)
+    return app.exec()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

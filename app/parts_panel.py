@@ -1,0 +1,114 @@
+"""The part list: one row per part with a visibility check box, a colour swatch and its Chamfer distance."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QColor, QIcon, QPixmap
+from PySide6.QtWidgets import QColorDialog, QTreeWidget, QTreeWidgetItem
+
+from viewer.colors import from_hex, to_hex
+
+NAME, COLOR, CD = 0, 1, 2
+
+
+def _swatch(rgb: tuple[float, float, float]) -> QIcon:
+    pixmap = QPixmap(14, 14)
+    pixmap.fill(QColor(to_hex(rgb)))
+    return QIcon(pixmap)
+
+
+class PartsPanel(QTreeWidget):
+    visibility_changed = Signal(str, bool)
+    color_changed = Signal(str, tuple)
+    part_selected = Signal(str)
+
+    def __init__(self, parent=None) -> None:
+        super().__init__(parent)
+        self.setHeaderLabels(["Part", "", "CD"])
+        self.setRootIsDecorated(False)
+        self.setColumnWidth(NAME, 150)
+        self.setColumnWidth(COLOR, 24)
+        self._items: dict[str, QTreeWidgetItem] = {}
+        self._colors: dict[str, tuple[float, float, float]] = {}
+        self._quiet = False
+        self.itemChanged.connect(self._on_item_changed)
+        self.itemSelectionChanged.connect(self._on_selection)
+        self.itemDoubleClicked.connect(self._on_double_click)
+
+    @property
+    def names(self) -> list[str]:
+        return list(self._items)
+
+    def set_parts(self, names: list[str], colors: dict[str, tuple[float, float, float]],
+                  hidden: set[str] = frozenset()) -> None:
+        self._quiet = True
+        selected = self.selected_part()
+        self.clear()
+        self._items.clear()
+        for name in names:
+            item = QTreeWidgetItem([name, "", ""])
+            item.setFlags(item.flags() | Qt.ItemFlag.ItemIsUserCheckable)
+            item.setCheckState(NAME, Qt.CheckState.Unchecked if name in hidden else Qt.CheckState.Checked)
+            item.setIcon(COLOR, _swatch(colors[name]))
+            item.setToolTip(COLOR, f"{to_hex(colors[name])} (double-click to change)")
+            self.addTopLevelItem(item)
+            self._items[name] = item
+        self._colors = dict(colors)
+        if selected in self._items:
+            self._items[selected].setSelected(True)
+        self._quiet = False
+
+    def is_visible(self, name: str) -> bool:
+        return self._items[name].checkState(NAME) == Qt.CheckState.Checked
+
+    def set_visible(self, name: str, visible: bool) -> None:
+        """Toggle like the user would (emits ``visibility_changed``)."""
+        self._items[name].setCheckState(NAME, Qt.CheckState.Checked if visible else Qt.CheckState.Unchecked)
+
+    def color(self, name: str) -> tuple[float, float, float]:
+        return self._colors[name]
+
+    def set_color(self, name: str, rgb: tuple[float, float, float]) -> None:
+        """Change a part's colour like the user would (emits ``color_changed``)."""
+        self._colors[name] = rgb
+        self._items[name].setIcon(COLOR, _swatch(rgb))
+        self._items[name].setToolTip(COLOR, to_hex(rgb))
+        self.color_changed.emit(name, rgb)
+
+    def set_chamfer(self, values: dict[str, float]) -> None:
+        for name, item in self._items.items():
+            value = values.get(name)
+            item.setText(CD, "" if value is None else f"{value:.2e}")
+            item.setToolTip(CD, "Chamfer distance between this part and the input points nearest to it")
+
+    def chamfer_text(self, name: str) -> str:
+        return self._items[name].text(CD)
+
+    def selected_part(self) -> str | None:
+        items = self.selectedItems()
+        return items[0].text(NAME) if items else None
+
+    def select_part(self, name: str | None, emit: bool = False) -> None:
+        self._quiet = not emit
+        self.clearSelection()
+        if name in self._items:
+            self._items[name].setSelected(True)
+            self.scrollToItem(self._items[name])
+        self._quiet = False
+
+    def _on_item_changed(self, item: QTreeWidgetItem, column: int) -> None:
+        if not self._quiet and column == NAME:
+            self.visibility_changed.emit(item.text(NAME), item.checkState(NAME) == Qt.CheckState.Checked)
+
+    def _on_selection(self) -> None:
+        name = self.selected_part()
+        if not self._quiet and name:
+            self.part_selected.emit(name)
+
+    def _on_double_click(self, item: QTreeWidgetItem, column: int) -> None:
+        if column != COLOR:
+            return
+        name = item.text(NAME)
+        chosen = QColorDialog.getColor(QColor(to_hex(self._colors[name])), self, f"Colour of {name}")
+        if chosen.isValid():
+            self.set_color(name, from_hex(chosen.name()))

@@ -1,0 +1,110 @@
+"""Autosave of the editor buffer to a recovery file, and crash detection on the next start (no Qt widgets).
+
+The studio home is ``$MESHCODER_STUDIO_HOME`` when set (tests), else Qt's app-data location. A
+``session.lock`` holding the owner's pid marks a running session; finding a lock whose process is
+gone means the last session ended without a clean shutdown.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+HOME_ENV = "MESHCODER_STUDIO_HOME"
+
+
+def studio_home() -> Path:
+    env = os.environ.get(HOME_ENV)
+    if env:
+        home = Path(env)
+    else:
+        from PySide6.QtCore import QStandardPaths
+
+        home = Path(QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation))
+    home.mkdir(parents=True, exist_ok=True)
+    return home
+
+
+@dataclass(frozen=True)
+class Recovered:
+    text: str
+    script_path: Path | None
+    saved_at: float
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class RecoveryStore:
+    """The recovery buffer and session lock inside ``home``."""
+
+    def __init__(self, home: Path | None = None) -> None:
+        self.home = Path(home) if home is not None else studio_home()
+        self.home.mkdir(parents=True, exist_ok=True)
+        self.buffer_path = self.home / "recovery.py"
+        self.meta_path = self.home / "recovery.json"
+        self.lock_path = self.home / "session.lock"
+        self._last_saved: str | None = None
+
+    def previous_session_crashed(self) -> bool:
+        """True when a lock from a process that is gone is present (read before :meth:`begin_session`)."""
+        if not self.lock_path.exists():
+            return False
+        try:
+            pid = int(self.lock_path.read_text().strip() or "0")
+        except (OSError, ValueError):
+            return True
+        return pid != os.getpid() and not _pid_alive(pid)
+
+    def pending_recovery(self) -> Recovered | None:
+        """The autosaved buffer of a crashed session, or None."""
+        if not self.previous_session_crashed() or not self.buffer_path.exists():
+            return None
+        script_path: Path | None = None
+        saved_at = self.buffer_path.stat().st_mtime
+        try:
+            meta = json.loads(self.meta_path.read_text(encoding="utf-8"))
+            script_path = Path(meta["script_path"]) if meta.get("script_path") else None
+            saved_at = float(meta.get("saved_at", saved_at))
+        except (OSError, ValueError, KeyError, TypeError):
+            pass
+        return Recovered(self.buffer_path.read_text(encoding="utf-8"), script_path, saved_at)
+
+    def begin_session(self) -> None:
+        _write_atomic(self.lock_path, str(os.getpid()))
+
+    def save(self, text: str, script_path: Path | None = None) -> bool:
+        """Write ``text`` to the recovery file; returns False when it was already saved unchanged."""
+        if text == self._last_saved:
+            return False
+        _write_atomic(self.buffer_path, text)
+        meta = {"script_path": str(script_path) if script_path else None, "saved_at": time.time()}
+        _write_atomic(self.meta_path, json.dumps(meta))
+        self._last_saved = text
+        return True
+
+    def discard(self) -> None:
+        for path in (self.buffer_path, self.meta_path):
+            path.unlink(missing_ok=True)
+        self._last_saved = None
+
+    def end_session(self) -> None:
+        """Clean shutdown: nothing to recover next time."""
+        self.discard()
+        self.lock_path.unlink(missing_ok=True)

@@ -1,0 +1,472 @@
+"""Point-cloud input: read clouds and meshes from common file formats, sample mesh surfaces, write clouds.
+
+Point files: PLY without faces, PCD (ascii / binary / binary_compressed), XYZ/TXT (3 or 6 columns),
+NPY ((N,3) or (N,6)), NPZ (``points`` plus optional ``normals``). Mesh files (OBJ, STL, OFF, GLB, glTF,
+PLY with faces) are sampled area-uniformly. Every problem with a file raises :class:`PointCloudError`
+naming the file and what is wrong.
+"""
+
+from __future__ import annotations
+
+import re
+import struct
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+MESH_SUFFIXES = frozenset({".obj", ".stl", ".off", ".glb", ".gltf"})
+POINT_SUFFIXES = frozenset({".pcd", ".xyz", ".txt", ".npy", ".npz"})
+SUFFIXES = MESH_SUFFIXES | POINT_SUFFIXES | {".ply"}  # PLY holds either, decided by its face count
+
+
+class PointCloudError(ValueError):
+    """A point-cloud or mesh file that cannot be read; the message names the file and the problem."""
+
+
+@dataclass
+class PointCloud:
+    """``points`` (N,3) float32 and optional unit ``normals`` (N,3) float32."""
+
+    points: np.ndarray
+    normals: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        self.points = np.ascontiguousarray(self.points, dtype=np.float32).reshape(-1, 3)
+        if self.normals is not None:
+            self.normals = np.ascontiguousarray(self.normals, dtype=np.float32).reshape(-1, 3)
+            if len(self.normals) != len(self.points):
+                raise ValueError(f"PointCloud: {len(self.normals)} normals for {len(self.points)} points")
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def subset(self, index: np.ndarray) -> PointCloud:
+        return PointCloud(self.points[index], None if self.normals is None else self.normals[index])
+
+
+# ----------------------------------------------------------------------------------------------- public API
+
+def load_points(path: str | Path, n: int | None = 16384, seed: int = 0) -> PointCloud:
+    """Read a point cloud, or sample ``n`` points from a mesh file.
+
+    A point file with more than ``n`` points is subsampled (seeded, without replacement); one with fewer
+    is returned whole. ``n=None`` keeps every point of a point file (meshes then need an explicit ``n``).
+    """
+    path = Path(path)
+    if is_mesh_file(path):
+        if n is None:
+            raise ValueError(f"load_points(): argument 'n' must be a positive int to sample mesh {path}")
+        vertices, faces = load_mesh(path)
+        points, normals = sample_surface(vertices, faces, n, seed=seed)
+        return PointCloud(points, normals)
+    cloud = read_cloud(path)
+    if n is not None and len(cloud) > n:
+        cloud = cloud.subset(np.sort(np.random.default_rng(seed).choice(len(cloud), n, replace=False)))
+    return cloud
+
+
+def is_mesh_file(path: str | Path) -> bool:
+    """Whether ``path`` holds a surface (mesh formats, or a PLY with faces) rather than bare points."""
+    path = Path(path)
+    suffix = _suffix(path)
+    if suffix == ".ply":
+        return _ply_face_count(path) > 0
+    return suffix in MESH_SUFFIXES
+
+
+def load_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (V,3) float32 and triangles (F,3) int32 of a mesh file; scene node transforms applied."""
+    import trimesh  # heavy import, only needed for mesh formats
+
+    path = Path(path)
+    if not is_mesh_file(path):
+        raise PointCloudError(f"{path}: holds no faces, so it is a point cloud, not a mesh")
+    try:
+        loaded = trimesh.load(str(path), process=False)
+        if isinstance(loaded, trimesh.Scene):
+            meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh)]
+            loaded = trimesh.util.concatenate(meshes) if meshes else None
+    except Exception as exc:  # trimesh raises many types for malformed files
+        raise PointCloudError(f"{path}: not a readable {_suffix(path)[1:].upper()} mesh ({exc})") from None
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise PointCloudError(f"{path}: contains no triangles")
+    vertices = np.asarray(loaded.vertices, dtype=np.float32)
+    faces = np.asarray(loaded.faces, dtype=np.int32)
+    if not np.all(np.isfinite(vertices)):
+        raise PointCloudError(f"{path}: has non-finite vertex coordinates")
+    return vertices, faces
+
+
+def read_cloud(path: str | Path) -> PointCloud:
+    """Every point (and normal, when stored) of a point file."""
+    path = Path(path)
+    suffix = _suffix(path)
+    if suffix in MESH_SUFFIXES:
+        raise PointCloudError(f"{path}: is a mesh; use load_points() to sample it")
+    reader = _READERS[suffix]
+    try:
+        cloud = reader(path)
+    except PointCloudError:
+        raise
+    except (OSError, ValueError, KeyError, struct.error) as exc:
+        raise PointCloudError(f"{path}: cannot be read ({exc})") from None
+    if len(cloud) == 0:
+        raise PointCloudError(f"{path}: contains no points")
+    if not np.all(np.isfinite(cloud.points)):
+        raise PointCloudError(f"{path}: has non-finite point coordinates")
+    return cloud
+
+
+def sample_surface(vertices: np.ndarray, faces: np.ndarray, n: int, seed: int = 0,
+                   normals: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+    """``n`` points uniform by area on the triangles, with the unit face normal of each (or None)."""
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    if int(n) != n or n < 1:
+        raise ValueError(f"sample_surface(): argument 'n' must be a positive int, got {n!r}")
+    if faces.size and (faces.min() < 0 or faces.max() >= len(vertices)):
+        raise ValueError(f"sample_surface(): argument 'faces' indexes vertices outside 0..{len(vertices) - 1}")
+    tri = vertices[faces]
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area2 = np.linalg.norm(cross, axis=1)
+    total = area2.sum()
+    if not total > 0:
+        raise ValueError("sample_surface(): the mesh has no area to sample (no faces or all degenerate)")
+    rng = np.random.default_rng(seed)
+    chosen = np.searchsorted(np.cumsum(area2), rng.random(int(n)) * total, side="right")
+    chosen = np.minimum(chosen, len(faces) - 1)
+    r1 = np.sqrt(rng.random(int(n)))
+    r2 = rng.random(int(n))
+    a, b, c = tri[chosen, 0], tri[chosen, 1], tri[chosen, 2]
+    points = (1 - r1)[:, None] * a + (r1 * (1 - r2))[:, None] * b + (r1 * r2)[:, None] * c
+    if not normals:
+        return points.astype(np.float32), None
+    unit = cross[chosen] / area2[chosen][:, None]
+    return points.astype(np.float32), unit.astype(np.float32)
+
+
+def save_points(path: str | Path, cloud: PointCloud) -> Path:
+    """Write ``cloud`` as .npz (keys ``points``, ``normals``) or binary little-endian .ply."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".npz":
+        arrays = {"points": cloud.points}
+        if cloud.normals is not None:
+            arrays["normals"] = cloud.normals
+        with open(path, "wb") as fh:  # a file handle keeps numpy from appending a second .npz
+            np.savez(fh, **arrays)
+    elif suffix == ".ply":
+        names = ["x", "y", "z"] + (["nx", "ny", "nz"] if cloud.normals is not None else [])
+        header = ["ply", "format binary_little_endian 1.0", f"element vertex {len(cloud)}"]
+        header += [f"property float {name}" for name in names] + ["end_header"]
+        columns = [cloud.points] + ([cloud.normals] if cloud.normals is not None else [])
+        body = np.ascontiguousarray(np.hstack(columns), dtype="<f4")
+        path.write_bytes(("\n".join(header) + "\n").encode("ascii") + body.tobytes())
+    else:
+        raise ValueError(f"save_points(): cannot write {path}: suffix must be .npz or .ply")
+    return path
+
+
+# ----------------------------------------------------------------------------------------------- helpers
+
+def _suffix(path: Path) -> str:
+    suffix = path.suffix.lower()
+    if suffix not in SUFFIXES:
+        raise PointCloudError(f"{path}: unknown suffix {path.suffix!r}; expected one of {', '.join(sorted(SUFFIXES))}")
+    if not path.is_file():
+        raise PointCloudError(f"{path}: no such file")
+    return suffix
+
+
+def _split_columns(cloud_path: Path, table: np.ndarray, what: str) -> PointCloud:
+    if table.ndim != 2 or table.shape[1] not in (3, 6):
+        raise PointCloudError(f"{cloud_path}: {what} must have shape (N,3) or (N,6), got {table.shape}")
+    table = table.astype(np.float32, copy=False)
+    return PointCloud(table[:, :3], table[:, 3:] if table.shape[1] == 6 else None)
+
+
+def _read_npy(path: Path) -> PointCloud:
+    return _split_columns(path, np.load(path, allow_pickle=False), "the array")
+
+
+def _read_npz(path: Path) -> PointCloud:
+    with np.load(path, allow_pickle=False) as data:
+        if "points" not in data:
+            raise PointCloudError(f"{path}: has no 'points' array (arrays: {', '.join(data.files) or 'none'})")
+        points = np.asarray(data["points"])
+        normals = np.asarray(data["normals"]) if "normals" in data else None
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise PointCloudError(f"{path}: 'points' must have shape (N,3), got {points.shape}")
+    if normals is not None and normals.shape != points.shape:
+        raise PointCloudError(f"{path}: 'normals' has shape {normals.shape}, 'points' {points.shape}")
+    return PointCloud(points, normals)
+
+
+_NUMBER_SEP = re.compile(r"[,\s]+")
+
+
+def _read_text_rows(path: Path, text: str, widths: tuple[int, ...], what: str,
+                    first_line: int = 1) -> tuple[np.ndarray, int]:
+    """Rows of numbers from text lines (blank and ``#`` lines skipped), every row as wide as the first.
+
+    ``first_line`` is the file line number of the first line of ``text``, for messages.
+    """
+    rows: list[list[str]] = []
+    width = None
+    for number, line in enumerate(text.splitlines(), start=first_line):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        fields = _NUMBER_SEP.split(line.strip(", "))
+        if width is None:
+            if len(fields) not in widths:
+                expected = " or ".join(str(w) for w in widths)
+                raise PointCloudError(f"{path}: line {number}: expected {expected} {what}, got {len(fields)}")
+            width = len(fields)
+        elif len(fields) != width:
+            raise PointCloudError(f"{path}: line {number}: wrong column count: expected {width} "
+                                  f"{what} like the first row, got {len(fields)}")
+        try:
+            rows.append([float(f) for f in fields])
+        except ValueError:
+            bad = next(f for f in fields if not _is_float(f))
+            raise PointCloudError(f"{path}: line {number}: {bad!r} is not a number") from None
+    if width is None:
+        raise PointCloudError(f"{path}: contains no points")
+    return np.asarray(rows, dtype=np.float64), width
+
+
+def _is_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _read_xyz(path: Path) -> PointCloud:
+    table, _ = _read_text_rows(path, _read_text(path), (3, 6), "columns (x y z [nx ny nz])")
+    return _split_columns(path, table, "the table")
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise PointCloudError(f"{path}: is not a text file (byte {exc.start} is not UTF-8)") from None
+
+
+def _read_ply(path: Path) -> PointCloud:
+    import trimesh
+
+    if _ply_face_count(path) > 0:
+        raise PointCloudError(f"{path}: is a mesh; use load_points() to sample it")
+    try:
+        loaded = trimesh.load(str(path), file_type="ply", process=False)
+    except Exception as exc:
+        raise PointCloudError(f"{path}: not a readable PLY file ({exc})") from None
+    vertex = loaded.metadata.get("_ply_raw", {}).get("vertex", {}).get("data")
+    points = np.asarray(loaded.vertices, dtype=np.float32)
+    normals = None
+    names = set(vertex.keys() if isinstance(vertex, dict) else getattr(getattr(vertex, "dtype", None), "names", None)
+                or ())  # trimesh keeps ascii PLY columns in a dict, binary ones in a structured array
+    if {"nx", "ny", "nz"} <= names:
+        normals = np.stack([vertex["nx"], vertex["ny"], vertex["nz"]], axis=1).reshape(-1, 3)
+    return PointCloud(points, normals)
+
+
+def _ply_face_count(path: Path) -> int:
+    """Number of faces a PLY header declares (0 for a point cloud)."""
+    with open(path, "rb") as fh:
+        if fh.readline().strip() != b"ply":
+            raise PointCloudError(f"{path}: not a PLY file (first line is not 'ply')")
+        for _ in range(10000):
+            line = fh.readline()
+            if not line:
+                break
+            words = line.split()
+            if words[:1] == [b"end_header"]:
+                return 0
+            if len(words) == 3 and words[0] == b"element" and words[1] == b"face":
+                try:
+                    return int(words[2])
+                except ValueError:
+                    raise PointCloudError(f"{path}: bad face count {words[2].decode(errors='replace')!r}") from None
+    raise PointCloudError(f"{path}: PLY header has no end_header line")
+
+
+# ---------------------------------------------------------------------------------------------- PCD
+
+_PCD_TYPES = {("F", 4): "f4", ("F", 8): "f8", ("I", 1): "i1", ("I", 2): "i2", ("I", 4): "i4", ("I", 8): "i8",
+              ("U", 1): "u1", ("U", 2): "u2", ("U", 4): "u4", ("U", 8): "u8"}
+_PCD_KEYS = ("VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA")
+
+
+@dataclass
+class _PcdHeader:
+    fields: list[str]
+    dtype: np.dtype  # one record per point, little-endian, fields with COUNT > 1 as sub-arrays
+    points: int
+    data: str
+    offset: int  # byte offset of the data section
+    data_line: int  # file line number where the data section starts
+
+
+def _read_pcd(path: Path) -> PointCloud:
+    raw = path.read_bytes()
+    header = _parse_pcd_header(path, raw)
+    body = raw[header.offset:]
+    if header.data == "ascii":
+        records = _pcd_ascii(path, body, header)
+    elif header.data == "binary":
+        need = header.points * header.dtype.itemsize
+        if len(body) < need:
+            raise PointCloudError(f"{path}: binary data holds {len(body)} bytes, header needs {need} "
+                                  f"({header.points} points x {header.dtype.itemsize} bytes)")
+        records = np.frombuffer(body, dtype=header.dtype, count=header.points)
+    else:
+        records = _pcd_compressed(path, body, header)
+    columns = {}
+    for name in header.fields:
+        column = records[name]
+        columns[name] = column[:, 0] if column.ndim == 2 else column
+    points = np.stack([columns["x"], columns["y"], columns["z"]], axis=1).astype(np.float32)
+    normals = None
+    for names in (("normal_x", "normal_y", "normal_z"), ("nx", "ny", "nz")):
+        if set(names) <= columns.keys():
+            normals = np.stack([columns[k] for k in names], axis=1).astype(np.float32)
+            break
+    keep = np.all(np.isfinite(points), axis=1)  # organized clouds mark missing points with NaN
+    return PointCloud(points[keep], None if normals is None else normals[keep])
+
+
+def _parse_pcd_header(path: Path, raw: bytes) -> _PcdHeader:
+    values: dict[str, list[str]] = {}
+    offset = 0
+    number = 0
+    while "DATA" not in values:
+        end = raw.find(b"\n", offset)
+        if end < 0:
+            raise PointCloudError(f"{path}: PCD header ends before its DATA line")
+        number += 1
+        line = raw[offset:end].decode("ascii", errors="replace").strip()
+        offset = end + 1
+        if not line or line.startswith("#"):
+            continue
+        key, *rest = line.split()
+        if key.upper() not in _PCD_KEYS:
+            raise PointCloudError(f"{path}: line {number}: unknown PCD header entry {key!r}")
+        values[key.upper()] = rest
+    for key in ("FIELDS", "SIZE", "TYPE"):
+        if key not in values:
+            raise PointCloudError(f"{path}: PCD header has no {key} line")
+    fields = values["FIELDS"]
+    if not {"x", "y", "z"} <= set(fields):
+        raise PointCloudError(f"{path}: FIELDS {' '.join(fields)} lack x, y and z")
+    count = values.get("COUNT", ["1"] * len(fields))
+    for key, entry in (("SIZE", values["SIZE"]), ("TYPE", values["TYPE"]), ("COUNT", count)):
+        if len(entry) != len(fields):
+            raise PointCloudError(f"{path}: PCD {key} has {len(entry)} entries for {len(fields)} FIELDS")
+    dtype_fields = []
+    for name, size, kind, cnt in zip(fields, values["SIZE"], values["TYPE"], count, strict=True):
+        code = _PCD_TYPES.get((kind.upper(), int(size) if size.isdigit() else -1))
+        if code is None:
+            raise PointCloudError(f"{path}: PCD field {name!r} has unsupported TYPE {kind} SIZE {size}")
+        if not cnt.isdigit() or int(cnt) < 1:
+            raise PointCloudError(f"{path}: PCD field {name!r} has bad COUNT {cnt!r}")
+        unique = name if name not in {f[0] for f in dtype_fields} else f"{name}_{len(dtype_fields)}"
+        dtype_fields.append((unique, "<" + code, (int(cnt),)) if int(cnt) > 1 else (unique, "<" + code))
+    points = _pcd_int(path, values, "POINTS")
+    if points is None:
+        width, height = _pcd_int(path, values, "WIDTH"), _pcd_int(path, values, "HEIGHT") or 1
+        if width is None:
+            raise PointCloudError(f"{path}: PCD header has neither POINTS nor WIDTH")
+        points = width * height
+    data = values["DATA"][0].lower() if values["DATA"] else ""
+    if data not in ("ascii", "binary", "binary_compressed"):
+        raise PointCloudError(f"{path}: PCD DATA must be ascii, binary or binary_compressed, got {data!r}")
+    return _PcdHeader([f[0] for f in dtype_fields], np.dtype(dtype_fields), points, data, offset, number + 1)
+
+
+def _pcd_int(path: Path, values: dict[str, list[str]], key: str) -> int | None:
+    if key not in values:
+        return None
+    entry = values[key]
+    if len(entry) != 1 or not entry[0].isdigit():
+        raise PointCloudError(f"{path}: PCD {key} must be one non-negative integer, got {' '.join(entry)!r}")
+    return int(entry[0])
+
+
+def _pcd_ascii(path: Path, body: bytes, header: _PcdHeader) -> np.ndarray:
+    width = sum(int(np.prod(header.dtype[name].shape)) or 1 for name in header.fields)
+    text = body.decode("ascii", errors="replace")
+    table, _ = _read_text_rows(path, text, (width,), "values (one per FIELDS entry and COUNT)",
+                               header.data_line)
+    if len(table) != header.points:
+        raise PointCloudError(f"{path}: header declares {header.points} points, data has {len(table)} rows")
+    records = np.zeros(len(table), dtype=header.dtype)
+    column = 0
+    for name in header.fields:
+        size = int(np.prod(header.dtype[name].shape)) or 1
+        values = table[:, column:column + size]
+        records[name] = values if size > 1 else values[:, 0]
+        column += size
+    return records
+
+
+def _pcd_compressed(path: Path, body: bytes, header: _PcdHeader) -> np.ndarray:
+    if len(body) < 8:
+        raise PointCloudError(f"{path}: binary_compressed data is shorter than its 8-byte size prefix")
+    packed, unpacked = struct.unpack("<II", body[:8])
+    data = _lzf_decompress(path, body[8:8 + packed], unpacked)
+    need = header.points * header.dtype.itemsize
+    if len(data) != need:
+        raise PointCloudError(f"{path}: decompressed data holds {len(data)} bytes, header needs {need}")
+    # binary_compressed stores each field as one contiguous column (structure of arrays).
+    records = np.zeros(header.points, dtype=header.dtype)
+    start = 0
+    for name in header.fields:
+        sub = header.dtype[name]
+        nbytes = sub.itemsize * header.points
+        records[name] = np.frombuffer(data[start:start + nbytes], dtype=sub.base).reshape((header.points, *sub.shape))
+        start += nbytes
+    return records
+
+
+def _lzf_decompress(path: Path, src: bytes, size: int) -> bytes:
+    out = bytearray()
+    i = 0
+    try:
+        while i < len(src):
+            ctrl = src[i]
+            i += 1
+            if ctrl < 32:  # literal run of ctrl + 1 bytes
+                if i + ctrl + 1 > len(src):
+                    raise IndexError
+                out += src[i:i + ctrl + 1]
+                i += ctrl + 1
+                continue
+            length = ctrl >> 5
+            if length == 7:
+                length += src[i]
+                i += 1
+            ref = len(out) - ((ctrl & 0x1F) << 8) - src[i] - 1
+            i += 1
+            if ref < 0:
+                raise IndexError
+            length += 2
+            if ref + length <= len(out):
+                out += out[ref:ref + length]
+            else:  # an overlapping back-reference repeats the bytes it is producing
+                for k in range(length):
+                    out.append(out[ref + k])
+    except IndexError:
+        raise PointCloudError(f"{path}: binary_compressed data is corrupt (bad LZF stream)") from None
+    if len(out) != size:
+        raise PointCloudError(f"{path}: LZF data expands to {len(out)} bytes, header says {size}")
+    return bytes(out)
+
+
+_READERS = {".pcd": _read_pcd, ".xyz": _read_xyz, ".txt": _read_xyz, ".npy": _read_npy, ".npz": _read_npz,
+            ".ply": _read_ply}

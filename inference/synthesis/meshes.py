@@ -1,0 +1,51 @@
+"""Mesh bookkeeping for synthesis: merging named parts, bounding boxes, validity checks."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+MIN_AREA = 1e-8
+
+
+def merge(parts: Mapping[str, object], names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+    """The meshes of ``names`` (objects with ``.vertices``/``.faces``) concatenated in that order."""
+    verts, faces, base = [], [], 0
+    for name in names:
+        part = parts[name]
+        verts.append(np.asarray(part.vertices, dtype=np.float32))
+        faces.append(np.asarray(part.faces, dtype=np.int64) + base)
+        base += len(part.vertices)
+    if not verts:
+        return np.zeros((0, 3), np.float32), np.zeros((0, 3), np.int32)
+    return np.concatenate(verts), np.concatenate(faces).astype(np.int32)
+
+
+def area(vertices: np.ndarray, faces: np.ndarray) -> float:
+    if len(faces) == 0:
+        return 0.0
+    tri = np.asarray(vertices, dtype=np.float64)[faces]
+    return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
+
+
+def bbox(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    v = np.asarray(vertices, dtype=np.float64)
+    return v.min(axis=0), v.max(axis=0)
+
+
+def problem(parts: Mapping[str, object], names: Sequence[str]) -> str | None:
+    """Why these executed parts are not a usable sample (missing / extra / degenerate parts), or None."""
+    missing = [n for n in names if n not in parts]
+    if missing:
+        return f"parts {missing} were not produced (got {sorted(parts)})"
+    extra = sorted(set(parts) - set(names))
+    if extra:
+        return f"unexpected mesh objects left in the scene: {extra}"
+    for name in names:
+        v, f = np.asarray(parts[name].vertices), np.asarray(parts[name].faces)
+        if len(f) == 0 or not np.all(np.isfinite(v)):
+            return f"part {name!r} has no faces or non-finite vertices"
+        if area(v, f) < MIN_AREA:
+            return f"part {name!r} has (near) zero area"
+    return None

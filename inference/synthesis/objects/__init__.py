@@ -1,0 +1,25 @@
+"""Procedural indoor-object generators, one module per category: ``generate(rng) -> (object name, parts)``."""
+
+from inference.synthesis.objects import (
+    armchair,
+    bed,
+    bookcase,
+    bottle,
+    bowl,
+    cabinet,
+    chair,
+    desk,
+    desk_lamp,
+    dining_table,
+    door,
+    floor_lamp,
+    mug,
+    office_chair,
+    sofa,
+    vase,
+    window,
+)
+
+_MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, floor_lamp, bookcase, cabinet,
+            bottle, mug, bowl, vase, door, window, bed)
+CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}

@@ -1,0 +1,135 @@
+"""Building blocks for object generators: labelled parts made of the part families' calls, in a Y-up frame
+(x = width, y = height, z = depth, front towards +z), in any unit: objects are normalised after execution."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from inference.synthesis.codegen import L, N, P, Part, call
+from inference.synthesis.parts.primitive import primitive_call
+from inference.synthesis.parts.sections import profile
+from inference.synthesis.sampling import align, upright
+
+IDENTITY_Q = [1.0, 0.0, 0.0, 0.0]
+Y = np.array([0.0, 1.0, 0.0])
+
+
+def box(label: str, centre: Sequence[float], size: Sequence[float], bevel: float = 0.0, apply: bool = False) -> Part:
+    """An axis-aligned box of full extents ``size``; ``bevel`` is a fraction of the unit cube (local units)."""
+    calls = [primitive_call("cube", centre, np.asarray(size, dtype=float) / 2, IDENTITY_Q, apply=apply)]
+    if bevel > 0:
+        calls.append(call("bevel", name=N(), width=round(float(bevel), 3), segments=4))
+    return Part(label, calls)
+
+
+def cylinder(label: str, centre: Sequence[float], radius: float, height: float,
+             axis: Sequence[float] = Y, kind: str = "cylinder", apply: bool = False) -> Part:
+    """A cylinder (or cone: base towards -axis) of ``radius`` and ``height`` along ``axis``."""
+    q = upright() if np.allclose(np.asarray(axis) / np.linalg.norm(axis), Y) else align([0, 0, 1], axis)
+    return Part(label, [primitive_call(kind, centre, [radius, radius, height / 2], q, apply=apply)])
+
+
+def sphere(label: str, centre: Sequence[float], radii: Sequence[float]) -> Part:
+    return Part(label, [primitive_call("uv_sphere", centre, radii, upright())])
+
+
+def torus(label: str, centre: Sequence[float], size: float, axis: Sequence[float] = Y) -> Part:
+    """A torus of outer radius ``size`` (tube radius size/4, Blender's default ratio) about ``axis``."""
+    return Part(label, [primitive_call("torus", centre, [size, size, size], align([0, 0, 1], axis))])
+
+
+def rod(label: str, points: Sequence[Sequence[float]], radius: float, section: str = "circle",
+        radii: Sequence[float] | None = None, smooth: bool = False, rng: np.random.Generator | None = None) -> Part:
+    """A capped tube of a ``section`` profile swept through ``points`` (corners, or AUTO-smooth when ``smooth``)."""
+    if section != "circle" and rng is None:
+        raise ValueError(f"rod(): section {section!r} draws its shape, so pass rng")
+    pts = np.asarray(points, dtype=float)
+    helper = N(section)
+    prof = profile(rng, section, radius, helper)
+    codes = [0 if smooth else 1] * (2 * len(pts))
+    args = dict(name=N(), profile_name=helper, control_points=P(pts))
+    if radii is not None:
+        args["points_radius"] = [round(float(r), 3) for r in radii]
+    args.update(handle_type=codes, thickness=0.0, fill_caps="both")
+    return Part(label, prof + [call("create_curve", **args)])
+
+
+def arc_rod(label: str, p1: Sequence[float], p2: Sequence[float], p3: Sequence[float], radius: float) -> Part:
+    """A round tube along the circular arc through three points (handles, hoops)."""
+    helper = N("circle")
+    return Part(label, [call("create_circle", name=helper, radius=L(radius), center="MEDIAN"),
+                        call("create_arc_by_3Dpoints", name=N(), profile_name=helper,
+                             control_points=P(np.array([p1, p2, p3], dtype=float)), thickness=0.0,
+                             fill_caps="both")])
+
+
+def revolve(label: str, base: Sequence[float], outline: np.ndarray, handles: Sequence[int],
+            thickness: float) -> Part:
+    """A surface of revolution about the vertical through ``base``: outline X = radius, Y = height above it."""
+    helper = N("curve")
+    return Part(label, [call("create_curve", name=helper, control_points=L(np.asarray(outline, dtype=float)),
+                             handle_type=[int(h) for h in handles]),
+                        call("bezier_rotation", name=N(), profile_name=helper, location=P(base),
+                             rotation=upright().tolist(), thickness=L(thickness))])
+
+
+def ring(label: str, centre: Sequence[float], radius: float, tube: float, axis: Sequence[float] = Y) -> Part:
+    """A closed round hoop (a circle path swept by a circle) of ``radius`` about ``axis``."""
+    helper = N("circle")
+    return Part(label, [call("create_circle", name=helper, radius=L(tube), center="MEDIAN"),
+                        call("create_circle", name=N(), profile_name=helper, radius=L(radius), location=P(centre),
+                             rotation=align([0, 0, 1], axis).tolist(), thickness=0.0, fill_caps="none")])
+
+
+def panel(label: str, outline: np.ndarray, thickness: float, smooth: bool = True) -> Part:
+    """A flat panel grid-filled inside a closed world-space outline, then given ``thickness``."""
+    pts = np.asarray(outline, dtype=float)
+    return Part(label, [call("create_curve", name=N(), control_points=P(pts),
+                             handle_type=[0 if smooth else 1] * (2 * len(pts)), closed=True),
+                        call("fill_grid", name=N(), thickness=L(thickness))])
+
+
+def rounded_outline(centre: Sequence[float], width: float, depth: float, roundness: float, knots: int = 8,
+                    plane: str = "xz") -> np.ndarray:
+    """Knots of a superellipse-like outline (``roundness`` 0 = diamond-ish, 1 = rectangle-ish) in a plane."""
+    angles = (np.arange(knots) + 0.5) * 2 * np.pi / knots
+    c, s = np.cos(angles), np.sin(angles)
+    e = 2.0 / (1.0 + 3.0 * roundness)
+    u = width / 2 * np.sign(c) * np.abs(c) ** e
+    v = depth / 2 * np.sign(s) * np.abs(s) ** e
+    zero = np.zeros_like(u)
+    local = {"xz": (u, zero, v), "xy": (u, v, zero), "yz": (zero, u, v)}[plane]
+    return np.stack(local, axis=1) + np.asarray(centre, dtype=float)
+
+
+def array_line(part: Part, count: int, offset: Sequence[float]) -> Part:
+    """``part`` (whose last object is the element, baked) repeated ``count`` times by a world ``offset``."""
+    part.calls.append(call("array_1d", name=N(), fit_type="FIXED_COUNT", count=int(count),
+                           constant_offset=L(np.asarray(offset, dtype=float))))
+    return part
+
+
+def array_grid(part: Part, counts: Sequence[int], offsets: Sequence[Sequence[float]]) -> Part:
+    part.calls.append(call("array_2d", name=N(), fit_type_1="FIXED_COUNT", fit_type_2="FIXED_COUNT",
+                           count_1=int(counts[0]), count_2=int(counts[1]),
+                           constant_offset_1=L(np.asarray(offsets[0], dtype=float)),
+                           constant_offset_2=L(np.asarray(offsets[1], dtype=float))))
+    return part
+
+
+def cut(part: Part, cutter: Part, operation: str = "DIFFERENCE") -> Part:
+    """``part`` combined with ``cutter``'s object (renamed to a helper) by a boolean ``operation``."""
+    helper = N(f"{cutter.label}")
+    calls = [_rename(c, helper) for c in cutter.calls]
+    part.calls += calls + [call("boolean_operation", name1=N(), name2=helper, operation=operation)]
+    return part
+
+
+def _rename(c, helper: N):
+    return type(c)(c.func, {k: (helper if isinstance(v, N) and v.base is None else v) for k, v in c.args.items()})
+
+
+def mirrored_x(points: np.ndarray) -> np.ndarray:
+    return np.asarray(points, dtype=float) * np.array([-1.0, 1.0, 1.0])

@@ -1,0 +1,186 @@
+"""Draw, execute, normalise, order and sample: the steps that turn (family or category, seed) into a sample.
+
+Every step is deterministic in the seed. A draw that fails (script error, missing or degenerate part, out of
+bounds) is redrawn with the next attempt number, so a seed always yields the same sample. Execution goes through
+a *runner*: any callable mapping a list of scripts to a list of executor results (``ExecutorPool.map`` or a
+loop over one ``Executor``), which lets a whole batch run in parallel between the pure-Python steps.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from inference.part_order import part_order
+from inference.synthesis import meshes
+from inference.synthesis.codegen import IDENTITY, Part, Similarity, part_names, render_script
+
+Runner = Callable[[Sequence[str]], list]
+KINDS = ("part", "object")
+MAX_ATTEMPTS = 8
+# Parts: longest bbox edge drawn in [1, 2] and kept inside [-1, 1]^3 with room for the rounding of the code.
+PART_EDGE = (1.0, 1.96)
+PART_BOUND = 0.99
+BOUND_TOLERANCE = 2e-3
+# Objects: centred, longest side 1 (about +-0.5), like the published scripts.
+OBJECT_SIDE = 1.0
+ORDER_POINTS = 1024
+
+
+class SynthesisError(RuntimeError):
+    """No valid sample for a (kind, name, seed) after all attempts; the message says why the last one failed."""
+
+
+@dataclass
+class Sample:
+    kind: str
+    name: str
+    seed: int
+    code: str
+    part_names: list[str]
+    points: np.ndarray
+    normals: np.ndarray
+    vertices: np.ndarray
+    faces: np.ndarray
+
+
+@dataclass
+class _Draft:
+    kind: str
+    name: str
+    seed: int
+    attempt: int
+    rng: np.random.Generator
+    parts: list[Part]
+    object_name: str | None
+    sim: Similarity = IDENTITY
+    code: str = ""
+
+
+def generators(kind: str) -> dict[str, Callable]:
+    """The registry of part families (kind 'part') or object categories (kind 'object')."""
+    if kind == "part":
+        from inference.synthesis.parts import FAMILIES
+        return FAMILIES
+    if kind == "object":
+        from inference.synthesis.objects import CATEGORIES
+        return CATEGORIES
+    raise ValueError(f"synthesis: kind must be one of {KINDS}, got {kind!r}")
+
+
+def draft(kind: str, name: str, seed: int, attempt: int = 0) -> _Draft:
+    """The generator's draw for this seed and attempt, in its own (un-normalised) frame."""
+    table = generators(kind)
+    if name not in table:
+        raise ValueError(f"synthesis: unknown {'family' if kind == 'part' else 'category'} {name!r}; "
+                         f"choose from {', '.join(sorted(table))}")
+    rng = np.random.default_rng([int(seed), int(attempt)])
+    out = table[name](rng)
+    if kind == "part":
+        return _Draft(kind, name, seed, attempt, rng, [out], None)
+    object_name, parts = out
+    return _Draft(kind, name, seed, attempt, rng, list(parts), object_name)
+
+
+def _place_part(d: _Draft, lo: np.ndarray, hi: np.ndarray) -> Similarity:
+    """The paper's part normalisation: longest edge uniform in PART_EDGE, position uniform inside the cube."""
+    s = d.rng.uniform(*PART_EDGE) / float(np.max(hi - lo))
+    half = s * (hi - lo) / 2
+    centre = np.array([d.rng.uniform(-PART_BOUND + h, PART_BOUND - h) for h in half])
+    return Similarity(s, tuple(float(v) for v in centre - s * (lo + hi) / 2))
+
+
+def _place_object(lo: np.ndarray, hi: np.ndarray) -> Similarity:
+    s = OBJECT_SIDE / float(np.max(hi - lo))
+    return Similarity(s, tuple(float(v) for v in -s * (lo + hi) / 2))
+
+
+def _ordered(d: _Draft, result, sim: Similarity) -> list[Part]:
+    """The parts renumbered in the paper's order, measured on their normalised meshes."""
+    from inference.pointcloud import sample_surface
+
+    clouds = []
+    for i, part in enumerate(d.parts, 1):
+        mesh = result.parts[part.name(i)]
+        verts = np.asarray(mesh.vertices, dtype=np.float64) * sim.scale + np.asarray(sim.offset)
+        pts, _ = sample_surface(verts, mesh.faces, ORDER_POINTS, seed=d.seed, normals=False)
+        clouds.append(pts)
+    return [d.parts[i] for i in part_order(clouds)]
+
+
+def _normalise(d: _Draft, result) -> None:
+    names = part_names(d.parts)
+    verts, _ = meshes.merge(result.parts, names)
+    lo, hi = meshes.bbox(verts)
+    if d.kind == "part":
+        d.sim = _place_part(d, lo, hi)
+    else:
+        d.sim = _place_object(lo, hi)
+        d.parts = _ordered(d, result, d.sim)
+    d.code = render_script(d.parts, d.sim, d.object_name)
+
+
+def _bounds_problem(d: _Draft, verts: np.ndarray) -> str | None:
+    lo, hi = meshes.bbox(verts)
+    limit = 1.0 if d.kind == "part" else OBJECT_SIDE / 2 + 0.01
+    if np.any(lo < -limit - BOUND_TOLERANCE) or np.any(hi > limit + BOUND_TOLERANCE):
+        return f"normalised bbox {lo.round(4).tolist()}..{hi.round(4).tolist()} leaves [-{limit}, {limit}]^3"
+    return None
+
+
+def _failure(result) -> str | None:
+    if not result.ok:
+        err = result.error
+        return f"{err.kind} error {err.type}: {err.message} (line {err.line})"
+    return None
+
+
+def synthesize(kind: str, jobs: Sequence[tuple[str, int]], runner: Runner, n_points: int = 16384,
+               max_attempts: int = MAX_ATTEMPTS) -> list[Sample | SynthesisError]:
+    """One sample (or the error of its last attempt) per ``(name, seed)`` job, in job order."""
+    from inference.pointcloud import sample_surface
+
+    out: list[Sample | SynthesisError | None] = [None] * len(jobs)
+    attempts = {i: 0 for i in range(len(jobs))}
+    reasons: dict[int, str] = {}
+    while attempts:
+        drafts = {i: draft(kind, jobs[i][0], jobs[i][1], a) for i, a in attempts.items()}
+        first = runner([render_script(d.parts, IDENTITY, d.object_name) for d in drafts.values()])
+        placed = {}
+        for (i, d), res in zip(drafts.items(), first, strict=True):
+            why = _failure(res) or meshes.problem(res.parts, part_names(d.parts))
+            if why is None:
+                _normalise(d, res)
+                placed[i] = d
+            else:
+                reasons[i] = why
+        final = runner([d.code for d in placed.values()]) if placed else []
+        for (i, d), res in zip(placed.items(), final, strict=True):
+            names = part_names(d.parts)
+            why = _failure(res) or meshes.problem(res.parts, names)
+            if why is None:
+                verts, faces = meshes.merge(res.parts, names)
+                why = _bounds_problem(d, verts)
+            if why is None:
+                pts, nrm = sample_surface(verts, faces, n_points, seed=d.seed)
+                out[i] = Sample(kind, d.name, d.seed, d.code, names, np.asarray(pts, np.float32),
+                                np.asarray(nrm, np.float32), verts, faces)
+                del attempts[i]
+            else:
+                reasons[i] = why
+        for i in list(attempts):
+            if i in drafts and out[i] is None:
+                attempts[i] += 1
+                if attempts[i] >= max_attempts:
+                    name, seed = jobs[i]
+                    out[i] = SynthesisError(f"{kind} {name!r} seed {seed}: no valid sample in {max_attempts} "
+                                            f"attempts; last: {reasons.get(i)}")
+                    del attempts[i]
+    return out  # type: ignore[return-value]
+
+
+def executor_runner(executor) -> Runner:
+    """A runner over one ``shape_api.executor.Executor`` (scripts run one after another)."""
+    return lambda scripts: [executor.run(s) for s in scripts]

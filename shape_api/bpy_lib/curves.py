@@ -1,0 +1,193 @@
+"""Free-form curves: create_curve (profile-less, batch, or swept), create_quad, create_wave, create_spiral."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import bpy
+import numpy as np
+from mathutils import Vector
+
+from ._args import fail, positive, vector
+from ._scene import bake_transform
+from .geometry_math import quaternion, turn_z
+from .splines import (
+    DEFAULT_RESOLUTION,
+    HANDLE_CODES,
+    Knot,
+    add_poly_spline,
+    apply_center,
+    bevel_polyline,
+    curve_object,
+    parse_knots,
+    sample_spline,
+)
+from .sweep import check_caps, finish, profile_object, sweep, thickness_value
+
+__all__ = ["create_curve", "create_quad", "create_wave", "create_spiral"]
+
+
+def _per_curve(value: object, index: int, count: int, nested: bool) -> object:
+    """Entry ``index`` of a batch option given either once for all curves or once per curve."""
+    if nested and isinstance(value, (list, tuple)) and len(value) == count and count > 0 \
+            and all(isinstance(v, (list, tuple)) for v in value):
+        return value[index]
+    if not nested and isinstance(value, (list, tuple)) and len(value) == count:
+        return value[index]
+    return value
+
+
+def create_curve(name, profile_name=None, control_points=[], points_radius=[], handle_type=[], closed=False,  # noqa: B006
+                 center="POINT", thickness=None, fill_caps="none", flip_normals=False, bevel_width=None,
+                 bevel_segments=8, use_minimum_face=True, average_edge_length=None, resolution=24, volumn_origin=True):
+    """A Bezier curve through ``control_points``; swept along by ``profile_name`` into a mesh when given.
+
+    Without a profile it stays a CURVE object at the world origin and a description dict is returned
+    (a list of them for a list of names).
+    """
+    func = "create_curve"
+    if isinstance(name, (list, tuple)):
+        if profile_name is not None:
+            raise fail(func, "profile_name", profile_name, "None when 'name' is a list (batch curves have no profile)")
+        if len(control_points) != len(name):
+            raise fail(func, "control_points", f"{len(control_points)} point lists",
+                       f"one point list per name ({len(name)})")
+        count = len(name)
+        return [_profile_less(func, n, control_points[i], _per_curve(points_radius, i, count, True),
+                              _per_curve(handle_type, i, count, True), bool(_per_curve(closed, i, count, False)),
+                              _per_curve(center, i, count, False)) for i, n in enumerate(name)]
+    if profile_name is None:
+        return _profile_less(func, name, control_points, points_radius, handle_type, closed, center)
+    caps = check_caps(func, fill_caps)
+    thick = thickness_value(func, thickness)
+    profile = profile_object(func, profile_name)
+    knots = parse_knots(func, control_points, handle_type, points_radius)
+    path = curve_object(name, knots, closed, int(resolution) if resolution else DEFAULT_RESOLUTION)
+    apply_center(func, path, center)
+    if bevel_width:
+        round_path(path, float(bevel_width), int(bevel_segments))
+    obj, ends = sweep(path, profile, caps)
+    return finish(func, obj, ends, "VKNTW" if volumn_origin else "KNTW", caps, thick, flip_normals)
+
+
+def _profile_less(func: str, name: str, control_points: Sequence, points_radius: Sequence, handle_type: Sequence,
+                  closed: bool, center: str) -> dict:
+    knots = parse_knots(func, control_points, handle_type, points_radius)
+    obj = curve_object(name, knots, closed)
+    apply_center(func, obj, center)
+    return {"name": obj.name, "points": np.asarray(control_points, dtype=float), "handle_type": list(handle_type),
+            "closed": bool(closed), "center": center}
+
+
+def round_path(path: bpy.types.Object, width: float, segments: int) -> None:
+    """B: replace the path by a polyline (sampled at its resolution) with corners vertex-bevelled."""
+    data = path.data
+    spline = data.splines[0]
+    closed = spline.use_cyclic_u
+    points, radii = sample_spline(spline, data.resolution_u)
+    rounded = bevel_polyline(points, closed, width, segments)
+    # A bevelled corner's new points keep the radius of the corner they replace.
+    nearest = np.argmin(np.linalg.norm(rounded[:, None] - points[None], axis=2), axis=1)
+    data.splines.clear()
+    add_poly_spline(data, rounded, radii[nearest], closed)
+
+
+def create_quad(name, control_points, center="POINT", resolution=12):
+    """Closed VECTOR-cornered polylines through ``control_points`` (a list of names takes a list of point lists)."""
+    func = "create_quad"
+    names = list(name) if isinstance(name, (list, tuple)) else [name]
+    point_lists = control_points if isinstance(name, (list, tuple)) else [control_points]
+    if len(point_lists) != len(names):
+        raise fail(func, "control_points", f"{len(point_lists)} point lists", f"one point list per name ({len(names)})")
+    objects = []
+    for n, pts in zip(names, point_lists, strict=True):
+        knots = parse_knots(func, pts, [1] * (2 * len(pts)))
+        obj = curve_object(n, knots, True, int(resolution) if resolution else DEFAULT_RESOLUTION)
+        apply_center(func, obj, center)
+        objects.append(obj)
+    return objects if isinstance(name, (list, tuple)) else objects[0]
+
+
+def create_wave(name, shift=0, frequency=2, altitude=1, segs=200, length=1, rotation_rad=0.0):
+    """An open AUTO curve of ``segs`` knots: y = altitude·sin(2π·frequency·u) over a centred X span of ``length``."""
+    func = "create_wave"
+    try:
+        count = int(segs)
+    except (TypeError, ValueError):
+        raise fail(func, "segs", segs, "an integer >= 2") from None
+    if count < 2:
+        raise fail(func, "segs", segs, "an integer >= 2")
+    x = np.linspace(-float(length) / 2.0, float(length) / 2.0, count)
+    u = np.linspace(float(shift), 1.0 + float(shift) + float(length), count)
+    y = float(altitude) * np.sin(2.0 * math.pi * float(frequency) * u)
+    knots = [Knot(np.array([xi, yi, 0.0])) for xi, yi in zip(x, y, strict=True)]
+    obj = curve_object(name, knots, False, 24)
+    obj.matrix_world = turn_z(rotation_rad)
+    bake_transform(obj)
+    return obj
+
+
+
+SPIRAL_KNOTS_PER_TURN = 12
+SPIRAL_DIRECTIONS = ("COUNTER_CLOCKWISE", "CLOCKWISE")
+
+
+def spiral_knots(func: str, dif_z: float, radius: float, turns: object, direction: str,
+                 handle_type: object) -> list[Knot]:
+    """Helix knots about +Z from (radius, 0, 0): 12 per turn plus the end knot (one more for 2-5 turns), rising evenly."""
+    try:
+        n_turns = int(turns)  # type: ignore[call-overload]
+    except (TypeError, ValueError):
+        raise fail(func, "turns", turns, "a positive integer") from None
+    if n_turns != turns or n_turns < 1:
+        raise fail(func, "turns", turns, "a positive integer")
+    if direction not in SPIRAL_DIRECTIONS:
+        raise fail(func, "direction", direction, "'COUNTER_CLOCKWISE' or 'CLOCKWISE'")
+    kind = _handle_name(func, handle_type)
+    count = SPIRAL_KNOTS_PER_TURN * n_turns + 1 + (1 if 2 <= n_turns <= 5 else 0)
+    rise = float(dif_z) * n_turns / (SPIRAL_KNOTS_PER_TURN * n_turns - 1)
+    sign = 1.0 if direction == "COUNTER_CLOCKWISE" else -1.0
+    k = np.arange(count)
+    angle = sign * 2.0 * math.pi * k / SPIRAL_KNOTS_PER_TURN
+    points = np.stack([radius * np.cos(angle), radius * np.sin(angle), rise * k], axis=1)
+    return [Knot(p, kind, kind) for p in points]
+
+
+def _handle_name(func: str, handle_type: object) -> str:
+    if isinstance(handle_type, str) and handle_type in HANDLE_CODES.values():
+        return handle_type
+    try:
+        return HANDLE_CODES[int(handle_type)]  # type: ignore[call-overload]
+    except (TypeError, ValueError, KeyError):
+        raise fail(func, "handle_type", handle_type, "'AUTO', 'VECTOR', 'ALIGNED', 'FREE' or a code 0-3") from None
+
+
+def create_spiral(name, profile_name=None, dif_z=0.5, radius=0.5, turns=5, closed=False, center="POINT",
+                  thickness=0, handle_type="AUTO", fill_caps="none", flip_normals=False,
+                  direction="COUNTER_CLOCKWISE", resolution=8, location=[0, 0, 0], rotation=[0, 0, 0, 0]):  # noqa: B006
+    """A helix about local +Z (swept by ``profile_name`` into a mesh when given), then rotated and moved.
+
+    A swept spiral has its volume centre at ``location``; a profile-less one its axis base (or median).
+    """
+    func = "create_spiral"
+    knots = spiral_knots(func, dif_z, positive(func, "radius", radius), turns, direction, handle_type)
+    loc, rot = vector(func, "location", location, 3), quaternion(func, "rotation", rotation)
+    res = int(positive(func, "resolution", resolution))
+    if profile_name is None:
+        obj = curve_object(name, knots, closed, res)
+        apply_center(func, obj, center)
+    else:
+        caps = check_caps(func, fill_caps)
+        thick = thickness_value(func, thickness)
+        profile = profile_object(func, profile_name)
+        path = curve_object(name, knots, closed, res)
+        apply_center(func, path, center)
+        obj, ends = sweep(path, profile, caps)
+        # N recomputes outward normals, so flip_normals does not survive (as in the reference).
+        finish(func, obj, ends, "VKNTW", caps, thick, flip_normals=False)
+    obj.rotation_mode = "QUATERNION"
+    obj.rotation_quaternion = rot
+    obj.location = Vector(loc)
+    bake_transform(obj)
+    return obj

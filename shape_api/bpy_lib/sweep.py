@@ -1,0 +1,166 @@
+"""The sweep pipeline shared by every profile-along-path call (spec codes B S C V K N T W)."""
+
+from __future__ import annotations
+
+import bmesh
+import bpy
+import numpy as np
+from mathutils import Vector
+
+from ._args import choice, fail
+from ._ops import fill_boundaries
+from ._scene import (
+    convert_to_mesh,
+    edit_bmesh,
+    get_object,
+    merge_by_distance,
+    recalc_normals,
+    remove_object,
+)
+from .modifiers import solidify
+from .splines import set_origin
+
+FILL_CAPS = ("none", "start", "end", "both")
+SOLID_EPS = 1e-10
+PathEnds = tuple[Vector, Vector] | None
+WELD_SWEEP = 1e-5
+
+
+def check_caps(func: str, fill_caps: object) -> str:
+    return choice(func, "fill_caps", fill_caps, FILL_CAPS)
+
+
+def thickness_value(func: str, thickness: object) -> float:
+    """Sweep thickness; None (which the reference rejects with TypeError) is read as 0."""
+    if thickness is None:
+        return 0.0
+    try:
+        value = float(thickness)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise fail(func, "thickness", thickness, "a number") from None
+    if not np.isfinite(value):
+        raise fail(func, "thickness", thickness, "a finite number")
+    return value
+
+
+def profile_object(func: str, profile_name: str) -> bpy.types.Object:
+    """The CURVE object used as a sweep profile (KeyError when absent, ValueError when not a curve)."""
+    obj = get_object(profile_name)
+    if obj.type != "CURVE":
+        raise fail(func, "profile_name", profile_name, f"the name of a CURVE object (it is a {obj.type})")
+    return obj
+
+
+def sweep(path: bpy.types.Object, profile: bpy.types.Object, fill_caps: str = "none",
+          offset: float = 0.0) -> tuple[bpy.types.Object, PathEnds]:
+    """S + C: sweep ``profile`` along ``path`` (Blender bevel-object rule), mesh the result, delete the profile.
+
+    Returns the mesh object and the path's end points (None for a cyclic path), which step K needs.
+    """
+    data = path.data
+    data.bevel_mode = "OBJECT"
+    data.bevel_object = profile
+    data.use_fill_caps = fill_caps == "both"
+    data.offset = offset
+    ends = _path_ends(data)
+    mesh_obj = convert_to_mesh(path)
+    remove_object(profile)
+    return mesh_obj, ends
+
+
+def _path_ends(data: bpy.types.Curve) -> PathEnds:
+    spline = data.splines[0]
+    if spline.use_cyclic_u:
+        return None
+    points = spline.bezier_points if spline.type == "BEZIER" else spline.points
+    return Vector(points[0].co[:3]), Vector(points[-1].co[:3])
+
+
+def finish(func: str, obj: bpy.types.Object, ends: PathEnds, steps: str, fill_caps: str = "none",
+           thickness: float = 0.0, flip_normals: bool = False) -> bpy.types.Object:
+    """Run the post-sweep steps named in ``steps`` (e.g. "VKNTW", "T!" for unconditional solidify) in order."""
+    i = 0
+    while i < len(steps):
+        step = steps[i]
+        forced = steps[i + 1:i + 2] == "!"
+        if step == "V":
+            volume_origin(obj)
+        elif step == "K" and fill_caps in ("start", "end") and ends is not None:
+            cap_end(func, obj, *(ends if fill_caps == "start" else ends[::-1]))
+        elif step == "N":
+            recalc_normals(obj, inside=flip_normals)
+        elif step == "T" and (forced or thickness > SOLID_EPS):
+            solidify(obj.name, thickness)
+        elif step == "W":
+            merge_by_distance(obj, WELD_SWEEP)
+        i += 2 if forced else 1
+    return obj
+
+
+def volume_centre(obj: bpy.types.Object) -> Vector:
+    """Centre of volume of a mesh in object coordinates (surface centre when the volume vanishes), like Blender's."""
+    mesh = obj.data
+    mesh.calc_loop_triangles()
+    verts = np.empty(len(mesh.vertices) * 3)
+    mesh.vertices.foreach_get("co", verts)
+    verts = verts.reshape(-1, 3)
+    tris = np.empty(len(mesh.loop_triangles) * 3, dtype=np.int64)
+    mesh.loop_triangles.foreach_get("vertices", tris)
+    if len(tris) == 0:
+        return Vector(verts.mean(axis=0)) if len(verts) else Vector()
+    corners = verts[tris.reshape(-1, 3)]
+    # Like Blender, measure from the median of the polygon corners (it also decides the result for open meshes).
+    loop_verts = np.empty(len(mesh.loops), dtype=np.int64)
+    mesh.loops.foreach_get("vertex_index", loop_verts)
+    ref = verts[loop_verts].mean(axis=0)
+    a, b, c = (corners[:, k] - ref for k in range(3))
+    vol = np.einsum("ij,ij->i", a, np.cross(b, c)) / 6.0
+    total = vol.sum()
+    if abs(total) > 1e-12 * max(1.0, np.abs(vol).sum()):
+        return Vector(ref + (vol[:, None] * (a + b + c) / 4.0).sum(axis=0) / total)
+    area = np.linalg.norm(np.cross(b - a, c - a), axis=1) / 2.0
+    if area.sum() <= 0:
+        return Vector(ref)
+    return Vector(ref + (area[:, None] * (a + b + c) / 3.0).sum(axis=0) / area.sum())
+
+
+def volume_origin(obj: bpy.types.Object) -> None:
+    """V: move the origin to the volume centre without moving the geometry."""
+    set_origin(obj, volume_centre(obj))
+
+
+def cap_end(func: str, obj: bpy.types.Object, near: Vector, far: Vector) -> None:
+    """K: fill the boundary loop at the ``near`` path end with one n-gon wound like its neighbours."""
+    with edit_bmesh(obj) as bm:
+        loops = _boundary_loops(bm)
+        if not loops:
+            return
+        if len(loops) < 2:
+            raise fail(func, "fill_caps", "start/end", "used with a closed profile (an open one has no end ring)")
+
+        def score(loop: list) -> float:
+            centre = sum((v.co for v in loop), Vector()) / len(loop)
+            return (centre - near).length - (centre - far).length
+        ring = min(loops, key=score)
+        ring_set = set(ring)
+        fill_boundaries(bm, [e for e in bm.edges if e.is_boundary and set(e.verts) <= ring_set])
+
+
+def _boundary_loops(bm: bmesh.types.BMesh) -> list[list[bmesh.types.BMVert]]:
+    """Closed chains of boundary edges, as ordered vertex lists."""
+    boundary = {e for e in bm.edges if e.is_boundary}
+    loops = []
+    while boundary:
+        edge = boundary.pop()
+        start, current = edge.verts
+        chain = [start, current]
+        while current is not start:
+            nxt = next((e for e in current.link_edges if e in boundary), None)
+            if nxt is None:
+                break
+            boundary.discard(nxt)
+            current = nxt.other_vert(current)
+            chain.append(current)
+        if chain[-1] is start:
+            loops.append(chain[:-1])
+    return loops

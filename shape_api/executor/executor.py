@@ -1,0 +1,150 @@
+"""``Executor``: runs MeshCoder scripts in a persistent, isolated Blender worker and returns their parts."""
+
+from __future__ import annotations
+
+import ast
+import math
+import os
+import threading
+import time
+from pathlib import Path
+
+from shape_api.executor import sandbox
+from shape_api.executor.incremental import Baseline, analyse, next_baseline, plan_update
+from shape_api.executor.process import WorkerFailure, WorkerProcess
+from shape_api.executor.protocol import SCRIPT_FILENAME
+from shape_api.executor.result import Part, Result, ScriptError
+
+
+class Executor:
+    """A Blender worker process and the policy around it.
+
+    ``timeout``: seconds a run may take before the worker is killed (kind "timeout"); ``memory_limit_mb``:
+    memory a script may allocate on top of Blender's own (kind "memory"); ``trusted``: skip the sandbox;
+    ``incremental``: re-run only what an edit changed when the script can be analysed (see incremental.py).
+    """
+
+    def __init__(self, timeout: float = 10.0, memory_limit_mb: int = 4096, trusted: bool = False,
+                 incremental: bool = True) -> None:
+        if not isinstance(timeout, int | float) or not math.isfinite(timeout) or timeout <= 0:
+            raise ValueError(f"Executor(): argument 'timeout' must be a positive number of seconds, got {timeout!r}")
+        if not isinstance(memory_limit_mb, int) or isinstance(memory_limit_mb, bool) or memory_limit_mb <= 0:
+            raise ValueError(f"Executor(): argument 'memory_limit_mb' must be a positive int, got {memory_limit_mb!r}")
+        self.timeout = float(timeout)
+        self.memory_limit_mb = memory_limit_mb
+        self.trusted = bool(trusted)
+        self.incremental = bool(incremental)
+        self._worker = WorkerProcess(memory_limit_mb)
+        self._lock = threading.Lock()
+        self._baseline: Baseline | None = None
+        self._saved_generation: int | None = None  # worker generation whose scene holds a successful run
+        self._closed = False
+
+    @property
+    def worker_pid(self) -> int:
+        """Process id of the current worker (it changes when a timeout, memory overrun or crash restarts it)."""
+        return self._worker.pid
+
+    def run(self, script: str) -> Result:
+        """Execute ``script`` (from a clean scene, or incrementally on top of the previous run)."""
+        if not isinstance(script, str):
+            raise TypeError(f"Executor.run(): argument 'script' must be a str, got {type(script).__name__}")
+        start = time.perf_counter()
+        with self._lock:
+            self._check_open()
+            result = self._run(script)
+        result.seconds = time.perf_counter() - start
+        return result
+
+    def _run(self, script: str) -> Result:
+        try:
+            tree = ast.parse(script, SCRIPT_FILENAME)
+            compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True)
+        except SyntaxError as exc:
+            return _failed(ScriptError("syntax", type(exc).__name__, exc.msg, exc.lineno))
+        except ValueError as exc:  # e.g. null bytes in the source
+            return _failed(ScriptError("syntax", type(exc).__name__, str(exc), None))
+        if not self.trusted:
+            try:
+                sandbox.check_script(tree)
+            except sandbox.SandboxViolation as exc:
+                return _failed(ScriptError("security", "SandboxViolation", exc.message, exc.line))
+
+        analysis = analyse(tree) if self.incremental else None
+        plan = None
+        if analysis is not None and self._baseline is not None and self._saved_generation == self._worker.generation:
+            plan = plan_update(self._baseline, analysis)
+        previous, self._baseline, self._saved_generation = self._baseline, None, None
+        request = {"op": "run", "script": script, "trusted": self.trusted,
+                   "cpu_budget": self.timeout * (os.cpu_count() or 1) + 5.0}
+        if plan is not None:
+            request.update(indices=list(plan.indices), teardown=list(plan.teardown))
+        try:
+            reply = self._worker.request(request, self.timeout)
+        except WorkerFailure as failure:
+            return _failed(ScriptError(failure.kind, _FAILURE_TYPES[failure.kind], failure.message, failure.line))
+        if "internal_error" in reply:
+            self._worker.restart()
+            return _failed(ScriptError("crash", "ExecutorError", reply["internal_error"], None))
+
+        error = ScriptError(**reply["error"]) if reply["error"] else None
+        if error is not None and error.kind == "memory":
+            if error.message == error.type:
+                error.message = f"script exceeded the memory limit of {self.memory_limit_mb} MB"
+            self._worker.restart()  # an allocation failed somewhere: do not trust that process any further
+        elif error is None:
+            self._saved_generation = self._worker.generation
+            if analysis is not None:
+                self._baseline = next_baseline(analysis, reply["records"], previous, plan)
+        parts = {name: Part(v, f) for name, (v, f) in reply["parts"].items()}
+        return Result(ok=error is None, parts=parts, error=error, stdout=reply["stdout"], stderr=reply["stderr"],
+                      mode="full" if plan is None else "incremental", statements_run=reply["statements_run"])
+
+    def save_blend(self, path: str | os.PathLike) -> Path:
+        """Write the scene of the last successful run to a .blend file."""
+        target = Path(path).expanduser().resolve()
+        if target.suffix.lower() != ".blend":
+            raise ValueError(f"Executor.save_blend(): path must end in .blend, got {str(path)!r}")
+        if not target.parent.is_dir():
+            raise FileNotFoundError(f"Executor.save_blend(): folder {str(target.parent)!r} does not exist")
+        with self._lock:
+            self._check_open()
+            if self._saved_generation != self._worker.generation:
+                raise RuntimeError("Executor.save_blend(): there is no successful run to save")
+            try:
+                reply = self._worker.request({"op": "save_blend", "path": str(target)}, max(self.timeout, 60.0))
+            except WorkerFailure as failure:
+                self._baseline = self._saved_generation = None
+                raise RuntimeError(f"Executor.save_blend(): worker failed: {failure.message}") from None
+        if "internal_error" in reply or not target.is_file():
+            raise RuntimeError(f"Executor.save_blend(): could not write {str(target)!r}: {reply.get('internal_error')}")
+        return target
+
+    def stats(self) -> dict:
+        """Worker bookkeeping: ``datablocks`` (all Blender ID blocks) and ``rss`` (bytes)."""
+        with self._lock:
+            self._check_open()
+            return self._worker.request({"op": "stats"}, 60.0)
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("Executor is closed")
+
+    def close(self) -> None:
+        with self._lock:
+            if not self._closed:
+                self._closed = True
+                self._worker.close()
+
+    def __enter__(self) -> Executor:
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.close()
+
+
+_FAILURE_TYPES = {"timeout": "TimeoutError", "memory": "MemoryError", "crash": "WorkerCrash"}
+
+
+def _failed(error: ScriptError) -> Result:
+    return Result(ok=False, error=error)

@@ -1,0 +1,134 @@
+"""Policy for untrusted scripts: a static (ast) check before execution and restricted builtins during it."""
+
+from __future__ import annotations
+
+import ast
+import builtins
+import re
+from collections.abc import Callable
+
+ALLOWED_MODULES = frozenset({"bpy", "bpy_lib", "shape_api", "math", "mathutils", "numpy", "random", "copy", "bmesh"})
+
+FORBIDDEN_BUILTINS = frozenset({
+    "open", "exec", "eval", "compile", "__import__", "getattr", "setattr", "delattr", "globals", "locals", "vars",
+    "input", "breakpoint",
+})
+# Also withheld at run time, though not worth refusing statically.
+_WITHHELD_BUILTINS = FORBIDDEN_BUILTINS | {"help", "exit", "quit", "copyright", "credits", "license", "memoryview"}
+
+# Attributes that reach the file system, the interpreter or other processes through allowed modules
+# (numpy file I/O, bpy.ops.wm / bpy.utils / text blocks, modules re-exported by allowed ones such as random._os).
+FORBIDDEN_ATTRIBUTES = frozenset({
+    "os", "sys", "subprocess", "builtins", "importlib", "ctypes", "ctypeslib", "shutil", "socket", "io", "types",
+    "weakref", "gc", "inspect", "marshal", "pickle", "posix", "runpy", "threading", "multiprocessing", "signal",
+    "load", "loadtxt", "save", "savez", "savez_compressed", "savetxt", "genfromtxt", "fromfile", "tofile",
+    "fromregex", "memmap", "DataSource", "lib", "testing", "distutils", "f2py",
+    "utils", "app", "path", "libraries", "texts", "text", "handlers", "msgbus", "as_module", "filepath",
+    "filepath_raw", "save_render", "save_as_mainfile", "save_mainfile", "pack", "unpack", "reload",
+    "wm", "script", "preferences", "file", "render", "image", "sound",
+    "export_scene", "export_mesh", "import_scene", "import_mesh", "import_curve",
+})
+_FRAME_ATTRIBUTE = re.compile(r"^(gi|f|co|tb|cr|ag)_")
+
+
+class SandboxViolation(Exception):
+    """A script broke the untrusted-script policy; ``line`` is the 1-based script line (or None)."""
+
+    def __init__(self, message: str, line: int | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.line = line
+
+
+def check_script(tree: ast.AST) -> None:
+    """Raise SandboxViolation for the first (lowest line) construct the policy refuses."""
+    problems: list[tuple[int, int, int, str]] = []
+    for node in ast.walk(tree):
+        message = _problem(node)
+        if message:
+            problems.append((getattr(node, "lineno", 0), getattr(node, "col_offset", 0),
+                             getattr(node, "end_col_offset", 0) or 0, message))
+    if problems:
+        line, _, _, message = min(problems)
+        raise SandboxViolation(message, line or None)
+
+
+def _problem(node: ast.AST) -> str | None:
+    if isinstance(node, ast.Import):
+        for alias in node.names:
+            why = module_problem(alias.name) or (alias.asname and _binding_problem(alias.asname))
+            if why:
+                return why
+    elif isinstance(node, ast.ImportFrom):
+        if node.level:
+            return "relative import is not allowed in untrusted scripts"
+        why = module_problem(node.module or "")
+        if why:
+            return why
+        for alias in node.names:
+            if alias.name != "*":
+                why = _attribute_problem(alias.name, f"import of {alias.name!r} from {node.module!r}")
+                why = why or (alias.asname and _binding_problem(alias.asname))
+                if why:
+                    return why
+    elif isinstance(node, ast.Name):
+        if node.id in FORBIDDEN_BUILTINS:
+            return f"use of builtin {node.id!r} is not allowed in untrusted scripts"
+        return _binding_problem(node.id)
+    elif isinstance(node, ast.Attribute):
+        return _attribute_problem(node.attr, f"attribute {node.attr!r}")
+    elif isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+        return _binding_problem(node.name)
+    elif isinstance(node, ast.arg):
+        return _binding_problem(node.arg)
+    elif isinstance(node, ast.Global | ast.Nonlocal):
+        for name in node.names:
+            if _binding_problem(name):
+                return _binding_problem(name)
+    return None
+
+
+def _binding_problem(name: str) -> str | None:
+    if name.startswith("__"):
+        return f"dunder name {name!r} is not allowed in untrusted scripts"
+    return None
+
+
+def _attribute_problem(attr: str, what: str) -> str | None:
+    if attr.startswith("__"):
+        return f"dunder {what} is not allowed in untrusted scripts"
+    if attr.startswith("_"):
+        return f"private {what} is not allowed in untrusted scripts"
+    if attr in FORBIDDEN_ATTRIBUTES or _FRAME_ATTRIBUTE.match(attr):
+        return f"{what} is not allowed in untrusted scripts"
+    return None
+
+
+def module_problem(module: str) -> str | None:
+    """Why importing ``module`` is refused, or None when the policy allows it."""
+    parts = module.split(".")
+    if parts[0] not in ALLOWED_MODULES:
+        return f"import of module {module!r} is not allowed in untrusted scripts"
+    for part in parts[1:]:
+        if part.startswith("_") or part in FORBIDDEN_ATTRIBUTES:
+            return f"import of module {module!r} is not allowed in untrusted scripts"
+    return None
+
+
+def restricted_builtins() -> dict[str, object]:
+    """The builtins an untrusted script runs with: no file, eval or reflection access; guarded imports."""
+    safe = {name: value for name, value in vars(builtins).items() if name not in _WITHHELD_BUILTINS}
+    safe["__import__"] = _guarded_import(builtins.__import__)
+    return safe
+
+
+def _guarded_import(real_import: Callable[..., object]) -> Callable[..., object]:
+    def guarded_import(name: str, globals=None, locals=None, fromlist=(), level: int = 0) -> object:
+        why = "relative import is not allowed in untrusted scripts" if level else module_problem(name)
+        for item in fromlist or ():
+            why = why or (None if item == "*" else _attribute_problem(item, f"import of {item!r} from {name!r}"))
+        if why:
+            raise SandboxViolation(why)
+        return real_import(name, globals, locals, fromlist, level)
+
+    return guarded_import

@@ -1,0 +1,173 @@
+"""The worker process: holds Blender, runs scripts on request and answers over the protocol pipes.
+
+Started by ``WorkerProcess`` as ``python -m shape_api.executor.worker MEMORY_LIMIT_MB``; requests arrive on
+stdin, replies leave on the original stdout, and everything else the process prints goes to stderr (a log).
+"""
+
+from __future__ import annotations
+
+import ast
+import builtins
+import contextlib
+import faulthandler
+import io
+import os
+import signal
+import sys
+import traceback
+from collections.abc import Sequence
+
+from shape_api.executor import limits
+from shape_api.executor.protocol import SCRIPT_FILENAME, ChannelClosed, recv, send
+from shape_api.executor.sandbox import SandboxViolation, restricted_builtins
+
+
+def main(argv: Sequence[str]) -> int:
+    memory_limit_mb = int(argv[0]) if argv else 4096
+    request_fd, reply_fd = os.dup(0), os.dup(1)
+    os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
+    os.dup2(2, 1)  # Blender's own prints must not reach the reply pipe
+    faulthandler.enable(all_threads=False)
+    faulthandler.register(signal.SIGUSR1, all_threads=False)
+    limits.disable_core_dumps()
+
+    runner = Runner()
+    status = limits.proc_status(os.getpid())
+    limits.limit_address_space(status["VmSize"] + memory_limit_mb * limits.MB)
+    send(reply_fd, {"op": "ready", "pid": os.getpid(), "rss": status["VmRSS"], "vm": status["VmSize"]})
+    while True:
+        try:
+            message = recv(request_fd)
+        except ChannelClosed:
+            return 0
+        if message.get("op") == "exit":
+            return 0
+        send(reply_fd, runner.handle(message))
+
+
+class Runner:
+    """Executes scripts (fully or a chosen subset of statements) against the one persistent scene."""
+
+    def __init__(self) -> None:
+        import bpy  # noqa: F401  (first: it makes bmesh and mathutils importable)
+
+        import shape_api.bpy_lib as bpy_lib
+        from shape_api.executor.scene_state import SceneState
+
+        sys.modules["bpy_lib"] = bpy_lib
+        self.state = SceneState()
+        self._warm_up()
+        self.namespace: dict | None = None
+
+    def _warm_up(self) -> None:
+        # The first depsgraph evaluation starts Blender's thread pool; do it before the memory limit is measured.
+        import bpy
+
+        obj = bpy.data.objects.new("warm_up", bpy.data.meshes.new("warm_up"))
+        bpy.context.scene.collection.objects.link(obj)
+        self.state.parts()
+        self.state.reset()
+
+    def handle(self, message: dict) -> dict:
+        op = message.get("op")
+        try:
+            if op == "run":
+                return self.run(message)
+            if op == "save_blend":
+                return self.save_blend(message["path"])
+            if op == "stats":
+                return self.stats()
+        except Exception as exc:  # a worker-side failure, not the script's: report it instead of dying
+            return {"op": op, "internal_error": "".join(traceback.format_exception(exc))}
+        return {"op": op, "internal_error": f"unknown request {op!r}"}
+
+    def run(self, message: dict) -> dict:
+        script: str = message["script"]
+        indices: list[int] | None = message.get("indices")
+        tree = ast.parse(script, SCRIPT_FILENAME)
+        out, err = io.StringIO(), io.StringIO()
+        records: dict[int, tuple[list[str], list[str]]] = {}
+        error = None
+        limits.set_cpu_budget(message.get("cpu_budget", 60.0))
+        try:
+            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+                if indices is None or self.namespace is None:
+                    self.state.reset()
+                    self.namespace = _namespace(message.get("trusted", False))
+                    indices = list(range(len(tree.body)))
+                else:
+                    self.state.teardown(message.get("teardown", ()))
+                self._execute(tree, indices, records)
+        except BaseException as exc:  # noqa: B036 - SystemExit and friends from the script are script errors too
+            error = describe(exc)
+        finally:
+            limits.clear_cpu_budget()
+        parts = {}
+        if error is None or error["kind"] == "script":
+            try:
+                parts = self.state.parts()
+            except Exception as exc:
+                error = error or describe(exc)
+        if error is not None:
+            self.namespace = None
+        return {"op": "run", "parts": parts, "error": error, "stdout": out.getvalue(), "stderr": err.getvalue(),
+                "records": records, "statements_run": len(records)}
+
+    def _execute(self, tree: ast.Module, indices: Sequence[int], records: dict) -> None:
+        if any(isinstance(s, ast.ImportFrom) and s.module == "__future__" for s in tree.body):
+            exec(compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True), self.namespace)
+            return
+        for index in indices:
+            before = self.state.object_names()
+            code = compile(ast.Module(body=[tree.body[index]], type_ignores=[]), SCRIPT_FILENAME, "exec",
+                           dont_inherit=True)
+            try:
+                exec(code, self.namespace)
+            finally:
+                after = self.state.object_names()
+                records[index] = (sorted(after - before), sorted(before - after))
+                self.state.forget(after ^ before)
+
+    def save_blend(self, path: str) -> dict:
+        import bpy
+
+        bpy.ops.wm.save_as_mainfile(filepath=path, copy=True, check_existing=False)
+        return {"op": "save_blend", "path": path}
+
+    def stats(self) -> dict:
+        import bpy
+
+        blocks = sum(len(getattr(bpy.data, a)) for a in dir(bpy.data)
+                     if isinstance(getattr(bpy.data, a, None), bpy.types.bpy_prop_collection))
+        return {"op": "stats", "datablocks": blocks, "rss": limits.rss_bytes()}
+
+
+def _namespace(trusted: bool) -> dict:
+    return {"__name__": "__main__", "__builtins__": builtins if trusted else restricted_builtins()}
+
+
+def script_line(tb) -> int | None:
+    """The line of the innermost traceback frame that belongs to the user's script."""
+    line = None
+    for frame, lineno in traceback.walk_tb(tb):
+        if frame.f_code.co_filename == SCRIPT_FILENAME:
+            line = lineno
+    return line
+
+
+def describe(exc: BaseException) -> dict:
+    line = script_line(exc.__traceback__)
+    if isinstance(exc, SandboxViolation):
+        kind, line = "security", exc.line or line
+    elif isinstance(exc, MemoryError):
+        kind = "memory"
+    elif isinstance(exc, SyntaxError) and exc.filename == SCRIPT_FILENAME:
+        kind, line = "syntax", exc.lineno
+    else:
+        kind = "script"
+    message = exc.message if isinstance(exc, SandboxViolation) else str(exc)
+    return {"kind": kind, "type": type(exc).__name__, "message": message or type(exc).__name__, "line": line}
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,562 @@
+"""Per-function rewrite rules of transform_code (one entry of RULES per shape-API function).
+
+A rule sets the call's changed arguments (``call.set``), records the frame map of what the call creates or
+modifies (see :mod:`shape_api.transform.rewriter`), or falls back to ``keep_and_place``/``unwrap`` where the
+function's parameters cannot express the transformed shape. Semantics follow the spec
+(/work/shared/specs/meshcoder_api.md) and the bpy_lib implementation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from .rewriter import IDENTITY, Context, Statement
+from .rotations import Similarity, quat_to_matrix
+from .source import Call, TransformError
+
+Rule = Callable[[Call, Context], None]
+RULES: dict[str, Rule] = {}
+
+# Calls that sweep a profile curve (their ``profile_name`` is read in the profile's data coordinates).
+PROFILE_CONSUMERS = ("create_curve", "create_circle", "create_polygon", "create_rectangle", "create_square",
+                     "create_arc_by_3Dpoints", "create_spiral", "bezier_rotation", "star_curve_rotation")
+
+
+def rule(*names: str) -> Callable[[Rule], Rule]:
+    def register(fn: Rule) -> Rule:
+        for n in names:
+            RULES[n] = fn
+        return fn
+    return register
+
+
+def names_of(value: Any) -> list[str]:
+    return [value] if isinstance(value, str) else list(value)
+
+
+def scaled(call: Call, ctx: Context, *params: str, factor: float | None = None) -> None:
+    """Multiply the given (truthy, numeric) arguments by ``factor`` (default: the similarity's scale)."""
+    k = ctx.sim.s if factor is None else factor
+    for p in params:
+        v = call.get(p)
+        if v is not None and not isinstance(v, bool) and v != 0:
+            call.set(p, (np.asarray(v, dtype=float) * k).tolist() if isinstance(v, list) else float(v) * k)
+
+
+def sweep_rewrites(call: Call, sim: Similarity) -> bool:
+    """Whether a sweep's parameters can express it transformed (else it is kept and placed)."""
+    if call.func in ("create_curve", "create_arc_by_3Dpoints"):
+        # The path is world-space data: Blender's minimum-twist roll follows world Z, not the path's turn.
+        return sim.rotation_free
+    if call.func == "create_circle":
+        return not call.get("bend_angle")
+    return call.func != "star_curve_rotation"
+
+
+def profile_roles(statements: list[Statement], sim: Similarity) -> dict[tuple[int, str], bool]:
+    """(creating statement, curve name) -> whether the sweep that uses the curve as profile is rewritten."""
+    creator: dict[str, int] = {}
+    roles: dict[tuple[int, str], bool] = {}
+    for index, st in enumerate(statements):
+        call = st.call
+        if call is None:
+            continue
+        profile = call.get("profile_name") if call.func in PROFILE_CONSUMERS else None
+        if isinstance(profile, str):
+            if profile not in creator:
+                raise TransformError(f"line {call.line}: profile {profile!r} is not created before this call")
+            key = (creator[profile], profile)
+            decision = sweep_rewrites(call, sim)
+            if roles.get(key, decision) != decision:
+                raise TransformError(f"line {call.line}: profile {profile!r} is shared by sweeps that need "
+                                     "different rewrites")
+            roles[key] = decision
+        for n in names_of(call.args.get("name", [])) if call.func != "join_obj" else []:
+            if isinstance(n, str):
+                creator[n] = index
+    return roles
+
+
+def per_entry(value: Any, count: int, nested: bool) -> list[Any]:
+    """A batchable option as one value per entry (given once for all, or per entry)."""
+    if nested:
+        if isinstance(value, list) and value and isinstance(value[0], list):
+            return list(value)
+        return [value] * count
+    return list(value) if isinstance(value, list) else [value] * count
+
+
+def set_rotation(call: Call, ctx: Context, param: str, sim: Similarity, mode: str = "QUATERNION",
+                 default: Any = None) -> None:
+    value = call.get(param)
+    if value is not None and isinstance(value, list) and len(value) == 0:
+        value = None
+    if value is None and default is not None:
+        value = default
+    if value is None and sim.rotation_free:
+        return
+    call.set(param, sim.rotation(value, mode))
+
+
+def set_location(call: Call, param: str, sim: Similarity) -> None:
+    value = call.get(param)
+    if value is None or (isinstance(value, list) and len(value) == 0):
+        value = [0.0, 0.0, 0.0]
+    call.set(param, sim.point(value))
+
+
+# --- primitives --------------------------------------------------------------------------------------------
+
+@rule("create_primitive")
+def _primitive(call: Call, ctx: Context) -> None:
+    sim = ctx.sim
+    set_location(call, "location", sim)
+    scale = call.get("scale")
+    call.set("scale", (np.asarray(scale if scale else [1.0, 1.0, 1.0], dtype=float) * sim.s).tolist())
+    set_rotation(call, ctx, "rotation", sim, call.get("rotation_mode"))
+    ctx.set_frame(call.get("name"), sim.matrix if call.get("apply") else IDENTITY)
+
+
+@rule("create_trapezoid_body")
+def _trapezoid(call: Call, ctx: Context) -> None:
+    sim = ctx.sim
+    scaled(call, ctx, "size")
+    set_location(call, "location", sim)
+    set_rotation(call, ctx, "rotation", sim, call.get("rotation_mode"))
+    ctx.set_frame(call.get("name"), sim.matrix if call.get("apply") else np.diag([sim.s] * 3 + [1.0]))
+
+
+@rule("create_fork", "create_spoon")
+def _utensil(call: Call, ctx: Context) -> None:
+    sim = ctx.sim
+    set_location(call, "location", sim)
+    set_rotation(call, ctx, "rotation", sim, default=[0.0, 0.0, 0.0, 0.0])
+    call.set("scale", (np.asarray(call.get("scale"), dtype=float) * sim.s).tolist())
+    ctx.set_frame(call.get("name"), sim.matrix)  # everything is baked into world-space data
+
+
+# --- profile-less curves -----------------------------------------------------------------------------------
+
+def curve_frame(sim: Similarity, center: str) -> np.ndarray:
+    """Frame map of a curve whose data went through ``sim``: 'MEDIAN' re-centres the origin (linear part)."""
+    return sim.matrix if center == "POINT" else sim.linear.matrix
+
+
+@rule("create_curve")
+def _curve(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    if call.get("profile_name") is not None:
+        if not sweep_rewrites(call, ctx.sim):
+            ctx.keep_and_place(call, [name])
+            return
+        call.set("control_points", ctx.sim.points(call.get("control_points")))
+        scaled(call, ctx, "thickness", "bevel_width")
+        moved_origin = call.get("center") != "POINT" or call.get("volumn_origin")
+        ctx.set_frame(name, ctx.sim.linear.matrix if moved_origin else ctx.sim.matrix)
+        return
+    names = names_of(name)
+    batch = not isinstance(name, str)
+    point_lists = call.get("control_points") if batch else [call.get("control_points")]
+    centers = per_entry(call.get("center"), len(names), nested=False)
+    new_lists = []
+    for n, pts, center in zip(names, point_lists, centers, strict=True):
+        sim = ctx.curve_sim(n)
+        new_lists.append(pts if sim is None else sim.points(pts))
+        ctx.set_frame(n, IDENTITY if sim is None else curve_frame(sim, center))
+    call.set("control_points", new_lists if batch else new_lists[0])
+
+
+@rule("create_quad")
+def _quad(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    batch = not isinstance(name, str)
+    point_lists = call.get("control_points") if batch else [call.get("control_points")]
+    new_lists = []
+    for n, pts in zip(names_of(name), point_lists, strict=True):
+        sim = ctx.curve_sim(n)
+        new_lists.append(pts if sim is None else sim.points(pts))
+        ctx.set_frame(n, IDENTITY if sim is None else curve_frame(sim, call.get("center")))
+    call.set("control_points", new_lists if batch else new_lists[0])
+
+
+@rule("create_arc_by_3Dpoints")
+def _arc3(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    if call.get("profile_name") is not None:
+        if not sweep_rewrites(call, ctx.sim):
+            ctx.keep_and_place(call, [name])
+            return
+        call.set("control_points", ctx.sim.points(call.get("control_points")))
+        scaled(call, ctx, "thickness")
+        ctx.set_frame(name, ctx.sim.linear.matrix)
+        return
+    sim = ctx.curve_sim(name)
+    if sim is not None:
+        call.set("control_points", sim.points(call.get("control_points")))
+    ctx.set_frame(name, IDENTITY if sim is None else curve_frame(sim, call.get("center")))
+
+
+def _swept_section(call: Call, ctx: Context, lengths: tuple[str, ...]) -> None:
+    """A circle/polygon/rectangle path at location/rotation with a profile swept round it."""
+    set_location(call, "location", ctx.sim)
+    set_rotation(call, ctx, "rotation", ctx.sim)
+    scaled(call, ctx, "thickness", *lengths)
+    ctx.set_frame(call.get("name"), ctx.sim.linear.matrix)  # origin at the volume centre / location, rotation baked
+
+
+@rule("create_circle", "create_polygon")
+def _round_section(call: Call, ctx: Context) -> None:
+    if call.get("profile_name") is not None:
+        if not sweep_rewrites(call, ctx.sim):
+            ctx.keep_and_place(call, [call.get("name")])
+            return
+        _swept_section(call, ctx, ("radius",))
+        return
+    names = names_of(call.get("name"))
+    count = len(names)
+    batch = not isinstance(call.get("name"), str)
+    radius = per_entry(call.get("radius"), count, nested=False)
+    location = per_entry(call.get("location"), count, nested=True)
+    rotation = per_entry(call.get("rotation"), count, nested=True)
+    scale = per_entry(call.get("scale"), count, nested=True)
+    point_center = call.get("center") == "POINT"
+    placed = []
+    for i, n in enumerate(names):
+        role = ctx.profile_scaled(n)
+        if role is None and point_center:
+            placed.append(n)  # 'POINT' bakes the rotation and ignores the location: place the object instead
+        elif role is None:
+            location[i] = ctx.sim.point(location[i])
+            rotation[i] = ctx.sim.quaternion(rotation[i])
+            scale[i] = (np.asarray(scale[i], dtype=float) * ctx.sim.s).tolist()
+        elif role:
+            radius[i] = float(radius[i]) * ctx.sim.s
+        ctx.set_frame(n, IDENTITY)
+    unpack = (lambda v: v) if batch else (lambda v: v[0])
+    for param, values, original in (("radius", radius, per_entry(call.get("radius"), count, False)),
+                                    ("location", location, per_entry(call.get("location"), count, True)),
+                                    ("rotation", rotation, per_entry(call.get("rotation"), count, True)),
+                                    ("scale", scale, per_entry(call.get("scale"), count, True))):
+        if values != original:
+            call.set(param, unpack(values))
+    ctx.place(placed, ctx.sim)
+
+
+@rule("create_rectangle", "create_square")
+def _rectangle(call: Call, ctx: Context) -> None:
+    lengths = ("width", "length", "bevel_width") if call.func == "create_rectangle" else ("length",)
+    if call.get("profile_name") is not None:
+        _swept_section(call, ctx, lengths)
+        return
+    name = call.get("name")
+    role = ctx.profile_scaled(name)
+    if role is False:
+        ctx.set_frame(name, IDENTITY)
+        return
+    scaled(call, ctx, *lengths)
+    if role is None:
+        # Data scaled by s about the origin, the object carries the rotation and location.
+        set_location(call, "location", ctx.sim)
+        set_rotation(call, ctx, "rotation", ctx.sim)
+    ctx.set_frame(name, np.diag([ctx.sim.s] * 3 + [1.0]))
+
+
+def _profile_or_place(call: Call, ctx: Context, lengths: tuple[str, ...]) -> None:
+    """Curves whose parameters scale but cannot move or turn: as a profile scale them, as a path place them."""
+    name = call.get("name")
+    role = ctx.profile_scaled(name)
+    if role is None:
+        ctx.keep_and_place(call, [name])
+    elif role and lengths:
+        scaled(call, ctx, *lengths)
+        ctx.set_frame(name, IDENTITY)
+    elif role:
+        # No scalable parameter: the sweep reads profile data times the profile object's X/Y scale.
+        ctx.place([name], Similarity(np.eye(3), np.zeros(3), ctx.sim.s))
+        ctx.set_frame(name, IDENTITY)
+    else:
+        ctx.set_frame(name, IDENTITY)
+
+
+@rule("create_oval")
+def _oval(call: Call, ctx: Context) -> None:
+    _profile_or_place(call, ctx, ("a", "b"))
+
+
+@rule("create_star")
+def _star(call: Call, ctx: Context) -> None:
+    _profile_or_place(call, ctx, ("outer_radius", "inner_radius"))
+
+
+@rule("create_wave", "create_arc_points")
+def _unscalable_curve(call: Call, ctx: Context) -> None:
+    _profile_or_place(call, ctx, ())
+
+
+@rule("create_spiral")
+def _spiral(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    if call.get("profile_name") is not None:
+        sim: Similarity | None = ctx.sim
+        scaled(call, ctx, "thickness")
+    else:
+        sim = ctx.curve_sim(name)
+    if sim is None:
+        ctx.set_frame(name, IDENTITY)
+        return
+    set_location(call, "location", sim)
+    set_rotation(call, ctx, "rotation", sim, default=[0.0, 0.0, 0.0, 0.0])
+    scaled(call, ctx, "radius", "dif_z", factor=sim.s)
+    # Rotation and location are baked into the data, which then sits at the world origin.
+    swept = call.get("profile_name") is not None
+    ctx.set_frame(name, sim.matrix if swept else curve_frame(sim, call.get("center")))
+
+
+@rule("bezier_rotation")
+def _revolve(call: Call, ctx: Context) -> None:
+    set_location(call, "location", ctx.sim)
+    set_rotation(call, ctx, "rotation", ctx.sim, default=[0.0, 0.0, 0.0, 0.0])
+    scaled(call, ctx, "thickness")
+    ctx.set_frame(call.get("name"), ctx.sim.linear.matrix)
+
+
+@rule("star_curve_rotation")
+def _star_revolve(call: Call, ctx: Context) -> None:
+    ctx.keep_and_place(call, [call.get("name")])
+
+
+# --- multi-object builders ---------------------------------------------------------------------------------
+
+@rule("bridge_edge_loops")
+def _bridge(call: Call, ctx: Context) -> None:
+    name, loops = call.get("name"), call.get("profile_name")
+    jobs = [(name, loops)] if isinstance(name, str) else list(zip(name, loops, strict=True))
+    frames = {n: ctx.frame(job[0], call) for n, job in jobs}
+    for _, job in jobs:
+        for loop in job:
+            ctx.frame(loop, call)
+    ctx.delete({loop for _, job in jobs for loop in job})
+    for n, frame in frames.items():
+        ctx.set_frame(n, frame)  # the surface is built in its first loop's frame
+
+
+@rule("join_obj")
+def _join(call: Call, ctx: Context) -> None:
+    seq = names_of(call.get("seq_name"))
+    frame = ctx.frame(seq[-1], call)
+    for n in seq:
+        ctx.frame(n, call)
+    scaled(call, ctx, "weld_threshold", factor=ctx.local_scale(seq[-1], call))
+    ctx.delete(seq)
+    ctx.set_frame(call.get("name"), frame)
+
+
+@rule("boolean_operation")
+def _boolean(call: Call, ctx: Context) -> None:
+    ctx.frame(call.get("name1"), call)
+    ctx.frame(call.get("name2"), call)
+    ctx.delete(call.get("name2"))
+
+
+# --- modifiers ---------------------------------------------------------------------------------------------
+
+@rule("solidify")
+def _solidify(call: Call, ctx: Context) -> None:
+    scaled(call, ctx, "thickness")
+    if not call.given("thickness") and ctx.sim.s != 1:
+        call.set("thickness", 0.01 * ctx.sim.s)
+    for n in names_of(call.get("name")):
+        ctx.set_frame(n, ctx.solidified(n, call))
+
+
+@rule("fill_grid")
+def _fill_grid(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    ctx.frame(name, call)
+    if call.get("thickness"):
+        scaled(call, ctx, "thickness")
+        ctx.set_frame(name, ctx.solidified(name, call))
+
+
+@rule("curve2meshgrid")
+def _curve2meshgrid(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    ctx.set_frame(name, ctx.solidified(name, call))
+    scaled(call, ctx, "thickness")
+    scaled(call, ctx, "bevel_width", factor=ctx.local_scale(name, call))
+
+
+def _local_lengths(call: Call, ctx: Context, param: str, default: float | None = None) -> None:
+    """A local-unit length applied to one or several objects; split scales fall back to unwrapping."""
+    names = names_of(call.get("name") if "name" in call.args else call.get("obj"))
+    factors = {round(ctx.local_scale(n, call), 12) for n in names}
+    if len(factors) > 1:
+        ctx.unwrap(call, names, names)
+        return
+    factor = factors.pop()
+    if call.given(param) or default is None:
+        scaled(call, ctx, param, factor=factor)
+    elif factor != 1:
+        call.set(param, default * factor)
+
+
+@rule("bevel")
+def _bevel(call: Call, ctx: Context) -> None:
+    _local_lengths(call, ctx, "width")
+
+
+@rule("weld")
+def _weld(call: Call, ctx: Context) -> None:
+    _local_lengths(call, ctx, "merge_threshold", 1e-3)
+
+
+@rule("curve2mesh")
+def _curve2mesh(call: Call, ctx: Context) -> None:
+    _local_lengths(call, ctx, "merge_threshold", 1e-4)
+
+
+@rule("corrective_smooth", "subsurf", "recalculate_normals", "make_caps")
+def _shape_only(call: Call, ctx: Context) -> None:
+    """Similarity-invariant operations: nothing to rewrite, but the objects must exist."""
+    for n in names_of(call.get("name")):
+        ctx.frame(n, call)
+
+
+@rule("zoom_upper_face")
+def _zoom(call: Call, ctx: Context) -> None:
+    # Faces are picked by their local z > 0 and scaled about their mean: only the original local frame works.
+    ctx.rebase_to_identity(call.get("name"), call)
+
+
+@rule("change_origin")
+def _change_origin(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    frame = ctx.frame(name, call).copy()
+    set_location(call, "location", ctx.sim)
+    frame[:3, 3] = 0.0  # the origins now correspond
+    ctx.set_frame(name, frame)
+
+
+# --- deforms -----------------------------------------------------------------------------------------------
+
+def _frame_args(call: Call, ctx: Context) -> None:
+    """Deform frames are world-space: origin through the similarity, rotation turned by R (each list entry)."""
+    origin, rotation = call.get("origin"), call.get("rotation")
+    if isinstance(origin, list) and origin and isinstance(origin[0], list):
+        call.set("origin", [ctx.sim.point(o) for o in origin])
+    else:
+        call.set("origin", ctx.sim.point(origin))
+    if isinstance(rotation, list) and rotation and isinstance(rotation[0], list):
+        call.set("rotation", [ctx.sim.quaternion(r) for r in rotation])
+    else:
+        call.set("rotation", ctx.sim.quaternion(rotation))
+
+
+@rule("add_simple_deform_modifier")
+def _simple_deform(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    ctx.frame(name, call)
+    if call.get("mode") in ("BEND", "TWIST") or ctx.sim.s == 1:
+        _frame_args(call, ctx)
+    else:
+        # TAPER/STRETCH factors act on raw coordinates in the frame, so they do not scale along.
+        ctx.unwrap(call, [name], [name])
+
+
+@rule("add_curve_modifier_to_object")
+def _curve_deform(call: Call, ctx: Context) -> None:
+    ctx.frame(call.get("name"), call)
+    ctx.frame(call.get("curve_name"), call)
+    _frame_args(call, ctx)
+    ctx.delete(call.get("curve_name"))
+
+
+# --- arrays ------------------------------------------------------------------------------------------------
+
+_ARRAY_AXES = {"array": [""], "array_1d": [""], "array_2d": ["_1", "_2"], "array_3d": ["_1", "_2", "_3"]}
+
+
+@rule("array", "array_1d", "array_2d", "array_3d")
+def _array(call: Call, ctx: Context) -> None:
+    name = call.get("obj" if call.func == "array" else "name")
+    ctx.frame(name, call)
+    axes = _ARRAY_AXES[call.func]
+    helpers = [call.get(p) for p in ("start_cap", "end_cap") if call.get(p) is not None]
+    helpers += [call.get(f"{k}{x}") for x in axes for k in ("offset_object", "fit_curve")
+                if call.get(f"{k}{x}") is not None]
+    relative = any(call.get(f"relative_offset{x}") is not None for x in axes)
+    if helpers or (relative and not ctx.local_rotation_free(name, call)):
+        # Caps, offset objects and curve lengths relate several objects' frames; relative offsets follow the
+        # local box, which a turned frame changes: run the array in the original frame.
+        others = [h for h in dict.fromkeys(helpers) if h != name]
+        ctx.unwrap(call, [name, *others], [name, *others])
+        return
+    g = ctx.frame(name, call)[:3, :3]
+    c = ctx.local_scale(name, call)
+    for x in axes:
+        offset = call.get(f"constant_offset{x}")
+        if offset is not None:
+            call.set(f"constant_offset{x}", (g @ np.asarray(offset, dtype=float)).tolist())
+        scaled(call, ctx, f"fit_length{x}", f"merge_threshold{x}", factor=c)
+
+
+@rule("array_rotate")
+def _array_rotate(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    ctx.frame(name, call)
+    caps = [call.get(p) for p in ("start_cap", "end_cap") if call.get(p) is not None]
+    if caps:
+        ctx.unwrap(call, [name, *dict.fromkeys(c for c in caps if c != name)],
+                   [name, *dict.fromkeys(c for c in caps if c != name)])
+        return
+    # The step is conjugated by the similarity: origin moves, axis turns, the shift along it scales.
+    call.set("rotation_origin", ctx.sim.point(call.get("rotation_origin")))
+    set_rotation(call, ctx, "rotation_axis", ctx.sim, call.get("rotation_mode"))
+    scaled(call, ctx, "z_offset")
+    scaled(call, ctx, "merge_threshold", factor=ctx.local_scale(name, call))
+
+
+# --- scene -------------------------------------------------------------------------------------------------
+
+@rule("delete_all")
+def _delete_all(call: Call, ctx: Context) -> None:
+    ctx.frames.clear()
+
+
+@rule("delete_obj")
+def _delete_obj(call: Call, ctx: Context) -> None:
+    sub = call.get("sub_name")
+    ctx.delete([n for n in ctx.frames if isinstance(sub, str) and sub in n])
+
+
+@rule("get_faces")
+def _get_faces(call: Call, ctx: Context) -> None:
+    return None
+
+
+@rule("transform_object", "rebase_object")
+def _placement(call: Call, ctx: Context) -> None:
+    names = names_of(call.get("name"))
+    for n in names:
+        ctx.frame(n, call)
+    if call.get("matrix") is not None:
+        given = Similarity.from_matrix(np.asarray(call.get("matrix"), dtype=float).reshape(4, 4))
+    else:
+        rot = call.get("rotation")
+        given = Similarity(np.eye(3) if rot is None else quat_to_matrix(rot), call.get("location") or [0, 0, 0],
+                           1.0 if call.get("scale") is None else call.get("scale"))
+    if call.func == "transform_object":
+        new = ctx.sim.conjugate(given)  # a world-space motion
+    else:
+        if len({ctx.frame(n, call).tobytes() for n in names}) > 1:
+            raise TransformError(f"line {call.line}: rebase_object() on objects with different frames; "
+                                 "rebase them one per call")
+        new = Similarity.from_matrix(ctx.frame(names[0], call)).conjugate(given)  # a local-frame change
+    if call.get("matrix") is not None:
+        call.set("matrix", new.matrix.reshape(-1).tolist())
+    else:
+        for key, value in new.placement().items():
+            call.set(key, value)

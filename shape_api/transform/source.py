@@ -1,0 +1,153 @@
+"""Reading a shape-API script: top-level calls with literal arguments bound to parameter names, and writing
+numbers and calls back as source text."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .signatures import SIGNATURES
+
+
+class TransformError(ValueError):
+    """A script that cannot be transformed; the message names the script line."""
+
+
+_NAMES = {"pi": math.pi, "True": True, "False": False, "None": None}
+_FUNCS = {"radians": math.radians, "degrees": math.degrees, "sqrt": math.sqrt, "sin": math.sin, "cos": math.cos,
+          "tan": math.tan}
+_BINOPS = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
+           ast.Div: lambda a, b: a / b, ast.Pow: lambda a, b: a**b, ast.FloorDiv: lambda a, b: a // b,
+           ast.Mod: lambda a, b: a % b}
+
+
+def evaluate(node: ast.expr, variables: dict[str, Any], line: int) -> Any:
+    """Value of a literal expression: constants, lists/tuples/dicts, arithmetic, ``pi``, ``radians(...)``,
+    ``math.*`` and names bound earlier in the script."""
+    if isinstance(node, ast.Constant):
+        return node.value
+    if isinstance(node, (ast.List, ast.Tuple)):
+        return [evaluate(e, variables, line) for e in node.elts]
+    if isinstance(node, ast.Dict):
+        return {evaluate(k, variables, line): evaluate(v, variables, line)
+                for k, v in zip(node.keys, node.values, strict=True)}
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        value = evaluate(node.operand, variables, line)
+        return -value if isinstance(node.op, ast.USub) else +value
+    if isinstance(node, ast.BinOp) and type(node.op) in _BINOPS:
+        return _BINOPS[type(node.op)](evaluate(node.left, variables, line), evaluate(node.right, variables, line))
+    if isinstance(node, ast.Name):
+        if node.id in variables:
+            return variables[node.id]
+        if node.id in _NAMES:
+            return _NAMES[node.id]
+    if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "math" \
+            and node.attr == "pi":
+        return math.pi
+    if isinstance(node, ast.Call) and not node.keywords and len(node.args) == 1:
+        func = node.func
+        fname = func.id if isinstance(func, ast.Name) else (
+            func.attr if isinstance(func, ast.Attribute) and isinstance(func.value, ast.Name)
+            and func.value.id == "math" else None)
+        if fname in _FUNCS:
+            return _FUNCS[fname](evaluate(node.args[0], variables, line))
+    raise TransformError(f"line {line}: cannot evaluate {ast.unparse(node)!r} (arguments must be literal values)")
+
+
+@dataclass
+class Call:
+    """One top-level API call of a script, its arguments bound to parameter names."""
+
+    func: str
+    line: int
+    node: ast.Call
+    args: dict[str, Any]  # evaluated values of the arguments the script passes
+    positional: list[str]  # parameter names passed positionally, in order
+    changes: dict[str, Any] = field(default_factory=dict)
+
+    def get(self, param: str) -> Any:
+        """The argument's value, or the parameter's default."""
+        if param in self.args:
+            return self.args[param]
+        default = SIGNATURES[self.func].parameters[param].default
+        return None if default is inspect.Parameter.empty else default
+
+    def given(self, param: str) -> bool:
+        return param in self.args
+
+    def set(self, param: str, value: Any) -> None:
+        self.changes[param] = value
+
+
+def bind_call(node: ast.Call, variables: dict[str, Any], objects: dict[str, str], line: int) -> Call:
+    """Bind a call node to its API signature; names of variables holding objects resolve to object names."""
+    func = node.func.id  # type: ignore[union-attr]
+    sig = SIGNATURES[func]
+    params = list(sig.parameters)
+
+    def value(expr: ast.expr) -> Any:
+        if isinstance(expr, ast.Name) and expr.id in objects:
+            return objects[expr.id]
+        return evaluate(expr, variables, line)
+
+    if any(isinstance(a, ast.Starred) for a in node.args) or any(k.arg is None for k in node.keywords):
+        raise TransformError(f"line {line}: {func}() with *args/**kwargs cannot be transformed")
+    if len(node.args) > len(params):
+        raise TransformError(f"line {line}: {func}() takes {len(params)} arguments, {len(node.args)} given")
+    args = {params[i]: value(a) for i, a in enumerate(node.args)}
+    for kw in node.keywords:
+        if kw.arg not in sig.parameters:
+            raise TransformError(f"line {line}: {func}() has no parameter {kw.arg!r}")
+        if kw.arg in args:
+            raise TransformError(f"line {line}: {func}() got argument {kw.arg!r} twice")
+        args[kw.arg] = value(kw.value)
+    missing = [p for p, spec in sig.parameters.items() if spec.default is inspect.Parameter.empty and p not in args]
+    if missing:
+        raise TransformError(f"line {line}: {func}() is missing argument {missing[0]!r}")
+    return Call(func, line, node, args, params[:len(node.args)])
+
+
+def format_value(value: Any, digits: int) -> str:
+    """Source text of a value; floats with ``digits`` significant digits, -0 written as 0."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(format_value(v, digits) for v in value) + "]"
+    if isinstance(value, (bool, str)) or value is None:
+        return repr(value)
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    number = float(value)
+    text = f"{number:.{digits}g}"
+    if "e" not in text and "." not in text and "inf" not in text and "nan" not in text:
+        text += ".0"
+    return "0.0" if float(text) == 0 else text
+
+
+def format_call(call: Call, source: str, digits: int) -> str:
+    """Source of ``call`` with its changed arguments rewritten; untouched arguments keep their original text."""
+    node = call.node
+    pieces = []
+    for i, expr in enumerate(node.args):
+        param = call.positional[i]
+        pieces.append(format_value(call.changes[param], digits) if param in call.changes
+                      else ast.get_source_segment(source, expr))
+    for kw in node.keywords:
+        text = format_value(call.changes[kw.arg], digits) if kw.arg in call.changes \
+            else ast.get_source_segment(source, kw.value)
+        pieces.append(f"{kw.arg}={text}")
+    for param, new in call.changes.items():
+        if param not in call.args:
+            pieces.append(f"{param}={format_value(new, digits)}")
+    return f"{call.func}(" + ", ".join(pieces) + ")"
+
+
+def format_statement(func: str, digits: int, *args: Any, **kwargs: Any) -> str:
+    """Source of a new call statement ``func(args..., key=value...)``."""
+    parts = [format_value(a, digits) for a in args] + [f"{k}={format_value(v, digits)}" for k, v in kwargs.items()]
+    return f"{func}(" + ", ".join(parts) + ")"

@@ -1,0 +1,213 @@
+"""The ``meshcoder`` command line, run as a real subprocess on small shape programs and real files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from inference.metrics import chamfer_distance
+from inference.pointcloud import load_mesh, read_cloud, sample_surface
+
+TABLE = """\
+from bpy_lib import *
+
+delete_all()
+
+# part_1: leg
+create_primitive(name='leg_1', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.05, 0.5, 0.05])
+
+# part_2: table top
+create_primitive(name='table top_2', primitive_type='cube', location=[0.0, 0.525, 0.0], scale=[0.3, 0.025, 0.3])
+"""
+LEG_BOUNDS = [[-0.05, -0.5, -0.05], [0.05, 0.5, 0.05]]
+TOP_BOUNDS = [[-0.3, 0.5, -0.3], [0.3, 0.55, 0.3]]
+ALL_BOUNDS = [[-0.3, -0.5, -0.3], [0.3, 0.55, 0.3]]
+
+
+def meshcoder(*args: object, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "app.cli", *map(str, args)], cwd=cwd, capture_output=True,
+                          text=True, timeout=180)
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("cli")
+    (folder / "table.py").write_text(TABLE)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def table_glb(work) -> tuple[Path, dict]:
+    """One run writing a GLB and printing JSON, shared by the tests that inspect either."""
+    done = meshcoder("run", "table.py", "--json", "-o", "out/table.glb", cwd=work)
+    assert done.returncode == 0, done.stderr
+    return work / "out" / "table.glb", json.loads(done.stdout)
+
+
+def _box_file(path: Path, low, high) -> Path:
+    low, high = np.asarray(low, float), np.asarray(high, float)
+    box = trimesh.creation.box(extents=high - low)
+    box.apply_translation((low + high) / 2)
+    box.export(path)
+    return path
+
+
+# ----------------------------------------------------------------------------------------------- run
+
+def test_run_json(table_glb):
+    _, report = table_glb
+    assert [p["name"] for p in report["parts"]] == ["leg_1", "table top_2"]
+    leg, top = report["parts"]
+    assert (leg["vertices"], leg["faces"]) == (8, 12)
+    np.testing.assert_allclose(leg["bbox"], LEG_BOUNDS, atol=1e-5)
+    np.testing.assert_allclose(top["bbox"], TOP_BOUNDS, atol=1e-5)
+    assert report["seconds"] > 0
+
+
+def test_run_glb_named_nodes_and_y_up(table_glb):
+    path, _ = table_glb
+    scene = trimesh.load(path)
+    assert sorted(scene.graph.nodes_geometry) == ["leg_1", "table top_2"]
+    np.testing.assert_allclose(scene.bounds, ALL_BOUNDS, atol=1e-5)
+    transform, geometry = scene.graph["leg_1"]
+    leg = scene.geometry[geometry].copy()
+    leg.apply_transform(transform)
+    np.testing.assert_allclose(leg.bounds, LEG_BOUNDS, atol=1e-5)  # the leg stands tall along Y
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".stl", ".ply", ".blend"])
+def test_run_other_outputs(work, suffix):
+    done = meshcoder("run", "table.py", "-o", f"table{suffix}", cwd=work)
+    assert done.returncode == 0, done.stderr
+    assert "leg_1: 8 vertices, 12 triangles" in done.stdout and "2 parts" in done.stdout
+    path = work / f"table{suffix}"
+    if suffix == ".blend":
+        assert path.read_bytes()[:7] == b"BLENDER"
+        return
+    mesh = trimesh.load(path, force="mesh")
+    assert len(mesh.faces) == 24
+    np.testing.assert_allclose(mesh.bounds, ALL_BOUNDS, atol=1e-5)
+
+
+def test_run_script_error_names_file_and_line(work):
+    (work / "broken.py").write_text(TABLE + "\nbevel(name='no such part', width=0.1)\nprint('never')\n")
+    done = meshcoder("run", "broken.py", "-o", "broken.glb", cwd=work)
+    assert done.returncode == 1
+    assert "broken.py: line 11: " in done.stderr and "no such part" in done.stderr
+    assert "Traceback" not in done.stderr
+    assert not (work / "broken.glb").exists()
+    (work / "syntax.py").write_text("from bpy_lib import *\ndelete_all()\ncreate_primitive(name='a'\n")
+    done = meshcoder("run", "syntax.py", cwd=work)
+    assert done.returncode == 1 and "syntax.py: line 3: SyntaxError" in done.stderr
+
+
+def test_run_bad_input_exit_2(work):
+    done = meshcoder("run", "missing.py", cwd=work)
+    assert done.returncode == 2 and "missing.py: no such file" in done.stderr and "Traceback" not in done.stderr
+    done = meshcoder("run", "table.py", "-o", "table.fbx", cwd=work)
+    assert done.returncode == 2 and "table.fbx: unknown output suffix '.fbx'" in done.stderr
+    (work / "latin1.py").write_bytes(b"# caf\xe9\n")
+    done = meshcoder("run", "latin1.py", cwd=work)
+    assert done.returncode == 2 and "latin1.py: not a UTF-8 text file" in done.stderr
+    done = meshcoder("run", "table.py", "--timeout", "-3", cwd=work)
+    assert done.returncode == 2 and "expected a positive number" in done.stderr
+
+
+def test_help_everywhere(work):
+    done = meshcoder("--help", cwd=work)
+    assert done.returncode == 0 and all(cmd in done.stdout for cmd in ("run", "sample", "metrics"))
+    for command, words in (("run", "--trusted"), ("sample", "--normals"), ("metrics", "--normalize")):
+        done = meshcoder(command, "--help", cwd=work)
+        assert done.returncode == 0 and words in done.stdout, command
+
+
+# -------------------------------------------------------------------------------------------- sample
+
+def test_sample_mesh_file_npz(work):
+    _box_file(work / "box.obj", [0, 0, 0], [1, 2, 0.5])
+    done = meshcoder("sample", "box.obj", "-n", "3000", "--normals", "--seed", "4", "-o", "box.npz", cwd=work)
+    assert done.returncode == 0, done.stderr
+    with np.load(work / "box.npz") as data:
+        assert sorted(data.files) == ["normals", "points"]
+        points, normals = data["points"], data["normals"]
+    assert points.shape == normals.shape == (3000, 3) and points.dtype == normals.dtype == np.float32
+    np.testing.assert_allclose(points.min(axis=0), [0, 0, 0], atol=0.02)
+    np.testing.assert_allclose(points.max(axis=0), [1, 2, 0.5], atol=0.02)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-5)
+
+
+def test_sample_script_to_ply(work):
+    done = meshcoder("sample", "table.py", "-n", "2000", "-o", "table_points.ply", cwd=work)
+    assert done.returncode == 0, done.stderr
+    cloud = read_cloud(work / "table_points.ply")
+    assert len(cloud) == 2000 and cloud.normals is None
+    np.testing.assert_allclose([cloud.points.min(axis=0), cloud.points.max(axis=0)], ALL_BOUNDS, atol=0.03)
+
+
+def test_sample_point_file_and_errors(work):
+    np.savez(work / "cloud.npz", points=np.random.default_rng(0).random((500, 3)).astype(np.float32))
+    done = meshcoder("sample", "cloud.npz", "-n", "100", "-o", "small.npz", cwd=work)
+    assert done.returncode == 0, done.stderr
+    assert len(read_cloud(work / "small.npz")) == 100
+    done = meshcoder("sample", "cloud.npz", "-n", "1000", "-o", "big.npz", cwd=work)
+    assert done.returncode == 2 and "cloud.npz: holds 500 points, fewer than the 1000" in done.stderr
+    (work / "bad.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n")
+    done = meshcoder("sample", "bad.ply", "-o", "x.npz", cwd=work)
+    assert done.returncode == 2 and "bad.ply" in done.stderr and "Traceback" not in done.stderr
+    done = meshcoder("sample", "box.obj", "-o", "x.xyz", cwd=work)
+    assert done.returncode == 2 and "x.xyz: unknown output suffix" in done.stderr
+    done = meshcoder("sample", "box.obj", "-n", "0", "-o", "x.npz", cwd=work)
+    assert done.returncode == 2 and "expected a positive integer" in done.stderr
+
+
+# ------------------------------------------------------------------------------------------- metrics
+
+def _metrics(work: Path, *args) -> dict:
+    done = meshcoder("metrics", *args, cwd=work)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def test_metrics_shifted_cubes(work):
+    _box_file(work / "cube.stl", [0, 0, 0], [1, 1, 1])  # STL: an unwelded triangle soup
+    _box_file(work / "shifted.obj", [0.6, 0, 0], [1.6, 1, 1])
+    result = _metrics(work, "cube.stl", "shifted.obj", "--points", "20000", "--normalize", "none")
+    assert (result["iou"], result["iou_mode"], result["normalize"]) == (0.25, "solid", "none")
+    assert result["points"] == result["points_a"] == result["points_b"] == 20000
+    cube, shifted = (load_mesh(work / name) for name in ("cube.stl", "shifted.obj"))
+    expected = chamfer_distance(sample_surface(*cube, 20000, normals=False)[0],
+                                sample_surface(*shifted, 20000, normals=False)[0])
+    assert result["cd"] == pytest.approx(expected, rel=1e-6)
+    scaled = _metrics(work, "cube.stl", "shifted.obj", "--points", "20000")  # A's box: side 1 -> 2, CD x 4
+    assert scaled["cd"] == pytest.approx(4 * expected, rel=1e-5) and scaled["iou"] == 0.25
+
+
+def test_metrics_identical_and_point_clouds(work, table_glb):
+    glb, _ = table_glb
+    same = _metrics(work, glb, glb, "--points", "5000", "--voxels", "16")
+    assert same["cd"] == 0.0 and (same["iou"], same["iou_mode"]) == (1.0, "solid")
+    script_vs_glb = _metrics(work, "table.py", glb, "--points", "20000")
+    assert script_vs_glb["iou"] == 1.0 and script_vs_glb["cd"] < 1e-3
+    mesh = trimesh.load(glb, force="mesh")
+    points, _ = sample_surface(mesh.vertices, mesh.faces, 200_000, seed=9)
+    np.save(work / "table_points.npy", points)
+    cloud = _metrics(work, glb, "table_points.npy", "--points", "50000")
+    assert cloud["iou_mode"] == "surface" and cloud["iou"] > 0.95 and cloud["points_b"] == 50000
+    assert cloud["cd"] < 1e-3
+
+
+def test_metrics_bad_inputs(work):
+    (work / "empty.xyz").write_text("1 2 3\n4 5\n")
+    done = meshcoder("metrics", "empty.xyz", "missing.obj", cwd=work)
+    assert done.returncode == 2 and "empty.xyz: line 2: wrong column count" in done.stderr
+    _box_file(work / "unit.off", [0, 0, 0], [1, 1, 1])
+    done = meshcoder("metrics", "unit.off", "notes.docx", cwd=work)
+    assert done.returncode == 2 and "notes.docx: unknown input suffix '.docx'" in done.stderr
+    done = meshcoder("metrics", "unit.off", "unit.off", "--normalize", "unit", cwd=work)
+    assert done.returncode == 2 and "invalid choice: 'unit'" in done.stderr

@@ -1,0 +1,181 @@
+"""The executor: real Blender worker processes, their limits, crash recovery, output capture and the pool."""
+
+from __future__ import annotations
+
+import textwrap
+
+import numpy as np
+import pytest
+
+from shape_api.executor import Executor, ExecutorPool, Part, Result, ScriptError
+
+TRIANGLE = textwrap.dedent("""\
+    import bpy
+    mesh = bpy.data.meshes.new("tri")
+    mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [], [(0, 1, 2)])
+    obj = bpy.data.objects.new("tri", mesh)
+    obj.location = (10.0, 0.0, 0.0)
+    bpy.context.scene.collection.objects.link(obj)
+    curve = bpy.data.objects.new("path", bpy.data.curves.new("path", "CURVE"))
+    bpy.context.scene.collection.objects.link(curve)
+    bpy.context.scene.collection.objects.link(bpy.data.objects.new("empty", None))
+    print("built", len(bpy.data.objects))
+""")
+
+
+@pytest.fixture(scope="module")
+def ex():
+    with Executor(timeout=60.0) as executor:
+        yield executor
+
+
+@pytest.fixture(scope="module")
+def limited():
+    """Trusted (so scripts can crash it on purpose), with small time and memory limits."""
+    with Executor(timeout=2.0, memory_limit_mb=256, trusted=True) as executor:
+        yield executor
+
+
+def test_ok_run_returns_world_space_mesh_parts_only(ex):
+    res = ex.run(TRIANGLE)
+    assert isinstance(res, Result) and res.ok and res.error is None
+    assert list(res.parts) == ["tri"]  # the curve and the empty are not parts
+    part = res.parts["tri"]
+    assert isinstance(part, Part)
+    assert part.vertices.dtype == np.float32 and part.vertices.shape == (3, 3)
+    assert part.faces.dtype == np.int32 and part.faces.shape == (1, 3)
+    np.testing.assert_allclose(part.vertices[:, 0], [10.0, 11.0, 10.0])
+    assert res.stdout == "built 3\n"
+    assert res.seconds > 0
+
+
+def test_bpy_lib_script_with_transform(ex):
+    res = ex.run("from bpy_lib import *\ndelete_all()\n"
+                 "create_primitive(name='box_1', primitive_type='cube', location=[1, 2, 3], scale=[0.5, 0.5, 0.5])\n")
+    assert res.ok, res.error
+    verts = res.parts["box_1"].vertices
+    np.testing.assert_allclose(verts.min(axis=0), [0.5, 1.5, 2.5], atol=1e-6)
+    np.testing.assert_allclose(verts.max(axis=0), [1.5, 2.5, 3.5], atol=1e-6)
+    assert len(res.parts["box_1"].faces) == 12
+
+
+def test_each_full_run_starts_from_a_clean_scene(ex):
+    assert ex.run(TRIANGLE).ok
+    res = ex.run("from bpy_lib import *\ncreate_primitive(name='only', primitive_type='cube')\n")
+    assert list(res.parts) == ["only"]
+    assert ex.run(TRIANGLE).ok
+    after_one = ex.stats()["datablocks"]
+    for _ in range(15):
+        assert ex.run(TRIANGLE).ok
+    assert ex.stats()["datablocks"] == after_one  # nothing accumulates between runs
+
+
+def test_script_error_reports_line_of_the_script(ex):
+    res = ex.run("from bpy_lib import *\ndelete_all()\n\ncreate_primitive(name='a')\nbevel(name='missing', width=0.1)\n")
+    assert not res.ok
+    assert res.error.kind == "script" and res.error.type == "KeyError"
+    assert res.error.line == 5 and "missing" in res.error.message
+    assert list(res.parts) == ["a"]  # what was built before the failure
+
+
+def test_error_inside_script_function_reports_innermost_script_line(ex):
+    res = ex.run("def helper(x):\n    return 1 / x\n\nhelper(0)\n")
+    assert res.error.type == "ZeroDivisionError" and res.error.line == 2
+
+
+def test_syntax_error_line(ex):
+    res = ex.run("import bpy\nx = 1\ny = 2 +* 3\nz = 4\n")
+    assert res.error.kind == "syntax" and res.error.type == "SyntaxError" and res.error.line == 3
+    res = ex.run("x = 1\nreturn x\n")  # found by the compiler, not the parser
+    assert res.error.kind == "syntax" and res.error.line == 2
+    assert isinstance(res.error, ScriptError) and "line 2" in str(res.error)
+
+
+def test_stdout_and_stderr_captured(limited):
+    res = limited.run("import sys\nprint('out', 1)\nprint('err', 2, file=sys.stderr)\n")
+    assert res.ok and res.stdout == "out 1\n" and res.stderr == "err 2\n"
+
+
+def test_system_exit_is_a_script_error_and_worker_survives(limited):
+    pid = limited.worker_pid
+    res = limited.run("x = 1\nraise SystemExit(3)\n")
+    assert res.error.kind == "script" and res.error.type == "SystemExit" and res.error.line == 2
+    assert limited.worker_pid == pid
+
+
+def test_timeout_kills_worker_then_next_run_works(limited):
+    pid = limited.worker_pid
+    res = limited.run("import bpy\nx = 0\nwhile True:\n    x += 1\n")
+    assert res.error.kind == "timeout" and res.error.line in (3, 4)
+    assert 1.5 < res.seconds < 10
+    assert limited.run("print('again')\n").stdout == "again\n"
+    assert limited.worker_pid != pid
+
+
+@pytest.mark.parametrize("script", [
+    "x = [0] * (10 ** 10)\n",
+    "import numpy as np\nblocks = []\nwhile True:\n    blocks.append(np.ones(10 ** 7))\n",
+])
+def test_memory_limit_then_recovery(limited, script):
+    res = limited.run(script)
+    assert res.error.kind == "memory" and res.error.line is not None
+    assert limited.run("print('fine')\n").ok
+
+
+@pytest.mark.parametrize("script, line", [
+    ("import ctypes\n\nctypes.string_at(0)\n", 3),
+    ("import os\nos.kill(os.getpid(), 11)\n", 2),
+])
+def test_crash_is_detected_and_next_run_works(limited, script, line):
+    res = limited.run(script)
+    assert res.error.kind == "crash" and res.error.line == line and "SIGSEGV" in res.error.message
+    res = limited.run("from bpy_lib import *\ncreate_primitive(name='after_crash')\n")
+    assert res.ok and list(res.parts) == ["after_crash"]
+
+
+def test_worker_runs_under_rlimits(limited):
+    res = limited.run("import resource\nprint(resource.getrlimit(resource.RLIMIT_AS)[0], "
+                      "resource.getrlimit(resource.RLIMIT_CPU)[0], resource.getrlimit(resource.RLIMIT_CORE)[0])\n")
+    address, cpu, core = (int(v) for v in res.stdout.split())
+    assert 256 * 2**20 < address < 16 * 2**30  # Blender's own mappings plus the 256 MB allowance
+    assert 0 < cpu < 10**6 and core == 0
+
+
+def test_save_blend_round_trip(ex, limited, tmp_path):
+    with Executor() as fresh, pytest.raises(RuntimeError, match="no successful run"):
+        fresh.save_blend(tmp_path / "none.blend")
+    with pytest.raises(ValueError, match="scene.txt"):
+        ex.save_blend(tmp_path / "scene.txt")
+    with pytest.raises(FileNotFoundError, match="missing"):
+        ex.save_blend(tmp_path / "missing" / "scene.blend")
+    assert ex.run(TRIANGLE).ok
+    path = ex.save_blend(tmp_path / "scene.blend")
+    assert path.read_bytes()[:7] == b"BLENDER"
+    res = limited.run(f"import bpy\nwith bpy.data.libraries.load({str(path)!r}) as (src, dst):\n"
+                      "    print(sorted(src.objects))\n")
+    assert res.stdout.strip() == "['empty', 'path', 'tri']"
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError, match="timeout"):
+        Executor(timeout=0)
+    with pytest.raises(ValueError, match="memory_limit_mb"):
+        Executor(memory_limit_mb=-5)
+    with pytest.raises(ValueError, match="'n'"):
+        ExecutorPool(0)
+
+
+def test_run_rejects_non_string(ex):
+    with pytest.raises(TypeError, match="script"):
+        ex.run(b"print(1)")
+
+
+def test_pool_keeps_order_and_uses_all_workers():
+    scripts = [f"import os, time\ntime.sleep(0.4)\nprint(os.getpid())\nprint({i})\n" for i in range(6)]
+    scripts[3] = "raise ValueError('third')\n"
+    with ExecutorPool(2, trusted=True, timeout=30.0) as pool:
+        results = pool.map(scripts)
+        pids = {e.worker_pid for e in pool.executors}
+    assert [r.stdout.split()[1] for i, r in enumerate(results) if i != 3] == ["0", "1", "2", "4", "5"]
+    assert results[3].error.message == "third"
+    assert {int(r.stdout.split()[0]) for r in results if r.ok} == pids and len(pids) == 2

@@ -1,0 +1,231 @@
+"""Incremental re-execution: the dependency analysis, and incremental runs equal to fresh full runs."""
+
+from __future__ import annotations
+
+import ast
+import random
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shape_api.executor import Executor, Result
+from shape_api.executor.incremental import Baseline, analyse, base_name, next_baseline, plan_update
+
+
+def _shared() -> Path | None:
+    for root in (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared")):
+        if (root / "reference" / "meshcoder_examples").is_dir():
+            return root / "reference" / "meshcoder_examples"
+    return None
+
+
+EXAMPLES = _shared()
+REFERENCE = sorted(EXAMPLES.glob("*.py")) if EXAMPLES else []
+
+SYNTHETIC = """\
+from bpy_lib import *
+delete_all()
+create_primitive(name='box', primitive_type='cube', scale=[0.5, 0.5, 0.5])
+create_primitive(name='hole', primitive_type='cylinder', scale=[0.2, 0.2, 1.0])
+boolean_operation(name1='box', name2='hole', operation='DIFFERENCE')
+create_primitive(name='leg_a', primitive_type='cube', location=[0.3, -0.8, 0.0], scale=[0.05, 0.3, 0.05])
+create_primitive(name='leg_b', primitive_type='cube', location=[-0.3, -0.8, 0.0], scale=[0.05, 0.3, 0.05])
+join_obj(name='legs', seq_name=['leg_a', 'leg_b'])
+create_polygon(name='hex', sides=6, radius=0.05)
+create_curve(name='rail', profile_name='hex', control_points=[[0.0, 0.6, 0.0], [0.5, 0.8, 0.0], [1.0, 0.6, 0.0]], \
+handle_type=[1, 1, 1, 1, 1, 1], thickness=0.0, fill_caps='both')
+create_primitive(name='lone', primitive_type='uv_sphere', location=[0.0, 1.0, 0.0], scale=[0.1, 0.1, 0.1])
+bevel(name='lone', width=0.1, segments=2)
+create_primitive(name='dup', primitive_type='cube', location=[2.0, 0.0, 0.0], scale=[0.1, 0.1, 0.1])
+create_primitive(name='dup', primitive_type='cube', location=[3.0, 0.0, 0.0], scale=[0.1, 0.1, 0.1])
+"""
+
+
+# ---------------------------------------------------------------- analysis (no Blender)
+
+def _names(source: str) -> list[frozenset[str]]:
+    return [s.names for s in analyse(ast.parse(source)).body]
+
+
+def test_name_carrying_arguments_of_each_form():
+    assert _names(SYNTHETIC) == [
+        {"box"}, {"hole"}, {"box", "hole"}, {"leg_a"}, {"leg_b"}, {"legs", "leg_a", "leg_b"}, {"hex"},
+        {"rail", "hex"}, {"lone"}, {"lone"}, {"dup"}, {"dup"}]
+    assert _names("create_circle(['c1', 'c2'], [[0, 0, 0], [1, 0, 0]])\n"
+                  "create_circle('ring', [0, 0, 0], 'c1')\n"
+                  "bridge_edge_loops(['b1', 'b2'], [['p1', 'p2'], ['p3', 'p4']])\n"
+                  "add_curve_modifier_to_object('m', curve_name='path')\n"
+                  "array_1d('a', 'FIT_CURVE', fit_curve='fc', offset_object='oo', start_cap='sc')\n"
+                  "array_2d('g', fit_type_1='FIXED_COUNT', fit_type_2='FIXED_COUNT', offset_object_2='o2')\n"
+                  "boolean_operation('x', 'y')\njoin_obj('j', ('k', 'l'))\ncreate_trapezoid_body()\n"
+                  "weld(['w1', 'w2'])\nfind_circle([0, 0, 0], [1, 0, 0], [0, 1, 0])\n") == [
+        {"c1", "c2"}, {"ring", "c1"}, {"b1", "b2", "p1", "p2", "p3", "p4"}, {"m", "path"}, {"a", "fc", "oo", "sc"},
+        {"g", "o2"}, {"x", "y"}, {"j", "k", "l"}, {"trapezoid_body"}, {"w1", "w2"}, frozenset()]
+
+
+def test_duplicates_share_a_lineage():
+    assert base_name("leg.001") == "leg" and base_name("leg_1") == "leg_1" and base_name("a.b") == "a.b"
+    assert _names("bevel(name='top.002', width=0.1)\n") == [{"top"}]
+
+
+@pytest.mark.parametrize("body, why", [
+    ("x = 1", "Assign"),
+    ("for i in range(3):\n    create_primitive(name=f'p{i}')", "For"),
+    ("print('hi')", "print"),
+    ("obj.location = (0, 0, 0)", "Assign"),
+    ("create_primitive(name=label)", "literal"),
+    ("create_primitive(name='a', location=pick())", "pick"),
+    ("create_primitive(name=['a', 3])", "not a name"),
+    ("create_primitive(**options)", "**"),
+    ("array_2d('g', 'FIXED_COUNT')", "positional"),
+    ("delete_obj('leg')", "delete_obj"),
+    ("create_primitive(name='a')\ndelete_all()", "delete_all"),
+])
+def test_unanalysable_scripts(body, why):
+    analysis = analyse(ast.parse("from bpy_lib import *\ndelete_all()\n" + body + "\n"))
+    assert not analysis.analysable and why in analysis.reason and "line 3" in analysis.reason
+
+
+def test_pure_arguments_are_allowed():
+    analysis = analyse(ast.parse("from math import radians, pi\nimport math\n"
+                                 "create_primitive(name='a', location=[-pi / 2, radians(30), math.cos(0.5)])\n"))
+    assert analysis.analysable
+
+
+def _plan(old: str, new: str):
+    baseline = Baseline(analyse(ast.parse(old)))
+    return plan_update(baseline, analyse(ast.parse(new)))
+
+
+def test_plan_rebuilds_only_touched_lineages():
+    edited = SYNTHETIC.replace("scale=[0.2, 0.2, 1.0]", "scale=[0.25, 0.2, 1.0]")
+    plan = _plan(SYNTHETIC, edited)
+    assert plan.indices == (2, 3, 4) and plan.teardown == ("box", "hole")
+    plan = _plan(SYNTHETIC, SYNTHETIC.replace("[0.3, -0.8, 0.0]", "[0.35, -0.8, 0.0]"))
+    assert plan.indices == (5, 6, 7) and set(plan.teardown) == {"legs", "leg_a", "leg_b"}
+    plan = _plan(SYNTHETIC, SYNTHETIC.replace("bevel(name='lone', width=0.1, segments=2)\n", ""))
+    assert plan.indices == (10,) and plan.teardown == ("lone",)  # deleting a statement rebuilds its lineage
+    plan = _plan(SYNTHETIC, SYNTHETIC.replace("create_primitive(name='box'", "  # a comment\ncreate_primitive(name='box'"))
+    assert plan.indices == () and plan.teardown == ()
+
+
+def test_plan_falls_back_to_full_run():
+    assert _plan(SYNTHETIC, SYNTHETIC.replace("from bpy_lib import *", "from bpy_lib import *\nimport math")) is None
+    assert _plan(SYNTHETIC, SYNTHETIC + "x = 1\n") is None
+    one_lineage = "create_primitive(name='a')\nbevel(name='a', width=0.1)\n"
+    assert _plan(one_lineage, one_lineage.replace("0.1", "0.2")) is None  # everything re-runs anyway
+
+
+def test_next_baseline_refuses_unpredicted_objects():
+    analysis = analyse(ast.parse("create_primitive(name='a')\n"))
+    assert next_baseline(analysis, {0: (["a"], [])}).created == {0: frozenset({"a"})}
+    assert next_baseline(analysis, {0: (["a.001"], [])}) is not None
+    assert next_baseline(analysis, {0: (["a", "helper_empty"], [])}) is None
+
+
+# ---------------------------------------------------------------- incremental == full (real Blender)
+
+@pytest.fixture(scope="module")
+def executors():
+    with Executor(timeout=60.0) as incremental, Executor(timeout=60.0, incremental=False) as full:
+        yield incremental, full
+
+
+def assert_same(a: Result, b: Result) -> None:
+    assert a.ok == b.ok, (a.error, b.error)
+    if not a.ok:
+        assert (a.error.kind, a.error.type, a.error.line) == (b.error.kind, b.error.type, b.error.line)
+    assert list(a.parts) == list(b.parts)
+    for name, part in a.parts.items():
+        np.testing.assert_allclose(part.vertices, b.parts[name].vertices, atol=1e-6, err_msg=name)
+        np.testing.assert_array_equal(part.faces, b.parts[name].faces, err_msg=name)
+
+
+def single_number_edit(source: str, rng: random.Random) -> str:
+    """Change one numeric literal of a call argument (ints by ±1, floats by up to ±30 %)."""
+    body = [n for n in ast.parse(source).body if isinstance(n, ast.Expr) and isinstance(n.value, ast.Call)
+            and n.value.args + n.value.keywords]
+    constants = [c for stmt in body for c in ast.walk(stmt) if isinstance(c, ast.Constant)
+                 and type(c.value) in (int, float) and c.lineno == c.end_lineno]
+    node = rng.choice(constants)
+    if isinstance(node.value, int):
+        new = repr(node.value + rng.choice((-1, 1)))
+    else:
+        new = repr(round(node.value * (1 + rng.uniform(-0.3, 0.3)) + (0.01 if node.value == 0 else 0), 4))
+    lines = source.splitlines(keepends=True)
+    line = lines[node.lineno - 1]
+    lines[node.lineno - 1] = line[:node.col_offset] + new + line[node.end_col_offset:]
+    return "".join(lines)
+
+
+@pytest.mark.skipif(not REFERENCE, reason="reference scripts (../shared) not available")
+@pytest.mark.parametrize("path", REFERENCE, ids=lambda p: p.stem)
+def test_reference_scripts_random_edits_equal_full_runs(executors, path):
+    incremental, full = executors
+    rng = random.Random(f"edits-{path.stem}")
+    source = path.read_text()
+    assert incremental.run(source).ok
+    modes = []
+    for _ in range(5):
+        source = single_number_edit(source, rng)
+        got = incremental.run(source)
+        assert_same(got, full.run(source))
+        modes.append(got.mode)
+    if len(analyse(ast.parse(source)).body) > 2 * len({n for s in analyse(ast.parse(source)).body for n in s.names}):
+        return
+    if path.stem != "bowl":  # bowl is one lineage: every edit re-runs it all
+        assert "incremental" in modes
+
+
+@pytest.mark.parametrize("old, new, reruns", [
+    ("scale=[0.2, 0.2, 1.0]", "scale=[0.25, 0.2, 0.8]", 3),  # boolean operand
+    ("[0.3, -0.8, 0.0]", "[0.35, -0.7, 0.1]", 3),  # joined part
+    ("radius=0.05", "radius=0.03", 2),  # sweep profile
+    ("bevel(name='lone', width=0.1, segments=2)\n", "", 1),  # statement deleted
+    ("location=[3.0, 0.0, 0.0]", "location=[3.0, 0.5, 0.0]", 2),  # second of two duplicates
+    ("create_primitive(name='leg_b'", "create_primitive(name='leg_c'", 3),  # renamed part
+])
+def test_dependent_statements_equal_full_runs(executors, old, new, reruns):
+    incremental, full = executors
+    assert incremental.run(SYNTHETIC).ok
+    assert old in SYNTHETIC
+    edited = SYNTHETIC.replace(old, new)
+    if "leg_c" in new:
+        edited = edited.replace("'leg_b']", "'leg_c']")
+    got = incremental.run(edited)
+    assert got.mode == "incremental" and got.statements_run == reruns
+    assert_same(got, full.run(edited))
+
+
+def test_inserted_and_reordered_statements(executors):
+    incremental, full = executors
+    assert incremental.run(SYNTHETIC).ok
+    lines = SYNTHETIC.splitlines(keepends=True)
+    lines.insert(5, "create_primitive(name='extra', primitive_type='cone', location=[0.0, 2.0, 0.0])\n")
+    lines[10], lines[11] = lines[11], lines[10]  # hexagon after its sweep: now an error, in both modes
+    edited = "".join(lines)
+    got = incremental.run(edited)
+    assert got.mode == "incremental"
+    assert_same(got, full.run(edited))
+    assert not got.ok and got.error.type == "KeyError"
+    after_error = incremental.run(SYNTHETIC)
+    assert after_error.mode == "full" and after_error.ok
+
+
+def test_unanalysable_script_runs_fully_and_stays_correct(executors):
+    incremental, full = executors
+    script = SYNTHETIC + "size = 0.2\ncreate_primitive(name='var', scale=[size, size, size])\n"
+    assert incremental.run(script).ok
+    edited = script.replace("size = 0.2", "size = 0.3")
+    got = incremental.run(edited)
+    assert got.mode == "full" and got.statements_run == len(ast.parse(edited).body)
+    assert_same(got, full.run(edited))
+
+
+def test_unchanged_script_reuses_everything(executors):
+    incremental, _ = executors
+    first = incremental.run(SYNTHETIC)
+    again = incremental.run(SYNTHETIC.replace("delete_all()\n", "delete_all()\n\n# just a comment\n"))
+    assert again.mode == "incremental" and again.statements_run == 0
+    assert_same(again, first)

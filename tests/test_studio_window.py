@@ -1,0 +1,365 @@
+"""The studio window on the bundled demo, with the real executor, real Scintilla and real VTK under Xvfb."""
+
+from __future__ import annotations
+
+import ast
+import os
+import signal
+import time
+
+import numpy as np
+import pytest
+from PySide6.QtWidgets import QWidget
+
+from app import dialogs
+from app.demo import DEMO_SCRIPT
+from viewer.colors import BACKGROUND
+
+pytestmark = pytest.mark.gui
+
+RUN_TIMEOUT_MS = 60000
+
+
+class Answers:
+    """Stands in for every modal dialog: records the questions, answers from a script of replies."""
+
+    def __init__(self) -> None:
+        self.asked: list[tuple[str, str, str]] = []
+        self.replies: list[str] = []
+
+    def __call__(self, kind: str, title: str, text: str, buttons: tuple[str, ...]) -> str:
+        self.asked.append((kind, title, text))
+        return self.replies.pop(0) if self.replies else buttons[-1]
+
+
+@pytest.fixture(scope="module")
+def studio_home(tmp_path_factory):
+    home = tmp_path_factory.mktemp("studio_home")
+    old = os.environ.get("MESHCODER_STUDIO_HOME")
+    os.environ["MESHCODER_STUDIO_HOME"] = str(home)
+    yield home
+    if old is None:
+        os.environ.pop("MESHCODER_STUDIO_HOME", None)
+    else:
+        os.environ["MESHCODER_STUDIO_HOME"] = old
+
+
+@pytest.fixture(scope="module")
+def answers():
+    recorder = Answers()
+    dialogs.handler = recorder
+    yield recorder
+    dialogs.handler = None
+
+
+@pytest.fixture(scope="module")
+def window(qapp, studio_home, answers):
+    from app.runner import default_executor_factory
+    from app.window import StudioWindow
+
+    win = StudioWindow(executor_factory=default_executor_factory(timeout=3.0))
+    win.resize(1500, 850)
+    win.show()
+    done = []
+    win.scene_updated.connect(lambda: done.append(1))
+    win.start(demo=True)
+    deadline = time.monotonic() + 60
+    while not done and time.monotonic() < deadline:
+        qapp.processEvents()
+        time.sleep(0.01)
+    assert done, "the demo never produced meshes"
+    yield win
+    answers.replies[:] = ["discard"]
+    win.close()
+
+
+def _restore_demo(win, qtbot) -> None:
+    text = DEMO_SCRIPT.read_text(encoding="utf-8")
+    if win.editor.text() != text or win.last_result is None or not win.last_result.ok:
+        with qtbot.waitSignal(win.scene_updated, timeout=RUN_TIMEOUT_MS):
+            win.load_script_text(text, None)
+            win.run_now()
+
+
+def _non_background_fraction(image: np.ndarray) -> float:
+    background = np.array(BACKGROUND) * 255
+    return float((np.abs(image[..., :3].astype(float) - background).max(axis=2) > 30).mean())
+
+
+def _bounds(part) -> np.ndarray:
+    return np.stack([part.vertices.min(axis=0), part.vertices.max(axis=0)])
+
+
+def test_demo_opens_with_three_panes_showing_content(window, qtbot):
+    _restore_demo(window, qtbot)
+    assert len(window.parts) >= 10
+    assert window.parts_panel.names and set(window.parts_panel.names) == set(window.parts)
+    assert window.point_view.points is not None and len(window.point_view.points) == 16384
+    points_img, parts_img = window.point_view.grab_image(), window.part_view.grab_image()
+    assert _non_background_fraction(points_img) > 0.02
+    assert _non_background_fraction(parts_img) > 0.02
+    assert "create_primitive(name='seat_1'" in window.editor.text()
+    assert window.status_parts.text() == f"{len(window.parts)} parts"
+    assert window.status_time.text().endswith(" ms") and "triangles" in window.status_triangles.text()
+    # +Y is up in both views, and they share one camera while linked.
+    assert window.part_view.camera.up == pytest.approx((0, 1, 0), abs=0.35)
+    assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+
+
+def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    before = _bounds(window.parts["seat_1"])
+    literal = "scale=[0.25"
+    start = editor.text().encode().index(literal.encode()) + len("scale=[")
+    editor.setSel(start, start + len("0.25"))
+    QWidget.setFocus(editor)  # ScintillaEdit.setFocus(bool) shadows the Qt one
+    runs = window.runner.runs_started
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        qtbot.keyClicks(editor, "0.4")
+    qtbot.wait(2 * window.runner.debounce_ms)
+    assert window.runner.runs_started == runs + 1
+    assert "scale=[0.4, 0.025, 0.24]" in editor.text()
+    after = _bounds(window.parts["seat_1"])
+    assert after[1, 0] - after[0, 0] == pytest.approx(0.8, abs=1e-3)
+    assert before[1, 0] - before[0, 0] == pytest.approx(0.5, abs=1e-3)
+    assert after[:, 1] == pytest.approx(before[:, 1], abs=1e-4)
+
+
+def test_syntax_error_marks_its_line_keeps_meshes_and_fix_clears(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    meshes = dict(window.parts)
+    actors = window.part_view.part_names
+    line = editor.text().splitlines().index("# part_8: backrest") + 2
+    pos = editor.lineEndPosition(line - 1)
+    with qtbot.waitSignal(window.run_finished, timeout=RUN_TIMEOUT_MS) as blocker:
+        editor.insertText(pos, " +")
+    assert not blocker.args[0].ok and blocker.args[0].error.kind == "syntax"
+    assert editor.error_lines() == [line]
+    assert "SyntaxError" in editor.annotation(line)
+    assert f"line {line}" in window.status_message.text()
+    assert window.parts.keys() == meshes.keys() and window.part_view.part_names == actors
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        editor.setTargetRange(pos, pos + 2)
+        editor.replaceTarget(0, "")
+    assert editor.error_lines() == [] and editor.annotation(line) == ""
+
+
+def test_customizer_rewrites_exactly_one_literal_and_undo_restores(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    original = editor.text()
+    call = original.encode().index(b"create_primitive(name='backrest_8'")
+    editor.gotoPos(call + 5)
+    qtbot.waitUntil(lambda: window.customizer.site is not None and window.customizer.site.func == "create_primitive")
+    labels = [row.literal.label for row in window.customizer.rows]
+    assert "scale[1]" in labels and "rotation[0]" in labels
+    row = window.customizer.row("scale[1]")
+    assert row.literal.value == pytest.approx(0.08)
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        row.spin.setValue(0.12)
+    changed = editor.text()
+    assert changed == original.replace("scale=[0.2, 0.08, 0.012]", "scale=[0.2, 0.12, 0.012]")
+    constants = [(a.value, b.value) for a, b in zip(ast.walk(ast.parse(original)), ast.walk(ast.parse(changed)),
+                                                    strict=True) if isinstance(a, ast.Constant) and a.value != b.value]
+    assert constants == [(0.08, 0.12)]
+    height = _bounds(window.parts["backrest_8"])[:, 1]
+    assert height[1] - height[0] > 0.2
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        editor.undo()
+    assert editor.text() == original
+    # Integer arguments get integer controls.
+    editor.gotoPos(original.encode().index(b"bridge_edge_loops(") + 3)
+    qtbot.waitUntil(lambda: window.customizer.site.func == "bridge_edge_loops")
+    assert window.customizer.row("number_cuts").literal.integer
+    assert type(window.customizer.row("number_cuts").spin).__name__ == "QSpinBox"
+
+
+def test_slider_drag_drops_values_while_busy(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    editor.gotoPos(editor.text().encode().index(b"create_primitive(name='seat_1'") + 5)
+    qtbot.waitUntil(lambda: window.customizer.site is not None and window.customizer.site.func == "create_primitive")
+    row = window.customizer.row("scale[0]")
+    runs = window.runner.runs_started
+    row.slider.setSliderDown(True)
+    for pos in range(row.slider.value(), row.slider.value() + 200, 10):
+        row.slider.setSliderPosition(pos)  # emits sliderMoved, as a drag does
+    row.slider.setSliderDown(False)  # sliderReleased: the final value always lands
+    qtbot.waitUntil(lambda: not window.runner.busy, timeout=RUN_TIMEOUT_MS)
+    qtbot.wait(100)
+    qtbot.waitUntil(lambda: not window.runner.busy, timeout=RUN_TIMEOUT_MS)
+    assert 1 <= window.runner.runs_started - runs < 20
+    final = row.from_slider(row.slider.value())
+    assert f"scale=[{final:.4f}".rstrip("0") in editor.text()
+    assert window.last_result.ok
+
+
+def test_part_selection_syncs_code_and_3d_both_ways(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor, lines = window.editor, window.editor.text().splitlines()
+    # Part list -> code block selected and part outlined.
+    window.parts_panel.select_part("cushion_9", emit=True)
+    first = lines.index("# part_9: cushion") + 1
+    assert editor.lineFromPosition(editor.selectionStart()) + 1 == first
+    assert editor.lineFromPosition(editor.selectionEnd()) + 1 == first + 4
+    assert window.part_view.highlighted == {"cushion_9"}
+    # Cursor into a block -> that part highlighted in 3D and in the list.
+    editor.go_to_line(lines.index("# part_12: front stretcher") + 2)
+    qtbot.waitUntil(lambda: window.part_view.highlighted == {"front stretcher_12"})
+    assert window.parts_panel.selected_part() == "front stretcher_12"
+    # Click on a part in 3D -> its code.
+    view = window.part_view
+    centre = window.parts["backrest_8"].vertices.mean(axis=0)
+    renderer = view.renderer
+    renderer.SetWorldPoint(*centre, 1.0)
+    renderer.WorldToDisplay()
+    x, y, _ = renderer.GetDisplayPoint()
+    assert view.pick_at(int(x), int(y)) == "backrest_8"
+    interactor = view.iren.interactor
+    interactor.SetEventInformation(int(x), int(y))
+    interactor.InvokeEvent("LeftButtonPressEvent")
+    interactor.InvokeEvent("LeftButtonReleaseEvent")
+    backrest = lines.index("# part_8: backrest") + 1
+    assert editor.lineFromPosition(editor.selectionStart()) + 1 == backrest
+    assert window.part_view.highlighted == {"backrest_8"}
+
+
+def test_visibility_colour_and_overlay(window, qtbot):
+    _restore_demo(window, qtbot)
+    window.parts_panel.set_visible("seat_1", False)
+    assert not window.part_view.actor("seat_1").GetVisibility() and "seat_1" in window.hidden
+    window.parts_panel.set_visible("seat_1", True)
+    assert window.part_view.actor("seat_1").GetVisibility()
+    window.parts_panel.set_color("leg_2", (1.0, 0.0, 0.0))
+    assert tuple(window.part_view.actor("leg_2").prop.color) == pytest.approx((1.0, 0.0, 0.0))
+    with qtbot.waitSignal(window.overlay_updated, timeout=RUN_TIMEOUT_MS):
+        window.overlay_action.setChecked(True)
+    assert window.part_view.has_overlay and window.part_view.scalar_bars
+    # The points were sampled from this very script: every part fits its points closely.
+    assert set(window.chamfer) == set(window.parts)
+    assert max(window.chamfer.values()) < 1e-3
+    assert window.parts_panel.chamfer_text("seat_1") != ""
+    window.overlay_action.setChecked(False)
+    assert not window.part_view.has_overlay and window.parts_panel.chamfer_text("seat_1") == ""
+
+
+def test_killing_the_worker_mid_run_recovers(window, qtbot):
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    text = editor.text()
+    slow = text + "\nfor i in range(30000000):\n    pass\n"
+    window.load_script_text(slow, None)
+    window.run_now()
+    qtbot.waitUntil(lambda: window.runner.busy)
+    qtbot.wait(300)
+    os.kill(window.runner.executor.worker_pid, signal.SIGKILL)
+    with qtbot.waitSignal(window.run_finished, timeout=RUN_TIMEOUT_MS) as blocker:
+        pass
+    result = blocker.args[0]
+    assert not result.ok and result.error.kind == "crash"
+    assert editor.text() == slow and len(window.part_view.part_names) >= 10
+    assert "restarted" in window.status_message.text()
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        window.load_script_text(text, None)
+        window.run_now()
+    assert window.last_result.ok
+
+
+def test_endless_loop_times_out_and_ui_stays_responsive(window, qtbot):
+    _restore_demo(window, qtbot)
+    text = window.editor.text()
+    ticks: list[float] = []
+    from PySide6.QtCore import QTimer
+
+    timer = QTimer(interval=20)
+    timer.timeout.connect(lambda: ticks.append(time.monotonic()))
+    timer.start()
+    window.load_script_text(text + "\nwhile True:\n    pass\n", None)
+    with qtbot.waitSignal(window.run_finished, timeout=RUN_TIMEOUT_MS) as blocker:
+        window.run_now()
+    timer.stop()
+    assert blocker.args[0].error.kind == "timeout"
+    gaps = np.diff(ticks)
+    assert len(ticks) > 50 and gaps.max() < 0.5, f"GUI thread stalled for {gaps.max():.2f} s"
+    assert window.editor.error_lines() and "timeout" in window.status_message.text()
+    assert len(window.part_view.part_names) >= 10
+
+
+def test_export_every_format_round_trips(window, qtbot, tmp_path):
+    import trimesh
+
+    from app.export_dialog import ExportOptions
+
+    _restore_demo(window, qtbot)
+    parts = window.parts
+
+    def export(options: ExportOptions) -> list:
+        got = []
+        window.export(options, lambda paths, error: got.append((paths, error)))
+        qtbot.waitUntil(lambda: bool(got), timeout=RUN_TIMEOUT_MS)
+        assert got[0][1] is None, got[0][1]
+        return got[0][0]
+
+    all_v = np.concatenate([p.vertices for p in parts.values()])
+    low, high = all_v.min(axis=0), all_v.max(axis=0)
+    (glb,) = export(ExportOptions(tmp_path / "chair.glb"))
+    scene = trimesh.load(glb, force="scene")
+    node_names = set(scene.graph.nodes_geometry)
+    assert set(parts) <= node_names | set(scene.geometry)
+    assert scene.bounds == pytest.approx(np.stack([low, high]), abs=1e-4)
+    (obj,) = export(ExportOptions(tmp_path / "chair.obj"))
+    obj_scene = trimesh.load(obj, force="scene", group_material=False, split_object=True)
+    assert obj_scene.bounds == pytest.approx(np.stack([low, high]), abs=1e-4)
+    assert len(obj_scene.geometry) == len(parts)
+    for suffix in ("stl", "ply"):
+        (path,) = export(ExportOptions(tmp_path / f"chair.{suffix}"))
+        mesh = trimesh.load(path, force="mesh")
+        assert mesh.bounds == pytest.approx(np.stack([low, high]), abs=1e-4)
+    per_part = export(ExportOptions(tmp_path / "each" / "chair.stl", merged=False))
+    assert len(per_part) == len(parts)
+    seat = trimesh.load(tmp_path / "each" / "chair_seat_1.stl", force="mesh")
+    assert seat.bounds == pytest.approx(_bounds(parts["seat_1"]), abs=1e-4)
+    window.parts_panel.set_visible("cushion_9", False)
+    try:
+        (visible,) = export(ExportOptions(tmp_path / "visible.glb", only_visible=True))
+    finally:
+        window.parts_panel.set_visible("cushion_9", True)
+    names = set(trimesh.load(visible, force="scene").graph.nodes_geometry)
+    assert "cushion_9" not in names and "seat_1" in names
+    (blend,) = export(ExportOptions(tmp_path / "chair.blend"))
+    assert blend.read_bytes()[:7] == b"BLENDER"
+    shot = window.screenshot(tmp_path / "view.png")
+    assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_bad_point_file_gives_a_dialog_naming_it(window, answers, tmp_path):
+    bad = tmp_path / "broken.ply"
+    bad.write_text("this is not a ply file\n")
+    answers.asked.clear()
+    assert not window.open_points(bad)
+    kind, title, text = answers.asked[-1]
+    assert kind == "error" and str(bad) in text
+    assert window.point_view.points is not None  # the previous cloud stays
+
+
+def test_open_save_and_unsaved_prompt(window, answers, qtbot, tmp_path):
+    _restore_demo(window, qtbot)
+    path = tmp_path / "mine.py"
+    dialogs.file_handler = lambda mode, title, directory, filters: str(path)
+    try:
+        assert window.save_script_as()
+    finally:
+        dialogs.file_handler = None
+    assert path.read_text() == window.editor.text() and not window.is_modified()
+    assert window.recent_scripts.paths()[0] == str(path.resolve())
+    window.editor.insertText(0, "# edited\n")
+    assert window.is_modified() and window.windowTitle().startswith("mine.py*")
+    answers.replies[:] = ["cancel"]
+    assert not window.open_script(DEMO_SCRIPT)
+    assert window.editor.text().startswith("# edited")
+    answers.replies[:] = ["discard"]
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        assert window.open_script(path)
+    assert window.editor.text() == path.read_text()

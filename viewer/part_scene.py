@@ -1,0 +1,117 @@
+"""The part-mesh scene: one actor per part with its colour, visibility, highlight and name picking,
+plus the distance-coloured overlay of input points."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+from viewer.colors import DISTANCE_CMAP, HIGHLIGHT_EDGE
+from viewer.view import View3D, as_polydata
+
+OVERLAY = "__overlay__"
+
+
+class PartScene(View3D):
+    """Shows ``{name: (vertices, faces)}``; emits ``actor_clicked(name)`` when a part is clicked."""
+
+    def __init__(self, parent=None) -> None:
+        super().__init__(parent)
+        self._actors: dict[str, pv.Actor] = {}
+        self._colors: dict[str, tuple[float, float, float]] = {}
+        self._hidden: set[str] = set()
+        self._highlighted: set[str] = set()
+        self._overlay: pv.Actor | None = None
+
+    @property
+    def part_names(self) -> list[str]:
+        return list(self._actors)
+
+    def actor(self, name: str) -> pv.Actor:
+        return self._actors[name]
+
+    def set_parts(self, parts: dict[str, tuple[np.ndarray, np.ndarray]],
+                  colors: dict[str, tuple[float, float, float]]) -> None:
+        """Replace all part actors; the camera is kept after the first non-empty scene."""
+        for actor in self._actors.values():
+            self.remove_actor(actor, render=False)
+        self._actors.clear()
+        self.clear_pickable()
+        for name, (vertices, faces) in parts.items():
+            if len(faces) == 0:
+                continue
+            color = colors.get(name, (0.8, 0.8, 0.8))
+            actor = self.add_mesh(as_polydata(vertices, faces), color=color, smooth_shading=False,
+                                  name=f"part:{name}", render=False, reset_camera=False, pickable=True)
+            self._actors[name] = actor
+            self._colors[name] = color
+            self.register_pickable(actor, name)
+        self._hidden &= set(self._actors)
+        self._highlighted &= set(self._actors)
+        for name in self._actors:
+            self._style(name)
+        if self._actors and not self.camera_set_up:
+            self.view_y_up()
+        self.render()
+
+    def set_color(self, name: str, color: tuple[float, float, float]) -> None:
+        self._colors[name] = color
+        if name in self._actors:
+            self._actors[name].prop.color = color
+            self.render()
+
+    def set_visible(self, name: str, visible: bool) -> None:
+        (self._hidden.discard if visible else self._hidden.add)(name)
+        if name in self._actors:
+            self._style(name)
+            self.render()
+
+    def visible_parts(self) -> list[str]:
+        return [n for n in self._actors if n not in self._hidden]
+
+    def highlight(self, names: list[str]) -> None:
+        """Outline ``names`` (edges drawn in the highlight colour); an empty list clears it."""
+        old, self._highlighted = self._highlighted, set(names) & set(self._actors)
+        for name in old ^ self._highlighted:
+            self._style(name)
+        self.render()
+
+    @property
+    def highlighted(self) -> set[str]:
+        return set(self._highlighted)
+
+    def _style(self, name: str) -> None:
+        actor = self._actors[name]
+        actor.SetVisibility(name not in self._hidden)
+        prop = actor.prop
+        lit = name in self._highlighted
+        prop.show_edges = lit
+        prop.edge_color = HIGHLIGHT_EDGE
+        prop.line_width = 1.5 if lit else 1.0
+        prop.ambient = 0.35 if lit else 0.0
+
+    # overlay
+    def set_overlay(self, points: np.ndarray, distances: np.ndarray, clim: tuple[float, float]) -> None:
+        """Input points coloured by their distance to the reconstructed surface, with a colour bar."""
+        self.clear_overlay(render=False)
+        cloud = pv.PolyData(np.asarray(points, dtype=np.float32))
+        cloud["distance"] = np.asarray(distances, dtype=np.float32)
+        self._overlay = self.add_mesh(cloud, scalars="distance", cmap=DISTANCE_CMAP, clim=clim, point_size=3,
+                                      render_points_as_spheres=False, name=OVERLAY, render=False, reset_camera=False,
+                                      pickable=False, scalar_bar_args={"title": "distance", "color": "white",
+                                                                       "vertical": True, "position_x": 0.86,
+                                                                       "position_y": 0.1, "height": 0.8})
+        self.render()
+
+    def clear_overlay(self, render: bool = True) -> None:
+        if self._overlay is not None:
+            self.remove_actor(self._overlay, render=False)
+            self._overlay = None
+            for title in list(self.scalar_bars.keys()):
+                self.remove_scalar_bar(title, render=False)
+        if render:
+            self.render()
+
+    @property
+    def has_overlay(self) -> bool:
+        return self._overlay is not None

@@ -1,0 +1,116 @@
+"""A pyvista Qt view with a Y-up camera, camera linking, screenshots and click/hover picking of actors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+from PySide6.QtCore import QTimer, Signal
+from pyvistaqt import QtInteractor
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkPropPicker
+
+from viewer.colors import BACKGROUND
+
+_CLICK_SLOP = 4  # pixels the mouse may move between press and release for a click
+
+
+class View3D(QtInteractor):
+    """Base of the point and part views. ``actor_clicked``/``actor_hovered`` carry the picked actor's name."""
+
+    actor_clicked = Signal(str)
+    actor_hovered = Signal(str)
+
+    def __init__(self, parent=None) -> None:
+        super().__init__(parent)
+        self.set_background(BACKGROUND)
+        self.add_axes(interactive=False, line_width=2, color="white")
+        self._linked: View3D | None = None
+        self._press: tuple[int, int] | None = None
+        self._hover_timer = QTimer(self, singleShot=True, interval=80)
+        self._hover_timer.timeout.connect(self._hover_pick)
+        self._hovered = ""
+        self._picker = vtkPropPicker()
+        self._pickable: dict[int, str] = {}  # id(vtk actor) -> name
+        self.iren.add_observer("LeftButtonPressEvent", self._on_press)
+        self.iren.add_observer("LeftButtonReleaseEvent", self._on_release)
+        self.iren.add_observer("MouseMoveEvent", lambda *_: self._hover_timer.start())
+        self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
+        self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
+        self.camera_set_up = False
+
+    # camera
+    def view_y_up(self, bounds: tuple[float, ...] | None = None) -> None:
+        """Look at the scene from the front-right, above, with +Y up (scripts are Y-up)."""
+        self.view_vector((1.0, 0.7, 1.6), viewup=(0.0, 1.0, 0.0), render=False)
+        self.reset_camera(render=False, bounds=bounds)
+        self.camera_set_up = True
+
+    def link_camera(self, other: View3D) -> None:
+        """Share one camera with ``other``: moving either view moves both."""
+        other.renderer.SetActiveCamera(self.renderer.GetActiveCamera())
+        self._linked, other._linked = other, self
+        other.render()
+
+    def unlink_camera(self) -> None:
+        other = self._linked
+        if other is None:
+            return
+        camera = vtkCamera()
+        camera.DeepCopy(self.renderer.GetActiveCamera())
+        other.renderer.SetActiveCamera(camera)
+        self._linked = other._linked = None
+
+    @property
+    def linked(self) -> View3D | None:
+        return self._linked
+
+    def _render_linked(self) -> None:
+        if self._linked is not None:
+            self._linked.render()
+
+    # picking
+    def register_pickable(self, actor, name: str) -> None:
+        self._pickable[id(actor)] = name
+
+    def clear_pickable(self) -> None:
+        self._pickable.clear()
+
+    def pick_at(self, x: int, y: int) -> str:
+        """Name of the registered actor under VTK display position (x, y), or ""."""
+        if not self._pickable:
+            return ""
+        self._picker.Pick(x, y, 0, self.renderer)
+        prop = self._picker.GetViewProp()
+        return self._pickable.get(id(prop), "") if prop is not None else ""
+
+    def _on_press(self, *_) -> None:
+        self._press = self.iren.interactor.GetEventPosition()
+
+    def _on_release(self, *_) -> None:
+        pos = self.iren.interactor.GetEventPosition()
+        if self._press is not None and max(abs(pos[0] - self._press[0]), abs(pos[1] - self._press[1])) <= _CLICK_SLOP:
+            name = self.pick_at(*pos)
+            if name:
+                self.actor_clicked.emit(name)
+        self._press = None
+
+    def _hover_pick(self) -> None:
+        name = self.pick_at(*self.iren.interactor.GetEventPosition())
+        if name != self._hovered:
+            self._hovered = name
+            self.setToolTip(name)
+            self.actor_hovered.emit(name)
+
+    # output
+    def grab_image(self) -> np.ndarray:
+        """The rendered view as an (H, W, 3) uint8 array."""
+        self.render()
+        return np.asarray(self.screenshot(return_img=True))
+
+    def save_png(self, path: str) -> None:
+        self.render()
+        self.screenshot(path)
+
+
+def as_polydata(vertices: np.ndarray, faces: np.ndarray) -> pv.PolyData:
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    return pv.PolyData.from_regular_faces(np.asarray(vertices, dtype=np.float32), faces)
