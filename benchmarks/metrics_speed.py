@@ -26,7 +26,7 @@ def timed(func, repeat: int = 3) -> tuple[float, object]:
     return best, value
 
 
-def brute_nn_sq(a: np.ndarray, b: np.ndarray, chunk: int = 2048) -> np.ndarray:
+def brute_nn_sq(a: np.ndarray, b: np.ndarray, chunk: int = 256) -> np.ndarray:
     """Squared distance from each row of a to its nearest row of b, all pairs in chunks."""
     b_sq = (b ** 2).sum(axis=1)
     out = np.empty(len(a))
@@ -40,7 +40,7 @@ def brute_nn_sq(a: np.ndarray, b: np.ndarray, chunk: int = 2048) -> np.ndarray:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=100_000, help="points per cloud (default 100000)")
-    parser.add_argument("--subsample", type=int, default=5_000, help="baseline query points (default 5000)")
+    parser.add_argument("--subsample", type=int, default=2_000, help="baseline query points (default 2000)")
     args = parser.parse_args()
 
     sphere = trimesh.creation.icosphere(subdivisions=5, radius=0.5)  # 20480 triangles
@@ -51,9 +51,9 @@ def main() -> None:
 
     t_cd, cd = timed(lambda: chamfer_distance(a, b))
     sub = args.subsample
-    t_brute, _ = timed(lambda: brute_nn_sq(a[:sub], b), repeat=1)
+    t_brute, brute_sq = timed(lambda: brute_nn_sq(a[:sub], b), repeat=1)
     t_brute_full = t_brute * 2 * len(a) / sub  # both directions, every query point
-    check = brute_nn_sq(a[:sub], b).mean()
+    check = brute_sq.mean()
     print(f"chamfer 2 x {args.points} points (cKDTree): {t_cd * 1e3:8.1f} ms   cd={cd:.6g}")
     print(f"  brute-force numpy NN, extrapolated from {sub} queries: {t_brute_full * 1e3:8.1f} ms"
           f"   speed-up x{t_brute_full / t_cd:.1f}   (subsample mean a->b {check:.6g})")
@@ -63,14 +63,15 @@ def main() -> None:
         t_iou, (iou, mode) = timed(lambda x=x, y=y: voxel_iou(x, y, resolution=32))
         print(f"voxel IoU 32^3, {name}: {t_iou * 1e3:8.1f} ms   iou={iou:.4f} mode={mode}")
 
-    queries = np.random.default_rng(2).normal(scale=0.4, size=(20_000, 3))
+    # Scan-like queries: surface samples with noise, as when measuring a point cloud against a mesh.
+    queries = a[:20_000] + np.random.default_rng(2).normal(scale=0.01, size=(20_000, 3))
     t_pm, dist = timed(lambda: point_to_mesh_distance(queries, sphere.vertices, sphere.faces), repeat=1)
     tri = sphere.vertices[sphere.faces]
     few = 200
     start = time.perf_counter()
     brute = np.array([_point_triangle_distance(np.repeat(p[None], len(tri), 0), tri).min() for p in queries[:few]])
     t_pm_brute = (time.perf_counter() - start) * len(queries) / few
-    print(f"point-to-mesh, 20000 points x {len(tri)} triangles: {t_pm * 1e3:8.1f} ms   "
+    print(f"point-to-mesh, 20000 near-surface points x {len(tri)} triangles: {t_pm * 1e3:8.1f} ms   "
           f"brute force (extrapolated from {few}): {t_pm_brute * 1e3:8.1f} ms   speed-up x{t_pm_brute / t_pm:.1f}"
           f"   max |diff| {np.abs(dist[:few] - brute).max():.2g}")
 

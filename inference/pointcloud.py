@@ -8,8 +8,10 @@ naming the file and what is wrong.
 
 from __future__ import annotations
 
+import io
 import re
 import struct
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -212,6 +214,14 @@ def _read_text_rows(path: Path, text: str, widths: tuple[int, ...], what: str,
 
     ``first_line`` is the file line number of the first line of ``text``, for messages.
     """
+    try:  # numpy's C parser for well-formed text; the line-by-line pass below explains any failure
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # an empty table warns; it is reported below
+            table = np.loadtxt(io.StringIO(text.replace(",", " ")), comments="#", ndmin=2, dtype=np.float64)
+        if table.size and table.shape[1] in widths:
+            return table, table.shape[1]
+    except ValueError:
+        pass
     rows: list[list[str]] = []
     width = None
     for number, line in enumerate(text.splitlines(), start=first_line):

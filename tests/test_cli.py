@@ -115,6 +115,8 @@ def test_run_bad_input_exit_2(work):
     (work / "latin1.py").write_bytes(b"# caf\xe9\n")
     done = meshcoder("run", "latin1.py", cwd=work)
     assert done.returncode == 2 and "latin1.py: not a UTF-8 text file" in done.stderr
+    done = meshcoder("run", "table.py", "-o", "table.py/inside.glb", cwd=work)
+    assert done.returncode == 2 and "inside.glb: cannot create its folder" in done.stderr
     done = meshcoder("run", "table.py", "--timeout", "-3", cwd=work)
     assert done.returncode == 2 and "expected a positive number" in done.stderr
 
@@ -188,10 +190,21 @@ def test_metrics_shifted_cubes(work):
     assert scaled["cd"] == pytest.approx(4 * expected, rel=1e-5) and scaled["iou"] == 0.25
 
 
+def test_metrics_normalize_each_ignores_frame(work):
+    _box_file(work / "small.obj", [0, 0, 0], [1, 0.5, 0.25])
+    _box_file(work / "big.obj", [10, 10, 10], [13, 11.5, 10.75])  # the same box, 3x larger and moved
+    each = _metrics(work, "small.obj", "big.obj", "--points", "5000", "--normalize", "each")
+    assert each["cd"] < 1e-10 and each["iou"] == 1.0
+    shared = _metrics(work, "small.obj", "big.obj", "--points", "5000")
+    assert shared["cd"] > 100 and shared["iou"] == 0.0
+
+
 def test_metrics_identical_and_point_clouds(work, table_glb):
     glb, _ = table_glb
     same = _metrics(work, glb, glb, "--points", "5000", "--voxels", "16")
     assert same["cd"] == 0.0 and (same["iou"], same["iou_mode"]) == (1.0, "solid")
+    twice = _metrics(work, "table.py", "table.py", "--points", "5000")  # two runs of one shared worker
+    assert twice["cd"] == 0.0 and (twice["iou"], twice["iou_mode"]) == (1.0, "solid")
     script_vs_glb = _metrics(work, "table.py", glb, "--points", "20000")
     assert script_vs_glb["iou"] == 1.0 and script_vs_glb["cd"] < 1e-3
     mesh = trimesh.load(glb, force="mesh")
@@ -202,11 +215,29 @@ def test_metrics_identical_and_point_clouds(work, table_glb):
     assert cloud["cd"] < 1e-3
 
 
+def _reference_examples() -> Path | None:
+    for shared in (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared")):
+        if (shared / "reference" / "meshcoder_examples").is_dir():
+            return shared / "reference" / "meshcoder_examples"
+    return None
+
+
+@pytest.mark.skipif(_reference_examples() is None, reason="reference data folder (../shared) not present")
+def test_metrics_reference_bowl_program_matches_its_mesh(work):
+    # The reference GLB sits in another frame (offset), so each shape is normalised by its own box.
+    examples = _reference_examples()
+    result = _metrics(work, examples / "bowl.py", examples / "bowl.glb", "--points", "20000", "--normalize", "each")
+    assert result["iou"] > 0.9 and result["cd"] < 1e-4, result
+
+
 def test_metrics_bad_inputs(work):
-    (work / "empty.xyz").write_text("1 2 3\n4 5\n")
-    done = meshcoder("metrics", "empty.xyz", "missing.obj", cwd=work)
-    assert done.returncode == 2 and "empty.xyz: line 2: wrong column count" in done.stderr
+    (work / "ragged.xyz").write_text("1 2 3\n4 5\n")
     _box_file(work / "unit.off", [0, 0, 0], [1, 1, 1])
+    done = meshcoder("metrics", "ragged.xyz", "missing.obj", cwd=work)  # both checked before loading either
+    assert done.returncode == 2 and "missing.obj: no such file" in done.stderr
+    done = meshcoder("metrics", "unit.off", "ragged.xyz", cwd=work)
+    assert done.returncode == 2 and "ragged.xyz: line 2: wrong column count" in done.stderr
+    assert "Traceback" not in done.stderr
     done = meshcoder("metrics", "unit.off", "notes.docx", cwd=work)
     assert done.returncode == 2 and "notes.docx: unknown input suffix '.docx'" in done.stderr
     done = meshcoder("metrics", "unit.off", "unit.off", "--normalize", "unit", cwd=work)

@@ -71,7 +71,8 @@ def test_each_full_run_starts_from_a_clean_scene(ex):
 
 
 def test_script_error_reports_line_of_the_script(ex):
-    res = ex.run("from bpy_lib import *\ndelete_all()\n\ncreate_primitive(name='a')\nbevel(name='missing', width=0.1)\n")
+    res = ex.run("from bpy_lib import *\ndelete_all()\n\n"
+                 "create_primitive(name='a')\nbevel(name='missing', width=0.1)\n")
     assert not res.ok
     assert res.error.kind == "script" and res.error.type == "KeyError"
     assert res.error.line == 5 and "missing" in res.error.message

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from shape_api.executor import Executor, Result
+from shape_api.executor.edits import single_number_edit
 from shape_api.executor.incremental import Baseline, analyse, base_name, next_baseline, plan_update
 
 
@@ -84,7 +85,8 @@ def test_duplicates_share_a_lineage():
 ])
 def test_unanalysable_scripts(body, why):
     analysis = analyse(ast.parse("from bpy_lib import *\ndelete_all()\n" + body + "\n"))
-    assert not analysis.analysable and why in analysis.reason and "line 3" in analysis.reason
+    line = 2 + len(body.splitlines()) if "delete_all" in body else 3
+    assert not analysis.analysable and why in analysis.reason and analysis.reason.startswith(f"line {line}:")
 
 
 def test_pure_arguments_are_allowed():
@@ -106,7 +108,8 @@ def test_plan_rebuilds_only_touched_lineages():
     assert plan.indices == (5, 6, 7) and set(plan.teardown) == {"legs", "leg_a", "leg_b"}
     plan = _plan(SYNTHETIC, SYNTHETIC.replace("bevel(name='lone', width=0.1, segments=2)\n", ""))
     assert plan.indices == (10,) and plan.teardown == ("lone",)  # deleting a statement rebuilds its lineage
-    plan = _plan(SYNTHETIC, SYNTHETIC.replace("create_primitive(name='box'", "  # a comment\ncreate_primitive(name='box'"))
+    commented = SYNTHETIC.replace("create_primitive(name='box'", "  # a comment\ncreate_primitive(name='box'")
+    plan = _plan(SYNTHETIC, commented)
     assert plan.indices == () and plan.teardown == ()
 
 
@@ -115,6 +118,18 @@ def test_plan_falls_back_to_full_run():
     assert _plan(SYNTHETIC, SYNTHETIC + "x = 1\n") is None
     one_lineage = "create_primitive(name='a')\nbevel(name='a', width=0.1)\n"
     assert _plan(one_lineage, one_lineage.replace("0.1", "0.2")) is None  # everything re-runs anyway
+
+
+def test_single_number_edit_changes_one_number():
+    source = "create_primitive(name='a', location=[0.5, -2, 0.0], scale=[1, 1, 1])\n"
+    for seed in range(20):
+        edited = single_number_edit(source, random.Random(seed))
+        old, new = ast.parse(source).body[0].value, ast.parse(edited).body[0].value
+        diffs = [(a.value, b.value) for a, b in zip(ast.walk(old), ast.walk(new), strict=True)
+                 if isinstance(a, ast.Constant) and a.value != b.value]
+        assert len(diffs) == 1 and edited == single_number_edit(source, random.Random(seed))
+    with pytest.raises(ValueError, match="no numeric"):
+        single_number_edit("delete_all()\n", random.Random(0))
 
 
 def test_next_baseline_refuses_unpredicted_objects():
@@ -139,24 +154,15 @@ def assert_same(a: Result, b: Result) -> None:
     assert list(a.parts) == list(b.parts)
     for name, part in a.parts.items():
         np.testing.assert_allclose(part.vertices, b.parts[name].vertices, atol=1e-6, err_msg=name)
-        np.testing.assert_array_equal(part.faces, b.parts[name].faces, err_msg=name)
+        # Same triangles; their order may differ (Blender's bevel orders faces by run history).
+        np.testing.assert_array_equal(_triangle_set(part.faces), _triangle_set(b.parts[name].faces), err_msg=name)
 
 
-def single_number_edit(source: str, rng: random.Random) -> str:
-    """Change one numeric literal of a call argument (ints by ±1, floats by up to ±30 %)."""
-    body = [n for n in ast.parse(source).body if isinstance(n, ast.Expr) and isinstance(n.value, ast.Call)
-            and n.value.args + n.value.keywords]
-    constants = [c for stmt in body for c in ast.walk(stmt) if isinstance(c, ast.Constant)
-                 and type(c.value) in (int, float) and c.lineno == c.end_lineno]
-    node = rng.choice(constants)
-    if isinstance(node.value, int):
-        new = repr(node.value + rng.choice((-1, 1)))
-    else:
-        new = repr(round(node.value * (1 + rng.uniform(-0.3, 0.3)) + (0.01 if node.value == 0 else 0), 4))
-    lines = source.splitlines(keepends=True)
-    line = lines[node.lineno - 1]
-    lines[node.lineno - 1] = line[:node.col_offset] + new + line[node.end_col_offset:]
-    return "".join(lines)
+def _triangle_set(faces: np.ndarray) -> np.ndarray:
+    """Triangles rotated to start at their lowest index (orientation kept), sorted."""
+    first = np.argmin(faces, axis=1)
+    rolled = np.stack([faces[np.arange(len(faces)), (first + i) % 3] for i in range(3)], axis=1)
+    return rolled[np.lexsort(rolled.T[::-1])]
 
 
 @pytest.mark.skipif(not REFERENCE, reason="reference scripts (../shared) not available")
@@ -167,15 +173,24 @@ def test_reference_scripts_random_edits_equal_full_runs(executors, path):
     source = path.read_text()
     assert incremental.run(source).ok
     modes = []
-    for _ in range(5):
-        source = single_number_edit(source, rng)
-        got = incremental.run(source)
-        assert_same(got, full.run(source))
+    for _ in range(6):
+        edited = single_number_edit(source, rng)
+        got = incremental.run(edited)
+        assert_same(got, full.run(edited))
         modes.append(got.mode)
-    if len(analyse(ast.parse(source)).body) > 2 * len({n for s in analyse(ast.parse(source)).body for n in s.names}):
-        return
-    if path.stem != "bowl":  # bowl is one lineage: every edit re-runs it all
+        if got.ok:  # like a user, keep editing from the last version that worked
+            source = edited
+    if _lineages(source) > 1:  # with a single lineage every edit re-runs everything, as a full run
         assert "incremental" in modes
+
+
+def _lineages(source: str) -> int:
+    groups: list[set[str]] = []
+    for statement in analyse(ast.parse(source)).body:
+        touching = [g for g in groups if g & statement.names]
+        merged = set(statement.names).union(*touching)
+        groups = [g for g in groups if not g & statement.names] + [merged]
+    return len(groups)
 
 
 @pytest.mark.parametrize("old, new, reruns", [
@@ -202,15 +217,24 @@ def test_inserted_and_reordered_statements(executors):
     incremental, full = executors
     assert incremental.run(SYNTHETIC).ok
     lines = SYNTHETIC.splitlines(keepends=True)
+    lines[8:10], lines[10:12] = lines[10:12], lines[8:10]  # swap two independent parts (hex+rail, lone+bevel)
     lines.insert(5, "create_primitive(name='extra', primitive_type='cone', location=[0.0, 2.0, 0.0])\n")
-    lines[10], lines[11] = lines[11], lines[10]  # hexagon after its sweep: now an error, in both modes
     edited = "".join(lines)
     got = incremental.run(edited)
-    assert got.mode == "incremental"
+    assert got.ok and got.mode == "incremental" and "extra" in got.parts
     assert_same(got, full.run(edited))
-    assert not got.ok and got.error.type == "KeyError"
-    after_error = incremental.run(SYNTHETIC)
-    assert after_error.mode == "full" and after_error.ok
+
+
+def test_failed_incremental_edit_reports_like_a_full_run(executors):
+    incremental, full = executors
+    assert incremental.run(SYNTHETIC).ok
+    lines = SYNTHETIC.splitlines(keepends=True)
+    lines[8], lines[9] = lines[9], lines[8]  # the sweep now runs before its profile exists
+    edited = "".join(lines)
+    got = incremental.run(edited)
+    assert not got.ok and got.error.type == "KeyError" and got.error.line == 9
+    assert_same(got, full.run(edited))
+    assert incremental.run(SYNTHETIC).mode == "full"  # no baseline after a failure
 
 
 def test_unanalysable_script_runs_fully_and_stays_correct(executors):

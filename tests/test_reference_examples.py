@@ -147,3 +147,19 @@ def test_reference_example_reproduces_glb(example, shared_dir, blender_scene, mo
     assert whole <= TARGET_CD, f"{example}: whole-object normalized CD {whole:.2e}"
     bad = {n: s for n, s in scores.items() if s > TARGET_CD}
     assert not bad, f"{example}: parts above {TARGET_CD}: {bad}"
+
+
+def test_blender_addon_offers_bpy_lib(blender_scene, monkeypatch, tmp_path):
+    from shape_api import blender_addon
+
+    monkeypatch.delitem(sys.modules, "bpy_lib", raising=False)
+    blender_addon.register()
+    try:
+        assert sys.modules["bpy_lib"] is bpy_lib
+        script = "from bpy_lib import *\ndelete_all()\ncreate_primitive('box', 'cube', scale=[0.5, 0.5, 0.5])\n"
+        assert list(run_example(script)) == ["box"]
+    finally:
+        blender_addon.unregister()
+    assert "bpy_lib" not in sys.modules
+    with pytest.raises(ImportError, match="no shape_api/bpy_lib"):
+        blender_addon.install(tmp_path)

@@ -59,6 +59,14 @@ def test_first_violation_by_line_is_reported():
     assert info.value.line == 2 and "eval" in info.value.message
 
 
+def test_memoised_check_keeps_line_numbers():
+    for prefix in ("", "x = 1\n\n", "def f():\n    return 1\n"):
+        script = prefix + "y = 2\nz = [1,\n     ().__class__]\n"
+        with pytest.raises(SandboxViolation) as info:
+            check_script(ast.parse(script), script)
+        assert info.value.line == prefix.count("\n") + 3 and "__class__" in info.value.message
+
+
 def test_reference_style_script_passes():
     check_script(ast.parse(HEADER + "import math, random, copy, bmesh, mathutils\nimport numpy as np\n"
                            "from shape_api.bpy_lib import create_primitive\nfrom mathutils import Vector\n"

@@ -67,8 +67,8 @@ class Stages:
     """A progress bar over named stages on stderr; silent when stderr is not a terminal."""
 
     def __init__(self, stages: list[str]) -> None:
-        self._bar = tqdm(total=len(stages), file=sys.stderr, disable=None, leave=False,
-                         bar_format="{desc} [{n_fmt}/{total_fmt}] {elapsed}")
+        self._bar = tqdm(total=len(stages), desc=stages[0] if stages else "", file=sys.stderr, disable=None,
+                         leave=False, bar_format="{desc} [{n_fmt}/{total_fmt}] {elapsed}")
         self._started = False
 
     def next(self, label: str) -> None:

@@ -62,28 +62,54 @@ def merge_parts(parts: dict) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(vertices), np.concatenate(faces).astype(np.int32)
 
 
-def load_geometry(path: Path, timeout: float = 60.0, trusted: bool = False) -> Geometry:
-    """The geometry of a mesh file, point file or shape program."""
-    input_file(path, SOURCE_SUFFIXES, "input")
-    if path.suffix.lower() in SCRIPT_SUFFIXES:
-        from shape_api.executor import Executor
+class GeometryLoader:
+    """Loads mesh files, point files and shape programs; programs share one executor, started when first needed."""
 
+    def __init__(self, timeout: float = 60.0, trusted: bool = False) -> None:
+        self.timeout = timeout
+        self.trusted = trusted
+        self._executor = None
+
+    def check(self, path: Path) -> Path:
+        """``path`` if it exists with a supported suffix (cheap, before any slow loading)."""
+        return input_file(path, SOURCE_SUFFIXES, "input")
+
+    def load(self, path: Path) -> Geometry:
+        self.check(path)
+        if path.suffix.lower() in SCRIPT_SUFFIXES:
+            return self._run(path)
+        try:
+            if is_mesh_file(path):
+                vertices, faces = load_mesh(path)
+                return Geometry(vertices, faces)
+            cloud = read_cloud(path)
+        except PointCloudError as exc:
+            raise InputError(str(exc)) from None
+        except OSError as exc:
+            raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
+        return Geometry(cloud.points, None, cloud.normals)
+
+    def _run(self, path: Path) -> Geometry:
         source = read_script(path)
-        with Executor(timeout=timeout, trusted=trusted, incremental=False) as executor:
-            result = run_script(executor, path, source)
+        if self._executor is None:
+            from shape_api.executor import Executor
+
+            self._executor = Executor(timeout=self.timeout, trusted=self.trusted, incremental=False)
+        result = run_script(self._executor, path, source)
         if not result.parts:
             raise ScriptFailed(f"{path}: the program left no mesh objects in the scene")
         vertices, faces = merge_parts(result.parts)
         if len(faces) == 0:
             raise ScriptFailed(f"{path}: the program's meshes have no faces")
         return Geometry(vertices, faces)
-    try:
-        if is_mesh_file(path):
-            vertices, faces = load_mesh(path)
-            return Geometry(vertices, faces)
-        cloud = read_cloud(path)
-    except PointCloudError as exc:
-        raise InputError(str(exc)) from None
-    except OSError as exc:
-        raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
-    return Geometry(cloud.points, None, cloud.normals)
+
+    def close(self) -> None:
+        if self._executor is not None:
+            self._executor.close()
+            self._executor = None
+
+    def __enter__(self) -> GeometryLoader:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

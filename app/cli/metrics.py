@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from app.cli._common import Stages, positive_float, positive_int
-from app.cli._geometry import Geometry, load_geometry
+from app.cli._geometry import Geometry, GeometryLoader
 
 
 def register(subparsers) -> None:
@@ -27,9 +27,10 @@ def register(subparsers) -> None:
                              "files with more are subsampled")
     parser.add_argument("--voxels", type=positive_int, default=32, metavar="R",
                         help="voxel grid resolution along the longest side (default: 32)")
-    parser.add_argument("--normalize", choices=("bbox", "none"), default="bbox",
+    parser.add_argument("--normalize", choices=("bbox", "each", "none"), default="bbox",
                         help="bbox (default): map both shapes by A's bounding box (centre, longest side 2), "
-                             "the paper's normalised CD; none: raw coordinates")
+                             "the paper's normalised CD; each: map each shape by its own bounding box (for "
+                             "shapes stored in different frames); none: raw coordinates")
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="sampling seed (default: 0)")
     parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
                         help="time limit for each shape program, seconds (default: 60)")
@@ -41,13 +42,17 @@ def handle(args: argparse.Namespace) -> int:
     from inference.metrics import bbox_frame, chamfer_distance, voxel_iou
 
     with Stages(["loading A", "loading B", "sampling", "chamfer", "voxel IoU"]) as stages:
-        shapes = []
-        for label, path in (("A", args.a), ("B", args.b)):
-            stages.next(f"loading {label}: {path.name}")
-            shapes.append(load_geometry(path, timeout=args.timeout, trusted=args.trusted))
-        if args.normalize == "bbox":
-            centre, scale = bbox_frame(shapes[0].vertices)
-            shapes = [Geometry((g.vertices - centre) * scale, g.faces) for g in shapes]
+        with GeometryLoader(timeout=args.timeout, trusted=args.trusted) as loader:
+            loader.check(args.a)
+            loader.check(args.b)
+            shapes = []
+            for label, path in (("A", args.a), ("B", args.b)):
+                stages.next(f"loading {label}: {path.name}")
+                shapes.append(loader.load(path))
+        if args.normalize != "none":
+            frames = [bbox_frame(g.vertices if args.normalize == "each" else shapes[0].vertices) for g in shapes]
+            shapes = [Geometry((g.vertices - centre) * scale, g.faces)
+                      for g, (centre, scale) in zip(shapes, frames, strict=True)]
         stages.next(f"sampling {args.points} points")
         clouds = [_points(g, args.points, args.seed) for g in shapes]
         stages.next("chamfer distance")

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from app.cli._common import ScriptFailed, Stages, output_file, positive_float
+from app.cli._common import InputError, ScriptFailed, Stages, output_file, positive_float
 from app.cli._geometry import read_script, run_script
 
 OUTPUT_SUFFIXES = (".glb", ".obj", ".stl", ".ply", ".blend")
@@ -45,12 +45,15 @@ def handle(args: argparse.Namespace) -> int:
         _forward(result, sys.stderr if args.json else sys.stdout)
         if out is not None:
             stages.next(f"writing {out.name}")
-            if out.suffix.lower() == ".blend":
-                executor.save_blend(out)
-            elif not result.parts:
+            if not result.parts and out.suffix.lower() != ".blend":
                 raise ScriptFailed(f"{args.script}: the program left no mesh objects, nothing to write to {out}")
-            else:
-                export_parts(result.parts, out)
+            try:
+                if out.suffix.lower() == ".blend":
+                    executor.save_blend(out)
+                else:
+                    export_parts(result.parts, out)
+            except (OSError, RuntimeError) as exc:  # save_blend reports a refused write as RuntimeError
+                raise InputError(f"{out}: cannot be written ({getattr(exc, 'strerror', None) or exc})") from None
     summary = _summary(result)
     if args.json:
         print(json.dumps(summary))

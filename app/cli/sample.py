@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from app.cli._common import InputError, Stages, output_file, positive_float, positive_int
-from app.cli._geometry import load_geometry
+from app.cli._geometry import GeometryLoader
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
 
@@ -39,7 +39,8 @@ def handle(args: argparse.Namespace) -> int:
     out = output_file(args.output, OUTPUT_SUFFIXES, "output")
     with Stages(["loading", "sampling", "writing"]) as stages:
         stages.next(f"loading {args.input.name}")
-        geometry = load_geometry(args.input, timeout=args.timeout, trusted=args.trusted)
+        with GeometryLoader(timeout=args.timeout, trusted=args.trusted) as loader:
+            geometry = loader.load(args.input)
         stages.next(f"sampling {args.points} points")
         if geometry.is_mesh:
             try:
@@ -51,7 +52,10 @@ def handle(args: argparse.Namespace) -> int:
         else:
             cloud = _subsample(args, PointCloud(geometry.vertices, geometry.normals))
         stages.next(f"writing {out.name}")
-        save_points(out, cloud)
+        try:
+            save_points(out, cloud)
+        except OSError as exc:
+            raise InputError(f"{out}: cannot be written ({exc.strerror or exc})") from None
     print(f"wrote {len(cloud)} points{' with normals' if cloud.normals is not None else ''} to {out}")
     return 0
 

@@ -73,3 +73,18 @@ def sample_gallery(samples: Sequence, path: str | Path, title: str = "", columns
     meshes = [(f"seed {s.seed}, {len(s.part_names)} part{'s' * (len(s.part_names) > 1)}", s.vertices, s.faces)
               for s in samples]
     return render_grid(meshes, path, title, columns)
+
+
+def write_galleries(out: str | Path, executor, n: int = 8, seed: int = 0) -> list[Path]:
+    """One grid per part family (``parts_<family>.png``) and per object category (``objects_<category>.png``)."""
+    from inference.synthesis.pipeline import executor_runner, generators, synthesize
+
+    paths = []
+    runner = executor_runner(executor)
+    for kind in ("part", "object"):
+        for name in generators(kind):
+            samples = [s for s in synthesize(kind, [(name, seed + i) for i in range(n)], runner, n_points=256)
+                       if not isinstance(s, Exception)]
+            if samples:
+                paths.append(sample_gallery(samples, Path(out) / f"{kind}s_{name}.png", f"{kind}s: {name}"))
+    return paths

@@ -184,3 +184,11 @@ def synthesize(kind: str, jobs: Sequence[tuple[str, int]], runner: Runner, n_poi
 def executor_runner(executor) -> Runner:
     """A runner over one ``shape_api.executor.Executor`` (scripts run one after another)."""
     return lambda scripts: [executor.run(s) for s in scripts]
+
+
+Synth = Callable[[str, Sequence[tuple[str, int]], int], list]
+
+
+def local_synth(runner: Runner) -> Synth:
+    """``synthesize`` bound to a runner: the form the dataset writer takes (the Ray path provides another)."""
+    return lambda kind, jobs, n_points: synthesize(kind, jobs, runner, n_points)

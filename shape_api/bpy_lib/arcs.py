@@ -78,8 +78,8 @@ def create_arc_points(name, radius, start_angle, end_angle, rotation_rad=0, loca
     else:
         apply_center(func, obj, center)
     euler = Euler((vector(func, "rotation", rotation, 3) * math.pi).tolist(), "XYZ")
-    obj.matrix_world = Matrix.Translation(vector(func, "location", location, 3)) @ euler.to_matrix().to_4x4() \
-        @ turn_z(rotation_rad) @ obj.matrix_world
+    obj.matrix_basis = Matrix.Translation(vector(func, "location", location, 3)) @ euler.to_matrix().to_4x4() \
+        @ turn_z(rotation_rad) @ obj.matrix_basis
     bake_transform(obj)
     points = [np.array(obj.data.splines[0].bezier_points[i].co) for i in (0, 2, 4)]
     return [(p - points[0]).tolist() for p in points]

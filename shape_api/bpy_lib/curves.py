@@ -10,6 +10,7 @@ import numpy as np
 from mathutils import Vector
 
 from ._args import fail, positive, vector
+from ._ops import count
 from ._scene import bake_transform
 from .geometry_math import quaternion, turn_z
 from .splines import (
@@ -28,12 +29,12 @@ from .sweep import check_caps, finish, profile_object, sweep, thickness_value
 __all__ = ["create_curve", "create_quad", "create_wave", "create_spiral"]
 
 
-def _per_curve(value: object, index: int, count: int, nested: bool) -> object:
+def _per_curve(value: object, index: int, total: int, nested: bool) -> object:
     """Entry ``index`` of a batch option given either once for all curves or once per curve."""
-    if nested and isinstance(value, (list, tuple)) and len(value) == count and count > 0 \
+    if nested and isinstance(value, (list, tuple)) and len(value) == total and total > 0 \
             and all(isinstance(v, (list, tuple)) for v in value):
         return value[index]
-    if not nested and isinstance(value, (list, tuple)) and len(value) == count:
+    if not nested and isinstance(value, (list, tuple)) and len(value) == total:
         return value[index]
     return value
 
@@ -53,20 +54,20 @@ def create_curve(name, profile_name=None, control_points=[], points_radius=[], h
         if len(control_points) != len(name):
             raise fail(func, "control_points", f"{len(control_points)} point lists",
                        f"one point list per name ({len(name)})")
-        count = len(name)
-        return [_profile_less(func, n, control_points[i], _per_curve(points_radius, i, count, True),
-                              _per_curve(handle_type, i, count, True), bool(_per_curve(closed, i, count, False)),
-                              _per_curve(center, i, count, False)) for i, n in enumerate(name)]
+        total = len(name)
+        return [_profile_less(func, n, control_points[i], _per_curve(points_radius, i, total, True),
+                              _per_curve(handle_type, i, total, True), bool(_per_curve(closed, i, total, False)),
+                              _per_curve(center, i, total, False)) for i, n in enumerate(name)]
     if profile_name is None:
         return _profile_less(func, name, control_points, points_radius, handle_type, closed, center)
     caps = check_caps(func, fill_caps)
     thick = thickness_value(func, thickness)
     profile = profile_object(func, profile_name)
     knots = parse_knots(func, control_points, handle_type, points_radius)
-    path = curve_object(name, knots, closed, int(resolution) if resolution else DEFAULT_RESOLUTION)
+    path = curve_object(name, knots, closed, count(func, "resolution", resolution or 0) or DEFAULT_RESOLUTION)
     apply_center(func, path, center)
     if bevel_width:
-        round_path(path, float(bevel_width), int(bevel_segments))
+        round_path(path, positive(func, "bevel_width", bevel_width), count(func, "bevel_segments", bevel_segments, 1))
     obj, ends = sweep(path, profile, caps)
     return finish(func, obj, ends, "VKNTW" if volumn_origin else "KNTW", caps, thick, flip_normals)
 
@@ -103,7 +104,7 @@ def create_quad(name, control_points, center="POINT", resolution=12):
     objects = []
     for n, pts in zip(names, point_lists, strict=True):
         knots = parse_knots(func, pts, [1] * (2 * len(pts)))
-        obj = curve_object(n, knots, True, int(resolution) if resolution else DEFAULT_RESOLUTION)
+        obj = curve_object(n, knots, True, count(func, "resolution", resolution or 0) or DEFAULT_RESOLUTION)
         apply_center(func, obj, center)
         objects.append(obj)
     return objects if isinstance(name, (list, tuple)) else objects[0]
@@ -112,18 +113,13 @@ def create_quad(name, control_points, center="POINT", resolution=12):
 def create_wave(name, shift=0, frequency=2, altitude=1, segs=200, length=1, rotation_rad=0.0):
     """An open AUTO curve of ``segs`` knots: y = altitude·sin(2π·frequency·u) over a centred X span of ``length``."""
     func = "create_wave"
-    try:
-        count = int(segs)
-    except (TypeError, ValueError):
-        raise fail(func, "segs", segs, "an integer >= 2") from None
-    if count < 2:
-        raise fail(func, "segs", segs, "an integer >= 2")
-    x = np.linspace(-float(length) / 2.0, float(length) / 2.0, count)
-    u = np.linspace(float(shift), 1.0 + float(shift) + float(length), count)
+    n_knots = count(func, "segs", segs, 2)
+    x = np.linspace(-float(length) / 2.0, float(length) / 2.0, n_knots)
+    u = np.linspace(float(shift), 1.0 + float(shift) + float(length), n_knots)
     y = float(altitude) * np.sin(2.0 * math.pi * float(frequency) * u)
     knots = [Knot(np.array([xi, yi, 0.0])) for xi, yi in zip(x, y, strict=True)]
     obj = curve_object(name, knots, False, 24)
-    obj.matrix_world = turn_z(rotation_rad)
+    obj.matrix_basis = turn_z(rotation_rad)
     bake_transform(obj)
     return obj
 
@@ -135,20 +131,18 @@ SPIRAL_DIRECTIONS = ("COUNTER_CLOCKWISE", "CLOCKWISE")
 
 def spiral_knots(func: str, dif_z: float, radius: float, turns: object, direction: str,
                  handle_type: object) -> list[Knot]:
-    """Helix knots about +Z from (radius, 0, 0): 12 per turn plus the end knot (one more for 2-5 turns), rising evenly."""
-    try:
-        n_turns = int(turns)  # type: ignore[call-overload]
-    except (TypeError, ValueError):
-        raise fail(func, "turns", turns, "a positive integer") from None
-    if n_turns != turns or n_turns < 1:
-        raise fail(func, "turns", turns, "a positive integer")
+    """Helix knots about +Z from (radius, 0, 0): 12 per turn plus the end knot (one more for 2-5 turns).
+
+    Knots rise evenly, dif_z·turns/(12·turns-1) each, like the reference's spiral add-on settings.
+    """
+    n_turns = count(func, "turns", turns, 1)
     if direction not in SPIRAL_DIRECTIONS:
         raise fail(func, "direction", direction, "'COUNTER_CLOCKWISE' or 'CLOCKWISE'")
     kind = _handle_name(func, handle_type)
-    count = SPIRAL_KNOTS_PER_TURN * n_turns + 1 + (1 if 2 <= n_turns <= 5 else 0)
+    n_knots = SPIRAL_KNOTS_PER_TURN * n_turns + 1 + (1 if 2 <= n_turns <= 5 else 0)
     rise = float(dif_z) * n_turns / (SPIRAL_KNOTS_PER_TURN * n_turns - 1)
     sign = 1.0 if direction == "COUNTER_CLOCKWISE" else -1.0
-    k = np.arange(count)
+    k = np.arange(n_knots)
     angle = sign * 2.0 * math.pi * k / SPIRAL_KNOTS_PER_TURN
     points = np.stack([radius * np.cos(angle), radius * np.sin(angle), rise * k], axis=1)
     return [Knot(p, kind, kind) for p in points]
@@ -173,7 +167,7 @@ def create_spiral(name, profile_name=None, dif_z=0.5, radius=0.5, turns=5, close
     func = "create_spiral"
     knots = spiral_knots(func, dif_z, positive(func, "radius", radius), turns, direction, handle_type)
     loc, rot = vector(func, "location", location, 3), quaternion(func, "rotation", rotation)
-    res = int(positive(func, "resolution", resolution))
+    res = count(func, "resolution", resolution, 1)
     if profile_name is None:
         obj = curve_object(name, knots, closed, res)
         apply_center(func, obj, center)

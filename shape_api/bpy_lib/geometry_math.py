@@ -79,9 +79,12 @@ def calculate_angle(v1: Sequence[float], v2: Sequence[float], normal: Sequence[f
     return angle % (2.0 * math.pi)
 
 
+BezierKnot = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
 def get_bezier_points_by_angles(radius: float, angles: Sequence[float], centre: Sequence[float] = (0.0, 0.0, 0.0),
                                 u: Sequence[float] = (1.0, 0.0, 0.0),
-                                v: Sequence[float] = (0.0, 1.0, 0.0)) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+                                v: Sequence[float] = (0.0, 1.0, 0.0)) -> list[BezierKnot]:
     """(left handle, knot, right handle) of a cubic Bezier arc through the knots at ``angles`` (radians, increasing).
 
     The circle lies in the plane spanned by orthonormal ``u``/``v`` about ``centre``; each piece's handles have
@@ -102,7 +105,7 @@ def get_bezier_points_by_angles(radius: float, angles: Sequence[float], centre: 
 
 
 def arc2bezier(p_start: Sequence[float], p_mid: Sequence[float],
-               p_end: Sequence[float]) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+               p_end: Sequence[float]) -> list[BezierKnot]:
     """Bezier knots (left, knot, right) of the circular arc from ``p_start`` through ``p_mid`` to ``p_end``.
 
     The arc is split into equal pieces of at most 90°.

@@ -5,6 +5,8 @@ transformed shape exactly (for instance a sweep, whose profile roll follows Blen
 
 The similarity is ``x ↦ location + rotation·(scale·x)`` (rotation a [w,x,y,z] quaternion, scale one number),
 or a 4×4 ``matrix`` given as 16 row-major numbers; it must be a similarity (uniform scale, no reflection).
+Objects are unparented in this API, so the object matrix (``matrix_basis``, always current) is the world matrix;
+``matrix_world`` itself can lag behind until the scene is re-evaluated.
 """
 
 from __future__ import annotations
@@ -52,14 +54,14 @@ def _names(func: str, name: str | Sequence[str]) -> list[str]:
 def transform_object(name: str | Sequence[str], matrix: Sequence[float] | None = None,
                      location: Sequence[float] | None = None, rotation: Sequence[float] | None = None,
                      scale: float | None = None) -> None:
-    """Move the named object(s) by the similarity: world matrix becomes ``similarity @ matrix_world``.
+    """Move the named object(s) by the similarity: the object matrix becomes ``similarity @ matrix``.
 
     The object's own data (mesh or curve points, in local coordinates) is left as it is.
     """
     sim = _similarity("transform_object", matrix, location, rotation, scale)
     for n in _names("transform_object", name):
         obj = get_object(n)
-        obj.matrix_world = sim @ obj.matrix_world
+        obj.matrix_basis = sim @ obj.matrix_basis
 
 
 def rebase_object(name: str | Sequence[str], matrix: Sequence[float] | None = None,
@@ -67,7 +69,7 @@ def rebase_object(name: str | Sequence[str], matrix: Sequence[float] | None = No
                   scale: float | None = None) -> None:
     """Re-express the named object(s) in a local frame changed by the inverse similarity, without moving them.
 
-    Local data becomes ``similarity⁻¹ · data`` and the world matrix ``matrix_world @ similarity``, so the
+    Local data becomes ``similarity⁻¹ · data`` and the object matrix ``matrix @ similarity``, so the
     world-space shape is unchanged while local-unit operations (bevel widths, array offsets) see the new frame.
     """
     sim = _similarity("rebase_object", matrix, location, rotation, scale)
@@ -78,4 +80,4 @@ def rebase_object(name: str | Sequence[str], matrix: Sequence[float] | None = No
             raise fail("rebase_object", "name", n, "an object with mesh or curve data")
         obj.data.transform(inverse)
         obj.data.update_tag()
-        obj.matrix_world = obj.matrix_world @ sim
+        obj.matrix_basis = obj.matrix_basis @ sim

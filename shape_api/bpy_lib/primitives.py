@@ -28,7 +28,7 @@ def _unit_mesh(kind: str, segments: int, x_cuts: int, y_cuts: int, name: str) ->
         if kind == "cube":
             bmesh.ops.create_cube(bm, size=2.0)
         elif kind in ("cylinder", "cone"):
-            bmesh.ops.create_cone(bm, cap_ends=True, cap_tris=kind == "cone", segments=segments, radius1=1.0,
+            bmesh.ops.create_cone(bm, cap_ends=True, cap_tris=False, segments=segments, radius1=1.0,
                                   radius2=1.0 if kind == "cylinder" else 0.0, depth=2.0)
         elif kind == "uv_sphere":
             bmesh.ops.create_uvsphere(bm, u_segments=segments, v_segments=max(3, segments // 2), radius=1.0)

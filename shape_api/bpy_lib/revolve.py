@@ -5,6 +5,7 @@ from __future__ import annotations
 import bpy
 
 from ._args import fail, positive, vector
+from ._ops import count
 from .geometry_math import quaternion
 from .sections import circle_knots, star_knots
 from .splines import curve_object
@@ -31,13 +32,6 @@ def _revolve(func: str, name: str, profile_name: str, knots, location, rotation,
     return obj
 
 
-def _resolution(func: str, value: object) -> int:
-    number = positive(func, "resolution", value)
-    if number != int(number):
-        raise fail(func, "resolution", value, "a positive integer")
-    return int(number)
-
-
 def bezier_rotation(name, profile_name, location=[0, 0, 0], rotation=[0, 0, 0, 0], thickness=0.,  # noqa: B006
                     use_smooth=False, resolution=12):
     """Revolve a profile a full turn about local Z: profile X is the radius, profile Y the height.
@@ -46,7 +40,7 @@ def bezier_rotation(name, profile_name, location=[0, 0, 0], rotation=[0, 0, 0, 0
     """
     loc = vector("bezier_rotation", "location", location, 3)
     return _revolve("bezier_rotation", name, profile_name, circle_knots(1.0), loc, rotation, thickness,
-                    _resolution("bezier_rotation", resolution), REVOLVE_OFFSET, use_smooth)
+                    count("bezier_rotation", "resolution", resolution, 1), REVOLVE_OFFSET, use_smooth)
 
 
 def star_curve_rotation(name, profile_name, num_points=16, r_diff=0.1, location=[0, 0, 0],  # noqa: B006
@@ -56,9 +50,7 @@ def star_curve_rotation(name, profile_name, num_points=16, r_diff=0.1, location=
     The curve offset 1.05·(1+r_diff) pulls the profile in so its X stays (about) the distance from the axis.
     """
     func = "star_curve_rotation"
-    n = int(positive(func, "num_points", num_points))
-    if n < 2 or n != float(num_points):
-        raise fail(func, "num_points", num_points, "an integer >= 2")
+    n = count(func, "num_points", num_points, 2)
     diff = positive(func, "r_diff", r_diff, allow_zero=True)
     if diff >= 1:
         raise fail(func, "r_diff", r_diff, "a number in [0, 1)")

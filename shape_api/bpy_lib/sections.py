@@ -10,6 +10,7 @@ import numpy as np
 from mathutils import Matrix, Vector
 
 from ._args import fail, positive, vector
+from ._ops import count
 from ._scene import add_modifier, convert_to_mesh, remove_object
 from .curves import round_path
 from .geometry_math import get_bezier_points_by_angles, quaternion, turn_z
@@ -37,16 +38,20 @@ def polygon_knots(sides: int, radius: float) -> list[Knot]:
 
 def _batch(func: str, arg: str, value: object, count: int, size: int | None) -> list:
     """Per-entry values of a batchable option: one value for all, or one per name."""
+    try:
+        depth = np.ndim(value)
+    except ValueError:  # ragged nesting
+        raise fail(func, arg, value, "one value or one value per name") from None
     if size is None:  # scalar option
-        if isinstance(value, (list, tuple)):
-            if len(value) != count:
+        if depth == 1:
+            if len(value) != count:  # type: ignore[arg-type]
                 raise fail(func, arg, value, f"one number or {count} numbers (one per name)")
-            return [positive(func, arg, v) for v in value]
+            return [positive(func, arg, v) for v in value]  # type: ignore[union-attr]
         return [positive(func, arg, value)] * count
-    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (list, tuple)):
-        if len(value) != count:
+    if depth == 2:
+        if len(value) != count:  # type: ignore[arg-type]
             raise fail(func, arg, value, f"one vector or {count} vectors (one per name)")
-        return [vector(func, arg, v, size) for v in value]
+        return [vector(func, arg, v, size) for v in value]  # type: ignore[union-attr]
     return [vector(func, arg, value, size)] * count
 
 
@@ -109,9 +114,7 @@ def create_polygon(name, sides=3, location=[0, 0, 0], profile_name=None, rotatio
                    radius=1., scale=[1, 1, 1], resolution=12, center="MEDIAN", thickness=None,  # noqa: B006
                    fill_caps="none"):
     """A regular polygon (first corner at (0, r), clockwise): a profile, or with ``profile_name`` a sweep path."""
-    n_sides = int(positive("create_polygon", "sides", sides))
-    if n_sides < 3 or n_sides != float(sides):
-        raise fail("create_polygon", "sides", sides, "an integer >= 3")
+    n_sides = count("create_polygon", "sides", sides, 3)
     return _section("create_polygon", name, lambda r: polygon_knots(n_sides, r), profile_name, location, rotation,
                     radius, scale, center, thickness, fill_caps)
 
@@ -134,7 +137,7 @@ def create_rectangle(name, profile_name=None, width=1.0, length=1.0, rotation_ra
     obj = curve_object(name, polyline_knots(corners), bool(closed), RECTANGLE_RESOLUTION)
     obj.data.transform(turn_z(rotation_rad))
     if bevel_width:
-        round_path(obj, positive(func, "bevel_width", bevel_width), int(bevel_segments))
+        round_path(obj, positive(func, "bevel_width", bevel_width), count(func, "bevel_segments", bevel_segments, 1))
     if profile_name is None:
         _place(obj, None if location is None else vector(func, "location", location, 3),
                None if rotation is None else quaternion(func, "rotation", rotation))
@@ -170,22 +173,20 @@ def create_oval(name, a, b, rotation_rad=0, center="MEDIAN"):
 
 
 def create_star(name, outer_radius, inner_radius, num_points, edge="smooth"):
-    """A closed star of 2·num_points knots alternating outer and inner radius (first outer at +Y, clockwise).
+    """A closed star of 2·num_points knots alternating outer and inner radius (first outer at +Y, counter-clockwise).
 
     ``edge`` 'sharp' gives VECTOR corners, 'smooth' AUTO handles.
     """
     func = "create_star"
     r_out, r_in = positive(func, "outer_radius", outer_radius), positive(func, "inner_radius", inner_radius)
-    n = int(positive(func, "num_points", num_points))
-    if n < 2 or n != float(num_points):
-        raise fail(func, "num_points", num_points, "an integer >= 2")
+    n = count(func, "num_points", num_points, 2)
     if edge not in ("smooth", "sharp"):
         raise fail(func, "edge", edge, "'smooth' or 'sharp'")
     return curve_object(name, star_knots(r_out, r_in, n, edge == "sharp"), True)
 
 
 def star_knots(outer_radius: float, inner_radius: float, num_points: int, sharp: bool) -> list[Knot]:
-    angles = math.pi / 2 - math.pi * np.arange(2 * num_points) / num_points
+    angles = math.pi / 2 + math.pi * np.arange(2 * num_points) / num_points
     radii = np.where(np.arange(2 * num_points) % 2 == 0, outer_radius, inner_radius)
     points = np.stack([radii * np.cos(angles), radii * np.sin(angles), np.zeros(len(angles))], axis=1)
     kind = "VECTOR" if sharp else "AUTO"

@@ -186,9 +186,9 @@ def set_origin(obj: bpy.types.Object, local_point: Vector) -> None:
     """Move the origin of ``obj`` to ``local_point`` (object coordinates) without moving the geometry."""
     obj.data.transform(Matrix.Translation(-local_point))
     obj.data.update_tag()
-    world = obj.matrix_world.copy()
-    world.translation = world @ local_point
-    obj.matrix_world = world
+    basis = obj.matrix_basis.copy()  # matrix_world may be stale until the next depsgraph update
+    basis.translation = basis @ local_point
+    obj.matrix_basis = basis
 
 
 def sample_spline(spline: bpy.types.Spline, resolution: int) -> tuple[np.ndarray, np.ndarray]:

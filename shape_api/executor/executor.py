@@ -66,14 +66,21 @@ class Executor:
             return _failed(ScriptError("syntax", type(exc).__name__, str(exc), None))
         if not self.trusted:
             try:
-                sandbox.check_script(tree)
+                sandbox.check_script(tree, script)
             except sandbox.SandboxViolation as exc:
                 return _failed(ScriptError("security", "SandboxViolation", exc.message, exc.line))
 
-        analysis = analyse(tree) if self.incremental else None
+        analysis = analyse(tree, script) if self.incremental else None
         plan = None
         if analysis is not None and self._baseline is not None and self._saved_generation == self._worker.generation:
             plan = plan_update(self._baseline, analysis)
+        result = self._execute(script, analysis, plan)
+        if plan is not None and result.error is not None and result.error.kind == "script":
+            # A full run fails at the same statement but leaves a different partial scene: report that one.
+            result = self._execute(script, analysis, None)
+        return result
+
+    def _execute(self, script: str, analysis, plan) -> Result:
         previous, self._baseline, self._saved_generation = self._baseline, None, None
         request = {"op": "run", "script": script, "trusted": self.trusted,
                    "cpu_budget": self.timeout * (os.cpu_count() or 1) + 5.0}

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from difflib import SequenceMatcher
 
 from shape_api.executor.api_names import PURE_FUNCTIONS, RESET_FUNCTION, SCENE_FUNCTIONS, Signature
+from shape_api.executor.statements import TextMemo, statement_texts
 
 _DUPLICATE_SUFFIX = re.compile(r"\.\d{3,}$")
 _PURE_CALLS = frozenset({"radians", "degrees", "Vector", "Quaternion"})
@@ -58,21 +59,36 @@ class _Unanalysable(Exception):
     pass
 
 
-def analyse(tree: ast.Module) -> Analysis:
-    """Split a parsed script into statements with the object names each touches."""
+_MEMO = TextMemo()
+
+
+def analyse(tree: ast.Module, source: str | None = None) -> Analysis:
+    """Split a parsed script into statements with the object names each touches.
+
+    With ``source``, statements are keyed by their text and their analysis is memoised (fast re-analysis
+    while editing); without it, by their AST dump.
+    """
+    keys = statement_texts(tree, source) if source is not None else [ast.dump(node) for node in tree.body]
     statements: list[Statement] = []
     seen_body = False
-    for index, node in enumerate(tree.body):
-        key = ast.dump(node)
-        try:
-            prelude, names = _classify(node)
-        except _Unanalysable as exc:
-            return Analysis(tuple(statements), f"line {node.lineno}: {exc}")
+    for index, (node, key) in enumerate(zip(tree.body, keys, strict=True)):
+        outcome = _MEMO.get(key, lambda node=node: _classify_or_reason(node)) if source is not None \
+            else _classify_or_reason(node)
+        if isinstance(outcome, str):
+            return Analysis(tuple(statements), f"line {node.lineno}: {outcome}")
+        prelude, names = outcome
         if prelude and seen_body and not isinstance(node, ast.Import | ast.ImportFrom):
             return Analysis(tuple(statements), f"line {node.lineno}: {RESET_FUNCTION}() after scene statements")
         seen_body = seen_body or not prelude
         statements.append(Statement(index, key, prelude, names))
     return Analysis(tuple(statements))
+
+
+def _classify_or_reason(node: ast.stmt) -> tuple[bool, frozenset[str]] | str:
+    try:
+        return _classify(node)
+    except _Unanalysable as exc:
+        return str(exc)
 
 
 def _classify(node: ast.stmt) -> tuple[bool, frozenset[str]]:

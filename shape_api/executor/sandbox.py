@@ -7,6 +7,8 @@ import builtins
 import re
 from collections.abc import Callable
 
+from shape_api.executor.statements import TextMemo, statement_texts
+
 ALLOWED_MODULES = frozenset({"bpy", "bpy_lib", "shape_api", "math", "mathutils", "numpy", "random", "copy", "bmesh"})
 
 FORBIDDEN_BUILTINS = frozenset({
@@ -40,17 +42,39 @@ class SandboxViolation(Exception):
         self.line = line
 
 
-def check_script(tree: ast.AST) -> None:
-    """Raise SandboxViolation for the first (lowest line) construct the policy refuses."""
+_MEMO = TextMemo()
+
+
+def check_script(tree: ast.Module, source: str | None = None) -> None:
+    """Raise SandboxViolation for the first (lowest line) construct the policy refuses.
+
+    With ``source``, each statement's verdict is memoised by its text (fast re-checks while editing).
+    """
+    if source is None:
+        found = _first_problem(tree, 0)
+    else:
+        found = None
+        for node, text in zip(tree.body, statement_texts(tree, source), strict=True):
+            relative = _MEMO.get(text, lambda node=node: _first_problem(node, node.lineno - 1))
+            if relative is not None:
+                found = (relative[0] + node.lineno - 1, relative[1])
+                break
+    if found is not None:
+        raise SandboxViolation(found[1], found[0] or None)
+
+
+def _first_problem(tree: ast.AST, line_offset: int) -> tuple[int, str] | None:
+    """(line relative to ``line_offset``, message) of the first refused construct under ``tree``."""
     problems: list[tuple[int, int, int, str]] = []
     for node in ast.walk(tree):
         message = _problem(node)
         if message:
             problems.append((getattr(node, "lineno", 0), getattr(node, "col_offset", 0),
                              getattr(node, "end_col_offset", 0) or 0, message))
-    if problems:
-        line, _, _, message = min(problems)
-        raise SandboxViolation(message, line or None)
+    if not problems:
+        return None
+    line, _, _, message = min(problems)
+    return (line - line_offset if line else 0), message
 
 
 def _problem(node: ast.AST) -> str | None:

@@ -6,7 +6,7 @@ from collections.abc import Iterable
 
 import bpy
 
-from shape_api.bpy_lib._scene import mesh_arrays, remove_object
+from shape_api.bpy_lib._scene import mesh_arrays, purge_orphans, remove_object
 from shape_api.executor.incremental import base_name
 
 # ID collections a script may fill; the scene, window manager, screens and workspaces are the fixed frame.
@@ -49,11 +49,13 @@ class SceneState:
     def teardown(self, bases: Iterable[str]) -> None:
         """Delete the objects of the given lineages (names equal to a base, or its ``.001`` duplicates)."""
         bases = set(bases)
-        for obj in [o for o in bpy.data.objects if base_name(o.name) in bases]:
+        doomed = [o for o in bpy.data.objects if base_name(o.name) in bases]
+        for obj in doomed:
             remove_object(obj)
         for name in [n for n in self._parts if base_name(n) in bases]:
             del self._parts[name]
-        bpy.data.orphans_purge(do_local_ids=True, do_linked_ids=True, do_recursive=True)
+        if doomed:
+            purge_orphans()
 
     def forget(self, names: Iterable[str]) -> None:
         for name in names:

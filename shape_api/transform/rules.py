@@ -53,6 +53,10 @@ def sweep_rewrites(call: Call, sim: Similarity) -> bool:
         return sim.rotation_free
     if call.func == "create_circle":
         return not call.get("bend_angle")
+    if call.func == "bezier_rotation":
+        # The profile rides on a fixed unit Bezier circle (curve offset 1), whose sides are not exactly
+        # radial: the revolve turns with the similarity but does not scale with it.
+        return abs(sim.s - 1.0) < 1e-12
     return call.func != "star_curve_rotation"
 
 
@@ -291,9 +295,22 @@ def _star(call: Call, ctx: Context) -> None:
     _profile_or_place(call, ctx, ("outer_radius", "inner_radius"))
 
 
-@rule("create_wave", "create_arc_points")
-def _unscalable_curve(call: Call, ctx: Context) -> None:
+@rule("create_wave")
+def _wave(call: Call, ctx: Context) -> None:
+    # Its span, frequency and phase are coupled (u runs over 1 + length), so no parameter scales it.
     _profile_or_place(call, ctx, ())
+
+
+@rule("create_arc_points")
+def _arc_points(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    sim = ctx.curve_sim(name)
+    if sim is not None:
+        # Data = location + Euler(rotation)·turn_z(rotation_rad)·arc(radius), all baked at the world origin.
+        scaled(call, ctx, "radius", factor=sim.s)
+        set_location(call, "location", sim)
+        call.set("rotation", sim.euler_pi(call.get("rotation")))
+    ctx.set_frame(name, IDENTITY if sim is None else sim.matrix)
 
 
 @rule("create_spiral")
@@ -310,13 +327,15 @@ def _spiral(call: Call, ctx: Context) -> None:
     set_location(call, "location", sim)
     set_rotation(call, ctx, "rotation", sim, default=[0.0, 0.0, 0.0, 0.0])
     scaled(call, ctx, "radius", "dif_z", factor=sim.s)
-    # Rotation and location are baked into the data, which then sits at the world origin.
-    swept = call.get("profile_name") is not None
-    ctx.set_frame(name, sim.matrix if swept else curve_frame(sim, call.get("center")))
+    # Rotation and location are set after centring and baked: the data sits at the world origin.
+    ctx.set_frame(name, sim.matrix)
 
 
 @rule("bezier_rotation")
 def _revolve(call: Call, ctx: Context) -> None:
+    if not sweep_rewrites(call, ctx.sim):
+        ctx.keep_and_place(call, [call.get("name")])
+        return
     set_location(call, "location", ctx.sim)
     set_rotation(call, ctx, "rotation", ctx.sim, default=[0.0, 0.0, 0.0, 0.0])
     scaled(call, ctx, "thickness")

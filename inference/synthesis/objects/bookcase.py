@@ -40,5 +40,6 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
     if rng.random() < 0.25:
         dh = pitch + t
         for sx in (-1, 1):
-            parts.append(kit.box("door", [sx * inner / 4, plinth + dh / 2, d / 2 + 0.01], [inner / 2 - 0.004, dh, 0.02]))
+            parts.append(kit.box("door", [sx * inner / 4, plinth + dh / 2, d / 2 + 0.01],
+                                 [inner / 2 - 0.004, dh, 0.02]))
     return NAME, parts

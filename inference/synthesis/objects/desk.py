@@ -41,10 +41,10 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
         if support == "panels":
             parts.append(kit.box("side panel", [sx * (w / 2 - 0.015), (h - t) / 2, 0.0], [0.03, h - t, d]))
         else:
-            r, section = rng.uniform(0.02, 0.035), ("circle", "rectangle", "polygon")[rng.integers(3)]
+            r, section = rng.uniform(0.02, 0.035), ("circle", "square", "polygon")[rng.integers(3)]
             for sz in (-1, 1):
                 x, z = sx * (w / 2 - 0.05), sz * (d / 2 - 0.05)
-                parts.append(kit.rod("leg", [[x, 0.0, z], [x, h - t, z]], r, section, rng=rng))
+                parts.append(kit.rod("leg", [[x, 0.0, z], [x, h - t, z]], r, section))
     if rng.random() < 0.6:
         parts.append(kit.box("modesty panel", [0.0, h - t - 0.2, -d / 2 + 0.03], [w - 0.1, 0.35, 0.02]))
     if rng.random() < 0.3:

@@ -9,7 +9,6 @@ import numpy as np
 
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.primitive import primitive_call
-from inference.synthesis.parts.sections import profile
 from inference.synthesis.sampling import align, upright
 
 IDENTITY_Q = [1.0, 0.0, 0.0, 0.0]
@@ -40,20 +39,28 @@ def torus(label: str, centre: Sequence[float], size: float, axis: Sequence[float
     return Part(label, [primitive_call("torus", centre, [size, size, size], align([0, 0, 1], axis))])
 
 
-def rod(label: str, points: Sequence[Sequence[float]], radius: float, section: str = "circle",
-        radii: Sequence[float] | None = None, smooth: bool = False, rng: np.random.Generator | None = None) -> Part:
-    """A capped tube of a ``section`` profile swept through ``points`` (corners, or AUTO-smooth when ``smooth``)."""
-    if section != "circle" and rng is None:
-        raise ValueError(f"rod(): section {section!r} draws its shape, so pass rng")
+def section(kind: str, radius: float, name: N, sides: int = 6) -> list:
+    """A profile: 'circle' of ``radius``, 'square' of side 2*radius, or regular 'polygon' with ``sides``."""
+    if kind == "circle":
+        return [call("create_circle", name=name, radius=L(radius), center="MEDIAN")]
+    if kind == "square":
+        return [call("create_rectangle", name=name, width=L(2 * radius), length=L(2 * radius))]
+    if kind == "polygon":
+        return [call("create_polygon", name=name, sides=int(sides), radius=L(radius))]
+    raise ValueError(f"section(): unknown kind {kind!r}; choose from circle, square, polygon")
+
+
+def rod(label: str, points: Sequence[Sequence[float]], radius: float, section_kind: str = "circle",
+        radii: Sequence[float] | None = None, smooth: bool = False, sides: int = 6) -> Part:
+    """A capped tube of a section swept through ``points`` (corners, or AUTO-smooth when ``smooth``)."""
     pts = np.asarray(points, dtype=float)
-    helper = N(section)
-    prof = profile(rng, section, radius, helper)
+    helper = N(section_kind)
     codes = [0 if smooth else 1] * (2 * len(pts))
     args = dict(name=N(), profile_name=helper, control_points=P(pts))
     if radii is not None:
         args["points_radius"] = [round(float(r), 3) for r in radii]
     args.update(handle_type=codes, thickness=0.0, fill_caps="both")
-    return Part(label, prof + [call("create_curve", **args)])
+    return Part(label, section(section_kind, radius, helper, sides) + [call("create_curve", **args)])
 
 
 def arc_rod(label: str, p1: Sequence[float], p2: Sequence[float], p3: Sequence[float], radius: float) -> Part:

@@ -39,7 +39,7 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
     if rng.random() < 0.6:
         parts.append(kit.rod("back spine", [[0.0, seat_y, -d / 4], [0.0, seat_y + t / 2, z - 0.03],
                                            [0.0, back_y + back_h / 3, z - 0.03]], 0.015,
-                             section="rectangle", rng=rng))
+                             "square"))
     parts.append(kit.box("backrest", [0.0, back_y + back_h / 2, z], [back_w, back_h, rng.uniform(0.03, 0.07)],
                          bevel=rng.uniform(0.1, 0.4)))
     if rng.random() < 0.6:

@@ -1,0 +1,114 @@
+"""Autosave and crash recovery: a studio process killed with unsaved edits offers them back, without running."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from app import dialogs
+from app.recovery import HOME_ENV
+
+pytestmark = pytest.mark.gui
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', scale=[0.3, 0.2, 0.1])\n"
+
+CRASHING_STUDIO = textwrap.dedent("""
+    import sys
+    from PySide6.QtWidgets import QApplication
+    app = QApplication([])
+    from app.window import StudioWindow
+    w = StudioWindow()
+    w.show()
+    w.start(sys.argv[1])
+    w.editor.insertText(0, "# unsaved edit\\n")
+    w.autosave()
+    print("AUTOSAVED", flush=True)
+    app.exec()
+""")
+
+
+@pytest.fixture
+def home(tmp_path, monkeypatch):
+    monkeypatch.setenv(HOME_ENV, str(tmp_path / "home"))
+    return tmp_path / "home"
+
+
+@pytest.fixture
+def crashed_session(home, tmp_path):
+    """Run a real studio process on a script, edit it, let it autosave, then SIGKILL it (and its worker)."""
+    script = tmp_path / "box.py"
+    script.write_text(SCRIPT)
+    proc = subprocess.Popen([sys.executable, "-c", CRASHING_STUDIO, str(script)], cwd=ROOT, env=os.environ.copy(),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        line = proc.stdout.readline()
+        assert line.strip() == "AUTOSAVED", proc.stderr.read() if proc.poll() is not None else line
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(30)
+    return script
+
+
+def _answer(reply: str, asked: list) -> None:
+    def handler(kind, title, text, buttons):
+        asked.append((title, text))
+        return reply
+
+    dialogs.handler = handler
+
+
+def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbot):
+    from app.window import StudioWindow
+
+    asked: list = []
+    _answer("yes", asked)
+    try:
+        win = StudioWindow()
+        qtbot.addWidget(win)
+        win.start()
+        assert asked and asked[0][0] == "Recover unsaved script" and str(crashed_session) in asked[0][1]
+        assert win.editor.text() == "# unsaved edit\n" + SCRIPT
+        assert win.script_path == crashed_session and win.is_modified()
+        qtbot.wait(3 * win.runner.debounce_ms)
+        assert win.runner.runs_started == 0 and win.safe_mode and "F5" in win.status_message.text()
+        win.editor.insertText(0, "# more\n")  # editing still does not run in safe mode
+        qtbot.wait(3 * win.runner.debounce_ms)
+        assert win.runner.runs_started == 0
+        with qtbot.waitSignal(win.scene_updated, timeout=60000):
+            win.run_now()  # F5
+        assert list(win.parts) == ["box_1"] and not win.safe_mode
+        asked.clear()
+        _answer("discard", asked)
+        win.close()
+        assert asked and asked[0][0] == "Unsaved changes"
+    finally:
+        dialogs.handler = None
+    # A clean shutdown leaves nothing to recover.
+    from app.recovery import RecoveryStore
+
+    assert RecoveryStore(home).pending_recovery() is None
+
+
+def test_declining_recovery_discards_it(crashed_session, home, qtbot):
+    from app.recovery import RecoveryStore
+    from app.window import StudioWindow
+
+    asked: list = []
+    _answer("no", asked)
+    try:
+        win = StudioWindow()
+        qtbot.addWidget(win)
+        with qtbot.waitSignal(win.scene_updated, timeout=60000):
+            win.start(crashed_session)
+        assert asked and win.editor.text() == SCRIPT and not win.safe_mode
+        assert not RecoveryStore(home).buffer_path.exists() or RecoveryStore(home).buffer_path.read_text() == SCRIPT
+        win.close()
+    finally:
+        dialogs.handler = None

@@ -1,0 +1,272 @@
+"""transform_code and canonical_frame against the real bpy_lib, run through the Executor.
+
+Shape equality is measured as a surface Chamfer distance: points (vertices plus area samples) of each mesh
+against the other mesh's triangles (exact point-to-triangle distance), after normalising by the reference's
+bounding box. Identical surfaces give ~1e-14 whatever their triangulation; the bound is the issue's 1e-6.
+"""
+
+from __future__ import annotations
+
+import ast
+import zlib
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+from transform_programs import HEADER, PROGRAMS
+
+from inference.metrics import bbox_frame, point_to_mesh_distance
+from inference.pointcloud import sample_surface
+from shape_api.executor import Executor
+from shape_api.transform import TransformError, canonical_frame, invert_similarity, transform_code
+from shape_api.transform.rotations import euler_to_matrix, matrix_to_euler, matrix_to_quat, quat_to_matrix
+from shape_api.transform.signatures import SIGNATURES
+
+TOLERANCE = 1e-6
+
+
+def random_rotation(rng: np.random.Generator) -> np.ndarray:
+    q = rng.normal(size=4)
+    return quat_to_matrix(q / np.linalg.norm(q))
+
+
+def similarities(seed: int) -> dict[str, tuple[np.ndarray, np.ndarray, float]]:
+    """A general similarity, one without rotation (sweeps rewrite their parameters) and one without scale
+    (revolves rewrite theirs)."""
+    rng = np.random.default_rng(seed)
+    R, T, s = random_rotation(rng), rng.uniform(-1, 1, 3), float(rng.uniform(0.3, 3.0))
+    return {"general": (R, T, s), "no_rotation": (np.eye(3), T, s), "no_scale": (R, T, 1.0)}
+
+
+@pytest.fixture(scope="module")
+def executor():
+    with Executor(timeout=60.0, incremental=False) as ex:
+        yield ex
+
+
+def mesh_of(result, R=None, T=None, s=1.0) -> tuple[np.ndarray, np.ndarray]:
+    verts, faces, offset = [], [], 0
+    for name in sorted(result.parts):
+        part = result.parts[name]
+        v = part.vertices.astype(float)
+        if R is not None:
+            v = s * v @ np.asarray(R).T + T
+        verts.append(v)
+        faces.append(part.faces + offset)
+        offset += len(v)
+    return np.concatenate(verts), np.concatenate(faces)
+
+
+def surface_cd(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], n: int = 1500) -> float:
+    (va, fa), (vb, fb) = a, b
+    centre, scale = bbox_frame(va)
+    va, vb = (va - centre) * scale, (vb - centre) * scale
+
+    def points(v, f, seed):
+        return np.concatenate([v, sample_surface(v, f, n, seed=seed, normals=False)[0]]) if len(f) else v
+
+    def dist(p, v, f):
+        near_vertex = cKDTree(v).query(p)[0]
+        return np.minimum(point_to_mesh_distance(p, v, f), near_vertex) if len(f) else near_vertex
+
+    pa, pb = points(va, fa, 0), points(vb, fb, 1)
+    return float(np.mean(dist(pa, vb, fb) ** 2) + np.mean(dist(pb, va, fa) ** 2))
+
+
+def assert_transform_exact(executor, code: str, R, T, s) -> str:
+    original = executor.run(code)
+    assert original.ok, original.error
+    new_code = transform_code(code, R, T, s)
+    moved = executor.run(new_code)
+    assert moved.ok, f"{moved.error}\n{new_code}"
+    assert sorted(moved.parts) == sorted(original.parts)
+    cd = surface_cd(mesh_of(original, R, T, s), mesh_of(moved))
+    assert cd <= TOLERANCE, f"normalized CD {cd:.3e}\n{new_code}"
+    return new_code
+
+
+@pytest.mark.parametrize("program", sorted(PROGRAMS))
+def test_every_function_transforms_exactly(executor, program):
+    code = HEADER + PROGRAMS[program]
+    for seed, (kind, (R, T, s)) in enumerate(similarities(zlib.crc32(program.encode()) % 1000).items()):
+        try:
+            assert_transform_exact(executor, code, R, T, s)
+        except AssertionError as exc:
+            raise AssertionError(f"{program} under the {kind} similarity (seed {seed}): {exc}") from None
+
+
+def test_programs_cover_every_api_function():
+    called = set()
+    for body in PROGRAMS.values():
+        for node in ast.walk(ast.parse(body)):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                called.add(node.func.id)
+    harness_only = {"delete_all", "get_faces"}
+    assert set(SIGNATURES) - harness_only <= called, sorted(set(SIGNATURES) - harness_only - called)
+
+
+def _spec_path() -> Path | None:
+    for root in (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared")):
+        path = root / "specs" / "meshcoder_api.md"
+        if path.exists():
+            return path
+    return None
+
+
+@pytest.mark.skipif(_spec_path() is None, reason="shared reference data (specs/meshcoder_api.md) not present")
+def test_signature_table_lists_every_spec_function():
+    spec = _spec_path().read_text()
+    table = spec[spec.index("## 2. Functions"):spec.index("### 2.1")]
+    names = set(re.findall(r"`([a-z_0-9A-Z]+)\(", table))
+    helpers = {"find_circle", "calculate_angle", "arc2bezier", "get_bezier_points_by_angles"}
+    assert names - helpers <= set(SIGNATURES), sorted(names - helpers - set(SIGNATURES))
+
+
+def test_synthesised_parts_of_every_family(executor):
+    from inference.synthesis.codegen import render_script
+    from inference.synthesis.parts import FAMILIES
+
+    for i, (family, generate) in enumerate(sorted(FAMILIES.items())):
+        rng = np.random.default_rng(100 + i)
+        code = render_script([generate(rng)])
+        R, T, s = similarities(i)["general"]
+        try:
+            assert_transform_exact(executor, code, R, T, s)
+        except AssertionError as exc:
+            raise AssertionError(f"family {family}: {exc}") from None
+
+
+def test_reference_examples_round_trip(executor):
+    root = next((r for r in (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared"))
+                 if (r / "reference" / "meshcoder_examples").is_dir()), None)
+    if root is None:
+        pytest.skip("shared reference examples not present")
+    R, T, s = similarities(7)["general"]
+    for path in sorted((root / "reference" / "meshcoder_examples").glob("*.py")):
+        code = path.read_text()
+        moved = assert_transform_exact(executor, code, R, T, s)
+        back = transform_code(moved, *invert_similarity(R, T, s))
+        assert_transform_exact(executor, back, np.eye(3), np.zeros(3), 1.0)
+        original, restored = executor.run(code), executor.run(back)
+        assert surface_cd(mesh_of(original), mesh_of(restored)) <= TOLERANCE
+
+
+def test_rewrite_keeps_comments_and_untouched_text():
+    code = HEADER + "# part_1: leg\ncreate_primitive(name='leg_1', primitive_type='cube')  # trailing\n\n" \
+                    "create_circle(name='c', radius=0.1)\n"
+    out = transform_code(code, np.eye(3), [0.0, 1.0, 0.0], 2.0, digits=4)
+    lines = out.splitlines()
+    assert lines[:5] == HEADER.splitlines()
+    assert "# part_1: leg" in lines
+    assert "create_primitive(name='leg_1', primitive_type='cube', location=[0.0, 1.0, 0.0], " \
+           "scale=[2.0, 2.0, 2.0])  # trailing" in lines
+    # An unused profile-less circle is a path: its object carries the similarity.
+    assert "create_circle(name='c', radius=0.1, location=[0.0, 1.0, 0.0], scale=[2.0, 2.0, 2.0])" in lines
+
+
+def test_sweep_under_rotation_is_placed_not_reparametrised():
+    code = HEADER + ("create_circle(name='p', radius=0.02)\n"
+                     "create_curve(name='t', profile_name='p', control_points=[[0, 0, 0], [0, 1, 0]], "
+                     "handle_type=[1, 1, 1, 1])\n")
+    R = quat_to_matrix([0.9, 0.3, 0.1, 0.0])
+    out = transform_code(code, R, [0, 0, 0], 2.0)
+    assert "create_circle(name='p', radius=0.02)" in out  # the profile keeps its size ...
+    assert "control_points=[[0, 0, 0], [0, 1, 0]]" in out  # ... and the path its points
+    assert "transform_object('t', location=[0.0, 0.0, 0.0]" in out and "scale=2.0)" in out
+    # Without rotation the sweep's own parameters carry the similarity.
+    out = transform_code(code, np.eye(3), [1, 0, 0], 2.0)
+    assert "radius=0.04" in out and "control_points=[[1.0, 0.0, 0.0], [1.0, 2.0, 0.0]]" in out
+    assert "transform_object" not in out
+
+
+@pytest.mark.parametrize("body, message", [
+    ("for i in range(3):\n    create_primitive(name=f'a{i}')\n", "line 6: cannot transform a For statement"),
+    ("create_primitive(name='a', location=foo)\n", "line 6: cannot evaluate 'foo'"),
+    ("my_helper('a')\n", "line 6: cannot transform a call to my_helper()"),
+    ("bevel(name='ghost', width=0.1)\n", "line 6: bevel() uses object 'ghost'"),
+    ("create_primitive(name='a', colour=1)\n", "line 6: create_primitive() has no parameter 'colour'"),
+    ("create_primitive(name='a'\n", "syntax error"),
+    ("bezier_rotation(name='b', profile_name='missing')\n", "profile 'missing' is not created"),
+])
+def test_untransformable_scripts_name_the_line(body, message):
+    with pytest.raises(TransformError, match=re.escape(message)):
+        transform_code(HEADER + body, np.eye(3), [0, 0, 0], 1.0)
+
+
+def test_bad_similarity_is_rejected():
+    with pytest.raises(ValueError, match="proper 3x3 rotation"):
+        transform_code(HEADER, np.diag([1.0, 1.0, -1.0]), [0, 0, 0], 1.0)
+    with pytest.raises(ValueError, match="positive"):
+        transform_code(HEADER, np.eye(3), [0, 0, 0], 0.0)
+
+
+def test_rotation_helpers_round_trip():
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        R = random_rotation(rng)
+        np.testing.assert_allclose(quat_to_matrix(matrix_to_quat(R)), R, atol=1e-12)
+        np.testing.assert_allclose(euler_to_matrix(matrix_to_euler(R)), R, atol=1e-12)
+    # Blender's all-zero quaternion is a half turn about X.
+    np.testing.assert_allclose(quat_to_matrix([0, 0, 0, 0]), np.diag([1.0, -1.0, -1.0]))
+
+
+def _asymmetric_part(rng: np.random.Generator) -> np.ndarray:
+    """A box with a lump near one corner: skewed along each of its axes, so its frame is unique."""
+    box = rng.uniform(-1, 1, (3000, 3)) * [0.6, 0.25, 0.1]
+    lump = rng.normal(size=(800, 3)) * 0.03 + [0.45, 0.15, 0.05]
+    return np.concatenate([box, lump])
+
+
+def test_canonical_frame_fits_unit_cube_and_is_proper():
+    rng = np.random.default_rng(0)
+    pts = _asymmetric_part(rng) @ random_rotation(rng).T + [0.3, -0.2, 0.1]
+    R, T, s = canonical_frame(pts)
+    local = s * pts @ R.T + T
+    assert np.linalg.det(R) == pytest.approx(1.0)
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-9)
+    assert local.min() >= -1 - 1e-9 and local.max() <= 1 + 1e-9
+    extents = local.max(axis=0) - local.min(axis=0)
+    assert extents[0] == pytest.approx(2.0) and extents[0] >= extents[1] >= extents[2]
+    # A minimum-volume box: no larger than the axis-aligned box or the principal-axes box of the points.
+    volume = np.prod(extents) / s**3
+    centred = pts - pts.mean(axis=0)
+    pca = centred @ np.linalg.svd(centred, full_matrices=False)[2].T
+    assert volume <= np.prod(np.ptp(pts, axis=0)) + 1e-9
+    assert volume <= np.prod(np.ptp(pca, axis=0)) + 1e-9
+
+
+def test_canonical_frame_follows_the_part():
+    rng = np.random.default_rng(1)
+    part = _asymmetric_part(rng)
+    canon = []
+    for _ in range(3):
+        Q, t = random_rotation(rng), rng.uniform(-2, 2, 3)
+        moved = rng.permutation(part @ Q.T + t)
+        R, T, s = canonical_frame(moved)
+        canon.append(np.sort(s * moved @ R.T + T, axis=0))
+    np.testing.assert_allclose(canon[0], canon[1], atol=1e-6)
+    np.testing.assert_allclose(canon[0], canon[2], atol=1e-6)
+
+
+def test_canonical_frame_degenerate_and_bad_input():
+    flat = np.c_[np.linspace(0, 1, 20), np.linspace(0, 2, 20), np.zeros(20)]
+    R, T, s = canonical_frame(flat)
+    local = s * flat @ R.T + T
+    assert np.abs(local).max() == pytest.approx(1.0)
+    assert np.linalg.det(R) == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="canonical_frame"):
+        canonical_frame(np.zeros((0, 3)))
+
+
+def test_part_code_in_canonical_frame_rebuilds_part(executor):
+    code = HEADER + PROGRAMS["curve_sweep_polygon_bevel_point"]
+    original = executor.run(code)
+    verts, _ = mesh_of(original)
+    R, T, s = canonical_frame(verts)
+    canonical = executor.run(transform_code(code, R, T, s))
+    v, _ = mesh_of(canonical)
+    assert np.abs(v).max() <= 1 + 1e-5 and np.abs(v).max() >= 1 - 1e-5
+    back = executor.run(transform_code(transform_code(code, R, T, s), *invert_similarity(R, T, s)))
+    assert surface_cd(mesh_of(original), mesh_of(back)) <= TOLERANCE
