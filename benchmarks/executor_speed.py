@@ -33,8 +33,9 @@ def reference_scripts() -> list[Path]:
 
 def cold_run(path: Path) -> float:
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-c", COLD, str(path)], check=True, cwd=ROOT,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    done = subprocess.run([sys.executable, "-c", COLD, str(path)], cwd=ROOT, capture_output=True, text=True)
+    if done.returncode:
+        sys.exit(f"cold run of {path.name} failed:\n{done.stderr[-2000:]}")
     return time.perf_counter() - start
 
 

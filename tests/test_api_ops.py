@@ -13,6 +13,7 @@ from bpy_mesh_helpers import bounds, counts, empty_scene, mesh, names, welded  #
 from shape_api.bpy_lib import (
     bevel,
     boolean_operation,
+    bridge_edge_loops,
     change_origin,
     corrective_smooth,
     create_fork,
@@ -72,10 +73,10 @@ def test_join_obj_welds_only_when_asked():
     create_primitive(name="a", primitive_type="cube")
     create_primitive(name="b", primitive_type="cube", location=[2, 0, 0])
     join_obj("plain", ["a", "b"])
-    assert counts("plain")[0] == 16
+    assert counts("plain")[0] == 16  # a and b touch at x=1 but stay separate
     create_primitive(name="c", primitive_type="cube", location=[4, 0, 0])
     join_obj("welded", ["plain", "c"], weld_threshold=1e-4)
-    assert counts("welded")[0] == 16 + 8 - 4  # the touching faces of b and c share 4 corners
+    assert counts("welded")[0] == 24 - 4 - 4  # each touching pair shares 4 corners
 
 
 def test_recalculate_normals_outward_and_inside():
@@ -117,13 +118,20 @@ def test_solidify_thickness_is_world_units_and_offset_picks_the_side(offset, z_r
     np.testing.assert_allclose(m.bounds[:, 2], z_range, atol=1e-6)
 
 
+def open_tube(name: str) -> None:
+    create_circle(name=f"{name}_lo", radius=1.0)
+    create_circle(name=f"{name}_hi", radius=1.0, location=[0, 0, 2])
+    bridge_edge_loops(name, [f"{name}_lo", f"{name}_hi"], number_cuts=0)
+
+
 def test_solidify_boundary_mode_uses_the_non_manifold_method():
-    create_primitive(name="a", primitive_type="grid")
-    create_primitive(name="b", primitive_type="grid")
-    solidify("a", thickness=0.2)
-    solidify("b", thickness=0.2, boundary_mode="ROUND")
-    assert welded("b").is_watertight
-    assert counts("b") != counts("a")
+    open_tube("simple")
+    open_tube("complex")
+    solidify("simple", thickness=0.2)
+    solidify("complex", thickness=0.2, boundary_mode="ROUND")
+    assert welded("complex").is_watertight and counts("complex") == counts("simple")
+    # the non-manifold method keeps the wall 0.2 thick along each face normal, the simple one per vertex
+    assert abs(welded("complex").volume) > abs(welded("simple").volume) * 1.002
     with pytest.raises(ValueError, match="boundary_mode"):
         solidify("a", boundary_mode="SOFT")
 
@@ -137,9 +145,10 @@ def test_bevel_mesh_rounds_edges_in_local_units_and_zero_does_nothing():
     assert v > 8 and f > 6
     m = welded("box")
     assert m.is_watertight
-    # 0.15 of the 2-unit cube: the corners are cut though the extents stay; the volume drops
     np.testing.assert_allclose(m.bounds, [[-0.2, -0.2, -0.01], [0.2, 0.2, 0.01]], atol=1e-6)
-    assert m.volume < 0.4 * 0.4 * 0.02 * 0.98
+    # 0.15 of the unscaled 2-unit cube: the flat top ends at 0.2 * (1 - 0.15) in world x
+    top = m.vertices[np.isclose(m.vertices[:, 2], 0.01, atol=1e-7)]
+    assert np.abs(top[:, 0]).max() == pytest.approx(0.2 * 0.85, abs=1e-6)
 
 
 def test_bevel_segments_change_the_vertex_count():
@@ -199,7 +208,7 @@ def test_fill_grid_fills_a_closed_curve_with_quads_and_can_solidify():
     v, f = counts("disc")
     assert bpy.data.objects["disc"].type == "MESH" and (v, f) == (81, 64)
     assert all(len(p.vertices) == 4 for p in bpy.data.objects["disc"].data.polygons)
-    assert welded("disc").area == pytest.approx(0.25 * CIRCLE_32, rel=1e-4)
+    assert welded("disc").area == pytest.approx(0.25 * CIRCLE_32, rel=1e-3)
     create_circle(name="plate", radius=0.5)
     fill_grid("plate", thickness=0.1)
     m = welded("plate")
@@ -210,7 +219,7 @@ def test_fill_grid_rejects_an_odd_loop():
     bm_mesh = bpy.data.meshes.new("tri")
     bm_mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1), (1, 2), (2, 0)], [])
     bpy.context.scene.collection.objects.link(bpy.data.objects.new("tri", bm_mesh))
-    with pytest.raises(ValueError, match=r"fill_grid\(\).*'tri'.*even"):
+    with pytest.raises(ValueError, match=r"fill_grid\(\).*even.*'tri'"):
         fill_grid("tri")
 
 

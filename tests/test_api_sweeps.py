@@ -68,6 +68,19 @@ def test_profile_x_goes_right_and_y_goes_up_along_plus_y():
     assert not m.is_watertight  # an open profile makes a sheet
 
 
+def test_start_cap_closes_an_open_profile_chain():
+    create_curve("U", control_points=[[-0.1, 0.1, 0], [-0.1, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0]], handle_type=[1] * 8)
+    obj = create_curve("channel", "U", fill_caps="start", control_points=[[0, 0, 0], [0, 0, 1]],
+                       handle_type=[1] * 4)
+    quads = [p for p in obj.data.polygons if len(p.vertices) == 4]
+    assert len(obj.data.polygons) == 3 + 1 and len(quads) == 4
+    bpy.context.view_layer.update()
+    cap = max(obj.data.polygons, key=lambda p: abs(p.normal.z))
+    assert abs((obj.matrix_world @ cap.center).z) < 1e-6  # the path runs along +Z from the origin
+    m = tri("channel")
+    assert m.is_winding_consistent
+
+
 def test_start_cap_closes_only_the_first_ring():
     tube(fill_caps="start")
     obj = bpy.data.objects["tube"]
@@ -244,6 +257,3 @@ def test_sweep_errors_name_the_argument():
     create_primitive("cube", "cube")
     with pytest.raises(ValueError, match="'profile_name'.*MESH"):
         create_curve("x", "cube", **STRAIGHT)
-    create_curve("open", control_points=[[0, 0, 0], [1, 0, 0]], handle_type=[1] * 4)
-    with pytest.raises(ValueError, match="closed profile"):
-        create_curve("y", "open", fill_caps="start", **STRAIGHT)

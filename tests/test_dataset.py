@@ -150,7 +150,8 @@ def test_gallery_grid(tmp_path):
 
 def test_cli_objects_then_stats_then_run(tmp_path, capsys):
     out = tmp_path / "objects"
-    assert main(["dataset", "objects", "--category", "bowl", "-n", "2", "-o", str(out), "--points", "128"]) == 0
+    assert main(["dataset", "objects", "--category", "bowl", "-n", "2", "-o", str(out), "--points", "128",
+                 "--workers", "2"]) == 0
     assert "2 samples in 1 shards" in capsys.readouterr().out
     row = next(dataset.iter_rows(out))
     assert row["category"] == "bowl" and row["kind"] == "object"

@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import os
+import pickle
+import struct
 import textwrap
 
 import numpy as np
 import pytest
 
 from shape_api.executor import Executor, ExecutorPool, Part, Result, ScriptError
+from shape_api.executor.protocol import ChannelClosed, ChannelTimeout, recv, send
 
 TRIANGLE = textwrap.dedent("""\
     import bpy
@@ -180,3 +184,25 @@ def test_pool_keeps_order_and_uses_all_workers():
     assert [r.stdout.split()[1] for i, r in enumerate(results) if i != 3] == ["0", "1", "2", "4", "5"]
     assert results[3].error.message == "third"
     assert {int(r.stdout.split()[0]) for r in results if r.ok} == pids and len(pids) == 2
+
+
+def test_protocol_round_trip_and_refusals():
+    read_fd, write_fd = os.pipe()
+    try:
+        message = {"parts": {"a": (np.arange(9, dtype=np.float32).reshape(3, 3), np.zeros((1, 3), np.int32))},
+                   "records": {0: (["a"], [])}, "error": None}
+        send(write_fd, message)
+        got = recv(read_fd, deadline=None)
+        np.testing.assert_array_equal(got["parts"]["a"][0], message["parts"]["a"][0])
+        assert got["records"] == message["records"]
+        for hostile in (pickle.dumps(os.system), pickle.dumps(np.array([None, 1], dtype=object))):
+            os.write(write_fd, struct.pack(">Q", len(hostile)) + hostile)
+            with pytest.raises(pickle.UnpicklingError):
+                recv(read_fd)
+        with pytest.raises(ChannelTimeout):
+            recv(read_fd, deadline=0.0)
+    finally:
+        os.close(write_fd)
+    with pytest.raises(ChannelClosed):
+        recv(read_fd)
+    os.close(read_fd)

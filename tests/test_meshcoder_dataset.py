@@ -36,7 +36,6 @@ def test_reads_records_filters_and_resolves_paths(tmp_path):
 
 
 def test_record_point_cloud(tmp_path):
-    pytest.importorskip("inference.pointcloud")
     rng = np.random.default_rng(2)
     pts = rng.normal(size=(300, 3)).astype(np.float32)
     np.savez(tmp_path / "p.npz", points=pts, normals=np.tile([0, 1, 0], (300, 1)).astype(np.float32))

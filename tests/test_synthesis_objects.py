@@ -8,6 +8,7 @@ import re
 import numpy as np
 import pytest
 
+from inference.metrics import chamfer_distance
 from inference.part_order import part_order
 from inference.pointcloud import sample_surface
 from inference.synthesis import meshes
@@ -56,6 +57,9 @@ def test_category_sample_is_valid_ordered_and_in_template(category, samples, exe
     clouds = [sample_surface(res.parts[n].vertices, res.parts[n].faces, ORDER_POINTS, seed=sample.seed,
                              normals=False)[0] for n in sample.part_names]
     assert part_order(clouds) == list(range(len(clouds)))
+    verts, faces = meshes.merge(res.parts, sample.part_names)
+    again, _ = sample_surface(verts, faces, POINTS, seed=sample.seed)
+    assert chamfer_distance(again, sample.points) < 1e-10
 
 
 @pytest.mark.parametrize("category", sorted(CATEGORIES))

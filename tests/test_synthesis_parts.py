@@ -127,6 +127,37 @@ def test_orientation_turns_z_onto_the_given_axis():
     assert np.allclose(quat_matrix(orientation(rng, axis)) @ [0, 0, 1], axis)
 
 
+def _flaky(rng: np.random.Generator) -> Part:
+    """An unknown primitive type in about half the draws: a real script error in the executor."""
+    kind = "cube" if rng.random() < 0.5 else "teapot"
+    return Part("cube", [call("create_primitive", name=N(), primitive_type=kind, location=P([0.0, 0.0, 0.0]),
+                              scale=L([0.5, 0.3, 0.2]))])
+
+
+def _broken(rng: np.random.Generator) -> Part:
+    return Part("cube", [call("create_primitive", name=N(), primitive_type="teapot")])
+
+
+def test_failed_draws_are_redrawn_deterministically(monkeypatch, executor):
+    monkeypatch.setitem(FAMILIES, "flaky", _flaky)
+    seeds = range(8)
+    first_fails = [draft("part", "flaky", s).parts[0].calls[0].args["primitive_type"] == "teapot" for s in seeds]
+    assert any(first_fails)
+    runner = executor_runner(executor)
+    out = synthesize("part", [("flaky", s) for s in seeds], runner, n_points=64)
+    again = synthesize("part", [("flaky", s) for s in seeds], runner, n_points=64)
+    assert all(not isinstance(o, SynthesisError) for o in out)
+    assert [o.code for o in out] == [o.code for o in again]
+    assert all("teapot" not in o.code for o in out)
+
+
+def test_a_draw_that_never_works_reports_why(monkeypatch, executor):
+    monkeypatch.setitem(FAMILIES, "broken", _broken)
+    (err,) = synthesize("part", [("broken", 7)], executor_runner(executor), n_points=64, max_attempts=2)
+    assert isinstance(err, SynthesisError)
+    assert "part 'broken' seed 7: no valid sample in 2 attempts" in str(err) and "teapot" in str(err)
+
+
 def test_unknown_family_names_the_choices():
     with pytest.raises(ValueError, match="unknown family 'teapot'.*primitive"):
         draft("part", "teapot", 0)

@@ -8,17 +8,14 @@ bounding box. Identical surfaces give ~1e-14 whatever their triangulation; the b
 from __future__ import annotations
 
 import ast
-import zlib
 import re
+import zlib
 from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
-from transform_programs import HEADER, PROGRAMS
+from transform_programs import HEADER, PROGRAMS, mesh_of, surface_cd
 
-from inference.metrics import bbox_frame, point_to_mesh_distance
-from inference.pointcloud import sample_surface
 from shape_api.executor import Executor
 from shape_api.transform import TransformError, canonical_frame, invert_similarity, transform_code
 from shape_api.transform.rotations import euler_to_matrix, matrix_to_euler, matrix_to_quat, quat_to_matrix
@@ -44,35 +41,6 @@ def similarities(seed: int) -> dict[str, tuple[np.ndarray, np.ndarray, float]]:
 def executor():
     with Executor(timeout=60.0, incremental=False) as ex:
         yield ex
-
-
-def mesh_of(result, R=None, T=None, s=1.0) -> tuple[np.ndarray, np.ndarray]:
-    verts, faces, offset = [], [], 0
-    for name in sorted(result.parts):
-        part = result.parts[name]
-        v = part.vertices.astype(float)
-        if R is not None:
-            v = s * v @ np.asarray(R).T + T
-        verts.append(v)
-        faces.append(part.faces + offset)
-        offset += len(v)
-    return np.concatenate(verts), np.concatenate(faces)
-
-
-def surface_cd(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], n: int = 1500) -> float:
-    (va, fa), (vb, fb) = a, b
-    centre, scale = bbox_frame(va)
-    va, vb = (va - centre) * scale, (vb - centre) * scale
-
-    def points(v, f, seed):
-        return np.concatenate([v, sample_surface(v, f, n, seed=seed, normals=False)[0]]) if len(f) else v
-
-    def dist(p, v, f):
-        near_vertex = cKDTree(v).query(p)[0]
-        return np.minimum(point_to_mesh_distance(p, v, f), near_vertex) if len(f) else near_vertex
-
-    pa, pb = points(va, fa, 0), points(vb, fb, 1)
-    return float(np.mean(dist(pa, vb, fb) ** 2) + np.mean(dist(pb, va, fa) ** 2))
 
 
 def assert_transform_exact(executor, code: str, R, T, s) -> str:
@@ -213,10 +181,13 @@ def test_rotation_helpers_round_trip():
 
 
 def _asymmetric_part(rng: np.random.Generator) -> np.ndarray:
-    """A box with a lump near one corner: skewed along each of its axes, so its frame is unique."""
-    box = rng.uniform(-1, 1, (3000, 3)) * [0.6, 0.25, 0.1]
-    lump = rng.normal(size=(800, 3)) * 0.03 + [0.45, 0.15, 0.05]
-    return np.concatenate([box, lump])
+    """A box (its corners fix a unique minimum box) filled with points and a lump near one corner, so it is
+    skewed along each of its axes and its frame is unique."""
+    half = np.array([0.6, 0.25, 0.1])
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half
+    inside = rng.uniform(-1, 1, (3000, 3)) * half * 0.95
+    lump = np.clip(rng.normal(size=(800, 3)) * 0.03 + [0.45, 0.15, 0.05], -half * 0.95, half * 0.95)
+    return np.concatenate([corners, inside, lump])
 
 
 def test_canonical_frame_fits_unit_cube_and_is_proper():

@@ -1,8 +1,18 @@
-"""Hand-written shape-API programs covering every function of the spec, for the transform_code tests.
+# ruff: noqa: E501  (the programs are data: one API call per line, as in the published scripts)
+"""Test support for transform_code and assembly: hand-written shape-API programs covering every function of the
+spec, and an exact surface comparison of executed meshes.
 
 Each program leaves at least one mesh; helper curves are used the ways the API allows (profiles, bridge loops,
-curve-modifier paths, fill-grid outlines, array curves).
+curve-modifier paths, fill-grid outlines, array curves). Configurations where Blender breaks exact ties by
+rounding (bridging loops side by side instead of stacked, face centres on zoom_upper_face's z = 0 plane,
+4-fold symmetric loop pairs) are avoided: there any change of coordinates can flip the choice.
 """
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from inference.metrics import bbox_frame, point_to_mesh_distance
+from inference.pointcloud import sample_surface
 
 HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n\ndelete_all()\n"
 
@@ -202,3 +212,32 @@ array_1d(name='b_2', fit_type='FIXED_COUNT', count=3, relative_offset=[1.2, 0.0,
 transform_object('b_2', matrix=[1, 0, 0, 0.1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
 """,
 }
+
+
+def mesh_of(result, R=None, T=None, s=1.0) -> tuple[np.ndarray, np.ndarray]:
+    verts, faces, offset = [], [], 0
+    for name in sorted(result.parts):
+        part = result.parts[name]
+        v = part.vertices.astype(float)
+        if R is not None:
+            v = s * v @ np.asarray(R).T + T
+        verts.append(v)
+        faces.append(part.faces + offset)
+        offset += len(v)
+    return np.concatenate(verts), np.concatenate(faces)
+
+
+def surface_cd(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], n: int = 1500) -> float:
+    (va, fa), (vb, fb) = a, b
+    centre, scale = bbox_frame(va)
+    va, vb = (va - centre) * scale, (vb - centre) * scale
+
+    def points(v, f, seed):
+        return np.concatenate([v, sample_surface(v, f, n, seed=seed, normals=False)[0]]) if len(f) else v
+
+    def dist(p, v, f):
+        near_vertex = cKDTree(v).query(p)[0]
+        return np.minimum(point_to_mesh_distance(p, v, f), near_vertex) if len(f) else near_vertex
+
+    pa, pb = points(va, fa, 0), points(vb, fb, 1)
+    return float(np.mean(dist(pa, vb, fb) ** 2) + np.mean(dist(pb, va, fa) ** 2))

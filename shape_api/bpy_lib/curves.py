@@ -9,11 +9,12 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from ._args import fail, positive, vector
+from ._args import choice, fail, positive, vector
 from ._ops import count
 from ._scene import bake_transform
 from .geometry_math import quaternion, turn_z
 from .splines import (
+    CENTERS,
     DEFAULT_RESOLUTION,
     HANDLE_CODES,
     Knot,
@@ -62,6 +63,7 @@ def create_curve(name, profile_name=None, control_points=[], points_radius=[], h
         return _profile_less(func, name, control_points, points_radius, handle_type, closed, center)
     caps = check_caps(func, fill_caps)
     thick = thickness_value(func, thickness)
+    choice(func, "center", center, CENTERS)
     profile = profile_object(func, profile_name)
     knots = parse_knots(func, control_points, handle_type, points_radius)
     path = curve_object(name, knots, closed, count(func, "resolution", resolution or 0) or DEFAULT_RESOLUTION)
@@ -122,7 +124,6 @@ def create_wave(name, shift=0, frequency=2, altitude=1, segs=200, length=1, rota
     obj.matrix_basis = turn_z(rotation_rad)
     bake_transform(obj)
     return obj
-
 
 
 SPIRAL_KNOTS_PER_TURN = 12

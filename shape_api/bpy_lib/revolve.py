@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import bpy
 
-from ._args import fail, positive, vector
+from ._args import positive, vector
 from ._ops import count
 from .geometry_math import quaternion
 from .sections import circle_knots, star_knots
@@ -45,15 +45,15 @@ def bezier_rotation(name, profile_name, location=[0, 0, 0], rotation=[0, 0, 0, 0
 
 def star_curve_rotation(name, profile_name, num_points=16, r_diff=0.1, location=[0, 0, 0],  # noqa: B006
                         rotation=[0, 0, 0, 0], thickness=0.002, use_smooth=False):  # noqa: B006
-    """A fluted revolve: the profile swept along a smooth star of ``num_points`` tips, radii 1 ± r_diff.
+    """A fluted revolve: the profile swept along a smooth star of ``num_points`` tips (radii 1 and 1+r_diff).
 
-    The curve offset 1.05·(1+r_diff) pulls the profile in so its X stays (about) the distance from the axis.
+    The curve offset 1.05·(1+r_diff) pulls the profile in by just over the tip radius, so profile X is
+    (about) the distance from the axis at the ribs, less r_diff in the grooves. The reference's star
+    add-on is unavailable; its exact star shape is an assumption here.
     """
     func = "star_curve_rotation"
     n = count(func, "num_points", num_points, 2)
     diff = positive(func, "r_diff", r_diff, allow_zero=True)
-    if diff >= 1:
-        raise fail(func, "r_diff", r_diff, "a number in [0, 1)")
-    knots = star_knots(1.0 + diff, 1.0 - diff, n, sharp=False)
+    knots = star_knots(1.0 + diff, 1.0, n, sharp=False)
     return _revolve(func, name, profile_name, knots, vector(func, "location", location, 3), rotation, thickness,
                     12, 1.05 * (1.0 + diff), use_smooth)

@@ -22,7 +22,7 @@ from .splines import set_origin
 
 FILL_CAPS = ("none", "start", "end", "both")
 SOLID_EPS = 1e-10
-PathEnds = tuple[Vector, Vector] | None
+PathEnds = tuple[tuple[Vector, Vector], tuple[Vector, Vector]] | None
 WELD_SWEEP = 1e-5
 
 
@@ -55,25 +55,46 @@ def sweep(path: bpy.types.Object, profile: bpy.types.Object, fill_caps: str = "n
           offset: float = 0.0) -> tuple[bpy.types.Object, PathEnds]:
     """S + C: sweep ``profile`` along ``path`` (Blender bevel-object rule), mesh the result, delete the profile.
 
-    Returns the mesh object and the path's end points (None for a cyclic path), which step K needs.
+    Returns the mesh object and the path's world-space end planes (None for a cyclic path), which K needs.
     """
     data = path.data
     data.bevel_mode = "OBJECT"
     data.bevel_object = profile
     data.use_fill_caps = fill_caps == "both"
     data.offset = offset
-    ends = _path_ends(data)
+    ends = _path_ends(path)
     mesh_obj = convert_to_mesh(path)
     remove_object(profile)
     return mesh_obj, ends
 
 
-def _path_ends(data: bpy.types.Curve) -> PathEnds:
-    spline = data.splines[0]
+def _path_ends(path: bpy.types.Object) -> PathEnds:
+    """World-space (point, unit tangent into the path) at the start and (point, tangent out) at the end."""
+    spline = path.data.splines[0]
     if spline.use_cyclic_u:
         return None
-    points = spline.bezier_points if spline.type == "BEZIER" else spline.points
-    return Vector(points[0].co[:3]), Vector(points[-1].co[:3])
+    basis = path.matrix_basis  # matrix_world may be stale until the next depsgraph update
+    if spline.type == "BEZIER":
+        bps = spline.bezier_points
+        first, last = bps[0], bps[-1]
+        start_dir = _direction(first.co, first.handle_right, bps[1].co if len(bps) > 1 else first.co)
+        end_dir = _direction(last.handle_left, last.co, bps[-2].co if len(bps) > 1 else last.co, reverse=True)
+        p0, p1 = first.co, last.co
+    else:
+        pts = [Vector(p.co[:3]) for p in spline.points]
+        p0, p1 = pts[0], pts[-1]
+        start_dir, end_dir = pts[1] - pts[0], pts[-1] - pts[-2]
+    rot = basis.to_3x3()
+    return ((basis @ Vector(p0), (rot @ start_dir).normalized()),
+            (basis @ Vector(p1), (rot @ end_dir).normalized()))
+
+
+def _direction(a: Vector, b: Vector, fallback: Vector, reverse: bool = False) -> Vector:
+    """b - a, or the chord to the neighbouring knot when the handle coincides with the knot."""
+    d = Vector(b) - Vector(a)
+    if d.length > 1e-12:
+        return d
+    return Vector(a) - Vector(fallback) if reverse else Vector(fallback) - Vector(a)
 
 
 def finish(func: str, obj: bpy.types.Object, ends: PathEnds, steps: str, fill_caps: str = "none",
@@ -86,7 +107,7 @@ def finish(func: str, obj: bpy.types.Object, ends: PathEnds, steps: str, fill_ca
         if step == "V":
             volume_origin(obj)
         elif step == "K" and fill_caps in ("start", "end") and ends is not None:
-            cap_end(func, obj, *(ends if fill_caps == "start" else ends[::-1]))
+            cap_end(func, obj, *ends[0 if fill_caps == "start" else 1])
         elif step == "N":
             recalc_normals(obj, inside=flip_normals)
         elif step == "T" and (forced or thickness > SOLID_EPS):
@@ -129,25 +150,63 @@ def volume_origin(obj: bpy.types.Object) -> None:
     set_origin(obj, volume_centre(obj))
 
 
-def cap_end(func: str, obj: bpy.types.Object, near: Vector, far: Vector) -> None:
-    """K: fill the boundary loop at the ``near`` path end with one n-gon wound like its neighbours."""
-    with edit_bmesh(obj) as bm:
-        loops = _boundary_loops(bm)
-        if not loops:
-            return
-        if len(loops) < 2:
-            raise fail(func, "fill_caps", "start/end", "used with a closed profile (an open one has no end ring)")
+def cap_end(func: str, obj: bpy.types.Object, point: Vector, tangent: Vector) -> None:
+    """K: close the end ring of the sweep (the boundary in the path's end plane) with one n-gon.
 
-        def score(loop: list) -> float:
-            centre = sum((v.co for v in loop), Vector()) / len(loop)
-            return (centre - near).length - (centre - far).length
-        ring = min(loops, key=score)
-        ring_set = set(ring)
-        fill_boundaries(bm, [e for e in bm.edges if e.is_boundary and set(e.verts) <= ring_set])
+    ``point``/``tangent`` give that plane in world space. A closed profile's ring is a loop; an open
+    profile's ring is a chain that the n-gon closes. The cap is wound like its neighbouring face.
+    """
+    inverse = obj.matrix_basis.inverted()
+    local_point = inverse @ point
+    local_normal = (obj.matrix_basis.to_3x3().transposed() @ tangent).normalized()
+    with edit_bmesh(obj) as bm:
+        size = max((max(v.co[i] for v in bm.verts) - min(v.co[i] for v in bm.verts) for i in range(3)), default=0)
+        tol = 1e-5 * max(size, 1e-6)
+        ring = {v for v in bm.verts if v.is_boundary and abs((v.co - local_point).dot(local_normal)) < tol}
+        edges = [e for e in bm.edges if e.is_boundary and e.verts[0] in ring and e.verts[1] in ring]
+        if len(ring) < 3:
+            raise fail(func, "fill_caps", "start/end", "used on a sweep whose end ring has 3 or more vertices")
+        if fill_boundaries(bm, edges):
+            return
+        chain = _chain(edges)
+        if len(chain) != len(ring):
+            raise fail(func, "fill_caps", "start/end", "used on a sweep with a single end ring")
+        face = bm.faces.new(chain)
+        neighbour = next(f for f in face.edges[0].link_faces if f is not face)
+        if _same_direction(face, neighbour, face.edges[0]):
+            face.normal_flip()
+
+
+def _chain(edges: list[bmesh.types.BMEdge]) -> list[bmesh.types.BMVert]:
+    """The vertices of an open chain of edges, in order from one end."""
+    links: dict = {}
+    for e in edges:
+        for v in e.verts:
+            links.setdefault(v, []).append(e)
+    ends = [v for v, es in links.items() if len(es) == 1]
+    if not ends:
+        return []
+    order, previous = [ends[0]], None
+    while True:
+        nxt = next((e for e in links[order[-1]] if e is not previous), None)
+        if nxt is None:
+            break
+        order.append(nxt.other_vert(order[-1]))
+        previous = nxt
+    return order
+
+
+def _same_direction(f1: bmesh.types.BMFace, f2: bmesh.types.BMFace, edge: bmesh.types.BMEdge) -> bool:
+    def direction(face):
+        for loop in face.loops:
+            if loop.edge is edge:
+                return loop.vert, loop.link_loop_next.vert
+        return None
+    return direction(f1) == direction(f2)
 
 
 def _boundary_loops(bm: bmesh.types.BMesh) -> list[list[bmesh.types.BMVert]]:
-    """Closed chains of boundary edges, as ordered vertex lists."""
+    """Closed chains of boundary edges, as ordered vertex lists (bridge.py uses this too)."""
     boundary = {e for e in bm.edges if e.is_boundary}
     loops = []
     while boundary:

@@ -48,8 +48,7 @@ class WorkerProcess:
     @property
     def pid(self) -> int:
         self.ensure_ready()
-        assert self._proc is not None
-        return self._proc.pid
+        return self._proc.pid  # type: ignore[union-attr]
 
     def _spawn(self) -> None:
         env = dict(os.environ)
@@ -69,6 +68,8 @@ class WorkerProcess:
         """Wait for the worker's start-up handshake (Blender imported, limits set)."""
         if self._ready is not None:
             return self._ready
+        if self._proc is None:  # a start that failed earlier: try again
+            self._spawn()
         assert self._proc is not None and self._proc.stdout is not None
         try:
             message = recv(self._proc.stdout.fileno(), time.monotonic() + STARTUP_TIMEOUT)
@@ -157,7 +158,7 @@ class WorkerProcess:
     def _kill(self) -> None:
         if self._proc is not None:
             _stop(self._proc)
-        self._ready = None
+        self._proc = self._ready = None
 
     def close(self) -> None:
         if self._proc is not None and self._proc.poll() is None and self._ready is not None:

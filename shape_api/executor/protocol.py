@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import io
 import os
 import pickle
 import select
 import struct
 import time
 from collections.abc import Callable
+
+import numpy as np
 
 _HEADER = struct.Struct(">Q")
 
@@ -36,7 +39,33 @@ def recv(fd: int, deadline: float | None = None, tick: Callable[[], None] | None
     """Read one message; ``tick`` is called every ``tick_interval`` s while waiting (it may raise to abort)."""
     header = _read_exact(fd, _HEADER.size, deadline, tick, tick_interval)
     (size,) = _HEADER.unpack(header)
-    return pickle.loads(_read_exact(fd, size, deadline, tick, tick_interval))
+    return _RestrictedUnpickler(io.BytesIO(_read_exact(fd, size, deadline, tick, tick_interval))).load()
+
+
+def _plain_dtype(*args: object) -> np.dtype:
+    dtype = np.dtype(*args)
+    if dtype.hasobject:
+        raise pickle.UnpicklingError("object arrays are not accepted over the executor pipe")
+    return dtype
+
+
+# Messages are plain containers and numeric arrays: a worker that ran hostile code must not be able to
+# make the parent run anything while it unpickles a reply.
+_ALLOWED_GLOBALS = {
+    ("numpy", "dtype"): _plain_dtype,
+    ("numpy", "ndarray"): np.ndarray,
+    ("numpy.core.numeric", "_frombuffer"): None,
+    ("numpy._core.numeric", "_frombuffer"): None,
+    ("numpy.core.multiarray", "_reconstruct"): None,
+    ("numpy._core.multiarray", "_reconstruct"): None,
+}
+
+
+class _RestrictedUnpickler(pickle.Unpickler):
+    def find_class(self, module: str, name: str) -> object:
+        if (module, name) not in _ALLOWED_GLOBALS:
+            raise pickle.UnpicklingError(f"executor pipe: refusing to load global {module}.{name}")
+        return _ALLOWED_GLOBALS[(module, name)] or super().find_class(module, name)
 
 
 def _read_exact(fd: int, size: int, deadline: float | None, tick: Callable[[], None] | None,

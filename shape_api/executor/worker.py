@@ -28,7 +28,7 @@ def main(argv: Sequence[str]) -> int:
     os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
     os.dup2(2, 1)  # Blender's own prints must not reach the reply pipe
     faulthandler.enable(all_threads=False)
-    faulthandler.register(signal.SIGUSR1, all_threads=False)
+    faulthandler.register(signal.SIGUSR1, all_threads=True)  # any thread may take the signal
     limits.disable_core_dumps()
 
     runner = Runner()

@@ -20,7 +20,9 @@ _SKEW_TOL = 0.1
 def _box_axes(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(axes as rows, centre, extents) of the minimum-volume oriented box; PCA for degenerate (flat/linear) sets."""
     try:
-        to_origin, extents = trimesh.bounds.oriented_bounds(points)
+        # Hull-face normals are deduplicated after rounding to ``angle_digits``: the default (1) rounds so
+        # coarsely that the box depends on how the part is turned; 8 keeps every distinct normal.
+        to_origin, extents = trimesh.bounds.oriented_bounds(points, angle_digits=8)
         rot = to_origin[:3, :3]
         centre = -rot.T @ to_origin[:3, 3]
         if np.all(np.isfinite(extents)) and np.all(np.isfinite(rot)):

@@ -1,0 +1,232 @@
+"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate; and the
+paper's CD filter that drops objects with a badly reconstructed part.
+
+The assembled script follows the published template::
+
+    import bpy
+    from math import radians, pi
+    from bpy_lib import *
+
+    delete_all()
+
+    # object name: <object>
+    # part_1: <label>
+    <calls, objects renamed: the part object '<label>_1', helpers '<stem>_1'>
+
+Parts are numbered in :func:`inference.part_order.part_order` order (bottom to top, Y up) when every part has
+points (or an Executor is given to build them), in input order otherwise.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from inference.metrics import chamfer_distance
+from inference.part_order import part_order
+from inference.pointcloud import sample_surface
+from shape_api.executor.api_names import SCENE_FUNCTIONS
+from shape_api.transform import invert_similarity, transform_code
+
+HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n\ndelete_all()\n"
+MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
+_NUMBERED = re.compile(r"^(.*?)_\d+$")
+_PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
+
+
+class AssemblyError(ValueError):
+    """A part program that cannot be assembled; the message names the part."""
+
+
+@dataclass
+class PartCode:
+    """One part: its semantic label and code, with what placed it.
+
+    ``frame`` is the (R, T, s) of ``x' = s·R·x + T`` that took the part from object coordinates into the frame
+    ``code`` is written in (its canonical frame); None when ``code`` is already in object coordinates.
+    ``points`` are the part's ground-truth points in object coordinates (for ordering and the CD filter);
+    ``cd`` a reconstruction CD measured elsewhere.
+    """
+
+    label: str
+    code: str
+    frame: tuple[np.ndarray, np.ndarray, float] | None = None
+    points: np.ndarray | None = None
+    cd: float | None = None
+
+
+@dataclass
+class AssemblyResult:
+    code: str
+    order: list[int]  # input indices of the parts, in script order
+    names: list[str]  # the part objects' names, in script order
+    part_codes: list[str] = field(default_factory=list)  # each part's renamed object-frame calls
+
+
+def script_body(code: str) -> str:
+    """The calls of a script: what follows its ``delete_all()`` line (all but import lines if it has none)."""
+    lines = code.splitlines()
+    for i, line in enumerate(lines):
+        if line.strip() == "delete_all()":
+            return "\n".join(lines[i + 1:]).strip("\n")
+    return "\n".join(line for line in lines
+                     if not re.match(r"\s*(import |from \S+ import )", line)).strip("\n")
+
+
+def object_frame_code(part: PartCode, digits: int = 4) -> str:
+    """The part's calls in object coordinates (its canonical frame undone)."""
+    body = script_body(part.code)
+    if part.frame is None:
+        return body
+    R, T, s = part.frame
+    return transform_code(body, *invert_similarity(R, T, s), digits=digits)
+
+
+def _name_nodes(tree: ast.Module) -> list[tuple[ast.Constant, bool]]:
+    """String constants naming objects, each with whether it is the statement's primary object."""
+    found = []
+    for stmt in tree.body:
+        call = stmt.value if isinstance(stmt, ast.Expr | ast.Assign) else None
+        if not isinstance(call, ast.Call) or not isinstance(call.func, ast.Name):
+            continue
+        sig = SCENE_FUNCTIONS.get(call.func.id)
+        if sig is None:
+            continue
+        bound = {sig.order[i]: a for i, a in enumerate(call.args[:len(sig.order)])}
+        bound.update({k.arg: k.value for k in call.keywords if k.arg})
+        for param in sig.names:
+            for node in ast.walk(bound[param]) if param in bound else []:
+                if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                    found.append((node, param in _PRIMARY))
+    return found
+
+
+def rename_part(body: str, label: str, index: int) -> tuple[str, str]:
+    """``body`` with its objects renamed for part ``index``: the part object (the last primary name) becomes
+    ``<label>_<index>``, every other object ``<stem>_<index>``. Returns (code, part object name)."""
+    try:
+        tree = ast.parse(body)
+    except SyntaxError as exc:
+        raise AssemblyError(f"part {index} ({label!r}): syntax error on line {exc.lineno}: {exc.msg}") from None
+    nodes = _name_nodes(tree)
+    if not nodes:
+        raise AssemblyError(f"part {index} ({label!r}): the code creates no named object")
+    main = [n for n, primary in nodes if primary][-1].value
+    mapping = {main: f"{label}_{index}"}
+    used = set(mapping.values())
+    for node, _ in nodes:
+        if node.value in mapping:
+            continue
+        match = _NUMBERED.match(node.value)
+        stem = match.group(1) if match else node.value
+        new, k = f"{stem}_{index}", 2
+        while new in used:
+            new, k = f"{stem}{k}_{index}", k + 1
+        mapping[node.value] = new
+        used.add(new)
+    lines = body.splitlines()
+    for node, _ in sorted(nodes, key=lambda item: (item[0].lineno, item[0].col_offset), reverse=True):
+        row = node.lineno - 1
+        if node.end_lineno != node.lineno:
+            raise AssemblyError(f"part {index} ({label!r}): a name string spans lines (line {node.lineno})")
+        text = lines[row]
+        lines[row] = text[:node.col_offset] + repr(mapping[node.value]) + text[node.end_col_offset:]
+    return "\n".join(lines), mapping[main]
+
+
+def _mesh_points(executor, code: str, what: str) -> np.ndarray:
+    result = executor.run(HEADER + code)
+    if not result.ok:
+        raise AssemblyError(f"{what}: the code fails: {result.error}")
+    if not result.parts:
+        raise AssemblyError(f"{what}: the code makes no mesh")
+    return np.concatenate([p.vertices for p in result.parts.values()])
+
+
+def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits: int = 4) -> AssemblyResult:
+    """The object script of ``parts`` (see the module docstring). ``executor`` (a shape_api Executor) is only
+    used to build points for ordering when some part has none."""
+    if not parts:
+        raise AssemblyError("assemble(): no parts given")
+    bodies = []
+    for i, part in enumerate(parts):
+        try:
+            bodies.append(object_frame_code(part, digits))
+        except ValueError as exc:
+            raise AssemblyError(f"part {i} ({part.label!r}): {exc}") from None
+    if all(p.points is not None for p in parts):
+        order = part_order([p.points for p in parts])
+    elif executor is not None:
+        order = part_order([p.points if p.points is not None else _mesh_points(executor, b, f"part {i}")
+                            for i, (p, b) in enumerate(zip(parts, bodies, strict=True))])
+    else:
+        order = list(range(len(parts)))
+    lines = HEADER.splitlines() + ["", f"# object name: {object_name}"]
+    names, part_codes = [], []
+    for number, i in enumerate(order, start=1):
+        code, name = rename_part(bodies[i], parts[i].label, number)
+        if number > 1:
+            lines.append("")
+        lines += [f"# part_{number}: {parts[i].label}", code]
+        names.append(name)
+        part_codes.append(code)
+    return AssemblyResult("\n".join(lines) + "\n", order, names, part_codes)
+
+
+# --- the CD filter -----------------------------------------------------------------------------------------
+
+@dataclass
+class FilterReport:
+    kept: list[int]  # indices of the objects kept
+    dropped: int
+    part_cds: list[list[float]]  # per object, per part reconstruction CD
+
+
+def part_reconstruction_cd(part: PartCode, executor, seed: int = 0) -> float:
+    """L2 Chamfer distance between the part code's surface (as many area samples as ground-truth points)
+    and the part's points, in the frame the code is written in (canonical when ``frame`` is given)."""
+    if part.points is None:
+        raise AssemblyError(f"part {part.label!r}: no ground-truth points to compare with")
+    points = np.asarray(part.points, dtype=float)
+    if part.frame is not None:
+        R, T, s = part.frame
+        points = s * points @ np.asarray(R).T + np.asarray(T)
+    result = executor.run(HEADER + script_body(part.code))
+    if not result.ok or not result.parts:
+        return float("inf")
+    verts, faces, offset = [], [], 0
+    for p in result.parts.values():
+        verts.append(p.vertices)
+        faces.append(p.faces + offset)
+        offset += len(p.vertices)
+    faces_all = np.concatenate(faces)
+    if len(faces_all) == 0:
+        return float("inf")
+    sampled, _ = sample_surface(np.concatenate(verts), faces_all, len(points), seed=seed, normals=False)
+    return chamfer_distance(sampled, points)
+
+
+def filter_by_cd(objects: Sequence[Sequence[PartCode]], executor=None,
+                 threshold: float = MAX_PART_CD) -> FilterReport:
+    """Drop every object with a part whose reconstruction CD exceeds ``threshold`` (the paper's 5e-3).
+
+    A part's CD is its ``cd`` when set, else measured with :func:`part_reconstruction_cd` (needs ``executor``).
+    """
+    kept, cds = [], []
+    for i, obj in enumerate(objects):
+        values = []
+        for part in obj:
+            if part.cd is not None:
+                values.append(float(part.cd))
+            elif executor is None:
+                raise AssemblyError(f"object {i}, part {part.label!r}: no cd given and no executor to measure it")
+            else:
+                values.append(part_reconstruction_cd(part, executor))
+        cds.append(values)
+        if all(v <= threshold for v in values):
+            kept.append(i)
+    return FilterReport(kept, len(objects) - len(kept), cds)

@@ -1,0 +1,123 @@
+import numpy as np
+import pytest
+from transform_programs import HEADER, mesh_of, surface_cd
+
+from inference.assembly import (
+    AssemblyError,
+    PartCode,
+    assemble,
+    filter_by_cd,
+    part_reconstruction_cd,
+    rename_part,
+    script_body,
+)
+from inference.pointcloud import sample_surface
+from shape_api.executor import Executor
+from shape_api.transform import canonical_frame, transform_code
+
+# Object-frame part programs of a small lamp (Y up), listed top to bottom on purpose.
+SHADE = ("create_curve(name='curve_4', control_points=[[0.166, 0.0, 0.0], [0.18, 0.09, 0.0], [0.207, 0.346, 0.0]], "
+         "handle_type=[0, 0, 0, 0, 0, 0])\n"
+         "create_circle(name='shade', profile_name='curve_4', radius=0.11, location=[0.0, 0.25, 0.0], "
+         "rotation=[0.71, 0.71, 0.02, -0.03], thickness=0.0067)")
+POST = ("create_primitive(name='post', primitive_type='cylinder', location=[0.0, -0.1, 0.0], "
+        "scale=[0.02, 0.02, 0.3], rotation=[0.7071, -0.7071, 0.0, 0.0])")
+BASE = ("create_primitive(name='base', primitive_type='cylinder', location=[0.0, -0.45, 0.0], "
+        "scale=[0.2, 0.2, 0.03], rotation=[0.7071, 0.7071, 0.0, 0.0])\n"
+        "bevel(name='base', width=0.1, segments=3)")
+PARTS = [("shade", SHADE), ("lamp post", POST), ("lamp base", BASE)]
+
+
+@pytest.fixture(scope="module")
+def executor():
+    with Executor(timeout=60.0, incremental=False) as ex:
+        yield ex
+
+
+@pytest.fixture(scope="module")
+def canonical_parts(executor):
+    """Each part as a part model would give it: code in its canonical frame, plus that frame and its points."""
+    parts = []
+    for label, body in PARTS:
+        result = executor.run(HEADER + body)
+        assert result.ok, result.error
+        points, _ = sample_surface(*mesh_of(result), 4000, seed=0, normals=False)
+        R, T, s = canonical_frame(points)
+        parts.append(PartCode(label, HEADER + transform_code(body, R, T, s), frame=(R, T, s), points=points))
+    return parts
+
+
+def test_assembles_in_template_order_and_rebuilds_the_object(executor, canonical_parts):
+    result = assemble(canonical_parts, object_name="desk lamp")
+    assert result.order == [2, 1, 0]  # bottom to top
+    assert result.names == ["lamp base_1", "lamp post_2", "shade_3"]
+    lines = result.code.splitlines()
+    assert lines[:8] == ["import bpy", "from math import radians, pi", "from bpy_lib import *", "",
+                         "delete_all()", "", "# object name: desk lamp", "# part_1: lamp base"]
+    assert "# part_2: lamp post" in lines and "# part_3: shade" in lines
+    assert lines[lines.index("# part_2: lamp post") - 1] == ""
+    assert "bevel(name='lamp base_1', width=0.1, segments=3)" in lines  # primitive: local-unit width kept
+    assert any(line.startswith("create_curve(name='curve_3'") for line in lines)  # helper renamed
+    assert "profile_name='curve_3'" in result.code
+    built = executor.run(result.code)
+    assert built.ok, built.error
+    assert sorted(built.parts) == sorted(result.names)
+    for (label, body), name in zip(PARTS, ["shade_3", "lamp post_2", "lamp base_1"], strict=True):
+        original = executor.run(HEADER + body)
+        part = next(iter(original.parts.values()))
+        got = built.parts[name]
+        cd = surface_cd((part.vertices.astype(float), part.faces), (got.vertices.astype(float), got.faces))
+        assert cd <= 1e-6, (label, cd)
+
+
+def test_order_from_executed_code_when_points_are_missing(executor):
+    parts = [PartCode(label, HEADER + body) for label, body in PARTS]
+    assert assemble(parts, "lamp").order == [0, 1, 2]  # nothing to order by: input order
+    assert assemble(parts, "lamp", executor=executor).order == [2, 1, 0]
+
+
+def test_rename_part_helpers_and_collisions():
+    body = ("create_circle(name='circle_3', radius=0.01)\n"
+            "create_circle(name='circle_9', radius=0.02)\n"
+            "create_curve(name='tmp', profile_name='circle_3', control_points=[[0, 0, 0], [0, 1, 0]])\n"
+            "create_curve(name='tmp2', profile_name='circle_9', control_points=[[1, 0, 0], [1, 1, 0]])\n"
+            "join_obj(name='legs', seq_name=['tmp', 'tmp2'])")
+    code, main = rename_part(body, "leg", 4)
+    assert main == "leg_4"
+    assert code.splitlines() == [
+        "create_circle(name='circle_4', radius=0.01)",
+        "create_circle(name='circle2_4', radius=0.02)",
+        "create_curve(name='tmp_4', profile_name='circle_4', control_points=[[0, 0, 0], [0, 1, 0]])",
+        "create_curve(name='tmp2_4', profile_name='circle2_4', control_points=[[1, 0, 0], [1, 1, 0]])",
+        "join_obj(name='leg_4', seq_name=['tmp_4', 'tmp2_4'])",
+    ]
+    with pytest.raises(AssemblyError, match="creates no named object"):
+        rename_part("x = 1", "leg", 1)
+
+
+def test_script_body():
+    assert script_body(HEADER + "\ncreate_primitive(name='a')\n") == "create_primitive(name='a')"
+    assert script_body("from bpy_lib import *\nbevel(name='a', width=0.1)") == "bevel(name='a', width=0.1)"
+
+
+def test_cd_filter_with_given_and_measured_cds(executor, canonical_parts):
+    objects = [[PartCode("a", "", cd=1e-4), PartCode("b", "", cd=4e-3)],
+               [PartCode("a", "", cd=1e-4), PartCode("b", "", cd=6e-3)],
+               [PartCode("c", "", cd=0.0)]]
+    report = filter_by_cd(objects)
+    assert report.kept == [0, 2] and report.dropped == 1
+    good = canonical_parts[1]
+    assert part_reconstruction_cd(good, executor) < 1e-4
+    wrong = PartCode(good.label, good.code, frame=good.frame, points=canonical_parts[0].points)
+    measured = filter_by_cd([[good], [good, wrong]], executor=executor)
+    assert measured.kept == [0] and measured.dropped == 1
+    assert measured.part_cds[1][1] > 5e-3
+    with pytest.raises(AssemblyError, match="no executor"):
+        filter_by_cd([[PartCode("x", "")]])
+
+
+def test_failing_part_code_is_reported_with_its_index():
+    bad = PartCode("leg", HEADER + "create_primitive(name='a', location=foo)",
+                   frame=(np.eye(3), np.zeros(3), 2.0))
+    with pytest.raises(AssemblyError, match=r"part 0 \('leg'\): line 1: cannot evaluate 'foo'"):
+        assemble([bad], "chair")
