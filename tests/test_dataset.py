@@ -4,6 +4,7 @@ galleries, the ``meshcoder dataset`` command and the Ray path."""
 from __future__ import annotations
 
 import json
+import sys
 from collections import Counter
 
 import numpy as np
@@ -171,6 +172,13 @@ def test_worker_task_runs_without_ray():
     finally:
         worker.close()
     assert out[0].code and out[0].points.shape == (64, 3)
+
+
+def test_ray_option_without_ray_says_how_to_install(monkeypatch, tmp_path, capsys):
+    monkeypatch.setitem(sys.modules, "ray", None)  # makes ``import ray`` fail as if it were not installed
+    code = main(["dataset", "parts", "--family", "fork", "-n", "1", "-o", str(tmp_path), "--ray", "local"])
+    assert code == 2
+    assert "needs the optional 'ray' package" in capsys.readouterr().err
 
 
 def test_ray_path_matches_local(tmp_path, parts_dir):

@@ -74,6 +74,17 @@ def test_each_full_run_starts_from_a_clean_scene(ex):
     assert ex.stats()["datablocks"] == after_one  # nothing accumulates between runs
 
 
+def test_reset_removes_every_kind_of_datablock(ex):
+    dirty = ex.run("import bpy\nbpy.context.scene.name = 'Renamed'\nbpy.data.scenes.new('Other')\n"
+                   "bpy.data.materials.new('mat')\nbpy.data.collections.new('coll')\n"
+                   "bpy.data.node_groups.new('nodes', 'GeometryNodeTree')\n"
+                   "bpy.context.scene.cursor.location = (1.0, 2.0, 3.0)\n")
+    assert dirty.ok, dirty.error
+    res = ex.run("import bpy\nprint(bpy.data.scenes.keys(), len(bpy.data.materials), len(bpy.data.collections), "
+                 "len(bpy.data.node_groups), tuple(bpy.context.scene.cursor.location))\n")
+    assert res.stdout == "['Scene'] 0 0 0 (0.0, 0.0, 0.0)\n"
+
+
 def test_script_error_reports_line_of_the_script(ex):
     res = ex.run("from bpy_lib import *\ndelete_all()\n\n"
                  "create_primitive(name='a')\nbevel(name='missing', width=0.1)\n")
@@ -138,12 +149,21 @@ def test_crash_is_detected_and_next_run_works(limited, script, line):
     assert res.ok and list(res.parts) == ["after_crash"]
 
 
+def test_garbage_on_the_reply_pipe_is_a_crash(limited):
+    # The worker's reply pipe is fd 4 (dup of its original stdout, after fd 3 = the request pipe).
+    res = limited.run("import os, struct\nos.write(4, struct.pack('>Q', 5) + b'junk!')\n")
+    assert res.error.kind == "crash" and "malformed reply" in res.error.message
+    assert limited.run("print('clean')\n").stdout == "clean\n"
+
+
 def test_worker_runs_under_rlimits(limited):
-    res = limited.run("import resource\nprint(resource.getrlimit(resource.RLIMIT_AS)[0], "
-                      "resource.getrlimit(resource.RLIMIT_CPU)[0], resource.getrlimit(resource.RLIMIT_CORE)[0])\n")
-    address, cpu, core = (int(v) for v in res.stdout.split())
+    res = limited.run("import resource\nprint(*resource.getrlimit(resource.RLIMIT_AS), "
+                      "resource.getrlimit(resource.RLIMIT_CPU)[0], resource.getrlimit(resource.RLIMIT_CORE)[0])\n"
+                      "resource.setrlimit(resource.RLIMIT_AS, (resource.RLIM_INFINITY, resource.RLIM_INFINITY))\n")
+    address, address_hard, cpu, core = (int(v) for v in res.stdout.split())
     assert 256 * 2**20 < address < 16 * 2**30  # Blender's own mappings plus the 256 MB allowance
-    assert 0 < cpu < 10**6 and core == 0
+    assert address_hard == address and 0 < cpu < 10**6 and core == 0
+    assert res.error.type == "ValueError" and res.error.line == 3  # even trusted code cannot lift the cap
 
 
 def test_save_blend_round_trip(ex, limited, tmp_path):
@@ -170,6 +190,19 @@ def test_bad_arguments():
         ExecutorPool(0)
 
 
+def test_worker_that_cannot_start_is_reported(monkeypatch, tmp_path):
+    broken = tmp_path / "python"
+    broken.write_text("#!/bin/sh\necho 'ImportError: no Blender here' >&2\nexit 1\n")
+    broken.chmod(0o755)
+    monkeypatch.setattr("shape_api.executor.process.sys.executable", str(broken))
+    with Executor() as executor:
+        res = executor.run("print(1)\n")
+        assert res.error.kind == "crash" and res.error.type == "WorkerStartError"
+        assert "no Blender here" in res.error.message
+        monkeypatch.undo()  # the next run starts a real worker
+        assert executor.run("print(2)\n").stdout == "2\n"
+
+
 def test_run_rejects_non_string(ex):
     with pytest.raises(TypeError, match="script"):
         ex.run(b"print(1)")
@@ -181,6 +214,7 @@ def test_pool_keeps_order_and_uses_all_workers():
     with ExecutorPool(2, trusted=True, timeout=30.0) as pool:
         results = pool.map(scripts)
         pids = {e.worker_pid for e in pool.executors}
+        assert not any(e.incremental for e in pool.executors)  # batch runs are independent full runs
     assert [r.stdout.split()[1] for i, r in enumerate(results) if i != 3] == ["0", "1", "2", "4", "5"]
     assert results[3].error.message == "third"
     assert {int(r.stdout.split()[0]) for r in results if r.ok} == pids and len(pids) == 2

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from shape_api.executor import Executor, Result
+from shape_api.executor.api_names import PURE_FUNCTIONS, SCENE_FUNCTIONS
 from shape_api.executor.edits import single_number_edit
 from shape_api.executor.incremental import Baseline, analyse, base_name, next_baseline, plan_update
 
@@ -58,11 +59,33 @@ def test_name_carrying_arguments_of_each_form():
                   "bridge_edge_loops(['b1', 'b2'], [['p1', 'p2'], ['p3', 'p4']])\n"
                   "add_curve_modifier_to_object('m', curve_name='path')\n"
                   "array_1d('a', 'FIT_CURVE', fit_curve='fc', offset_object='oo', start_cap='sc')\n"
-                  "array_2d('g', fit_type_1='FIXED_COUNT', fit_type_2='FIXED_COUNT', offset_object_2='o2')\n"
+                  "array_2d('g', 'FIXED_COUNT', 'FIXED_COUNT', offset_object_2='o2')\n"
                   "boolean_operation('x', 'y')\njoin_obj('j', ('k', 'l'))\ncreate_trapezoid_body()\n"
                   "weld(['w1', 'w2'])\nfind_circle([0, 0, 0], [1, 0, 0], [0, 1, 0])\n") == [
         {"c1", "c2"}, {"ring", "c1"}, {"b1", "b2", "p1", "p2", "p3", "p4"}, {"m", "path"}, {"a", "fc", "oo", "sc"},
         {"g", "o2"}, {"x", "y"}, {"j", "k", "l"}, {"trapezoid_body"}, {"w1", "w2"}, frozenset()]
+
+
+def test_name_table_matches_the_bpy_lib_signatures():
+    """Every function the analysis knows exists in bpy_lib with its name parameters where the table says."""
+    script = ("import inspect, bpy_lib\n"
+              "for name in dir(bpy_lib):\n"
+              "    f = getattr(bpy_lib, name)\n"
+              "    if inspect.isfunction(f):\n"
+              "        ps = inspect.signature(f).parameters.values()\n"
+              "        print(name, *(p.name + ('' if p.default in (None, p.empty) else '*') for p in ps))\n")
+    with Executor(trusted=True, timeout=60.0) as executor:
+        res = executor.run(script)
+    assert res.ok, res.error
+    real = {line.split()[0]: line.split()[1:] for line in res.stdout.splitlines()}
+    for func, signature in SCENE_FUNCTIONS.items():
+        assert func in real, func
+        params = [p.removesuffix("*") for p in real[func]]
+        assert tuple(params[:len(signature.order)]) == signature.order, func
+        assert signature.names <= set(params), func
+        defaulted = {p.removesuffix("*") for p in real[func] if p.endswith("*")}  # a name given by default
+        assert signature.names & defaulted == set(signature.defaults), func
+    assert PURE_FUNCTIONS <= set(real)
 
 
 def test_duplicates_share_a_lineage():
@@ -79,7 +102,6 @@ def test_duplicates_share_a_lineage():
     ("create_primitive(name='a', location=pick())", "pick"),
     ("create_primitive(name=['a', 3])", "not a name"),
     ("create_primitive(**options)", "**"),
-    ("array_2d('g', 'FIXED_COUNT')", "positional"),
     ("delete_obj('leg')", "delete_obj"),
     ("create_primitive(name='a')\ndelete_all()", "delete_all"),
 ])
@@ -235,6 +257,15 @@ def test_failed_incremental_edit_reports_like_a_full_run(executors):
     assert not got.ok and got.error.type == "KeyError" and got.error.line == 9
     assert_same(got, full.run(edited))
     assert incremental.run(SYNTHETIC).mode == "full"  # no baseline after a failure
+
+
+def test_worker_restart_drops_the_baseline():
+    with Executor(timeout=3.0, trusted=True) as executor:
+        assert executor.run(SYNTHETIC).ok
+        assert executor.run(SYNTHETIC.replace("radius=0.05", "radius=0.04")).mode == "incremental"
+        assert executor.run("while True:\n    pass\n").error.kind == "timeout"
+        again = executor.run(SYNTHETIC)
+        assert again.ok and again.mode == "full"
 
 
 def test_unanalysable_script_runs_fully_and_stays_correct(executors):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import select
 import signal
 import subprocess
 import sys
@@ -45,11 +46,14 @@ def crashed_session(home, tmp_path):
     """Run a real studio process on a script, edit it, let it autosave, then SIGKILL it (and its worker)."""
     script = tmp_path / "box.py"
     script.write_text(SCRIPT)
-    proc = subprocess.Popen([sys.executable, "-c", CRASHING_STUDIO, str(script)], cwd=ROOT, env=os.environ.copy(),
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    log = tmp_path / "studio.log"
+    with open(log, "w") as err:
+        proc = subprocess.Popen([sys.executable, "-c", CRASHING_STUDIO, str(script)], cwd=ROOT, env=os.environ.copy(),
+                                stdout=subprocess.PIPE, stderr=err, text=True, start_new_session=True)
     try:
-        line = proc.stdout.readline()
-        assert line.strip() == "AUTOSAVED", proc.stderr.read() if proc.poll() is not None else line
+        ready, _, _ = select.select([proc.stdout], [], [], 90)
+        line = proc.stdout.readline() if ready else ""
+        assert line.strip() == "AUTOSAVED", f"the studio did not autosave: {log.read_text()[-2000:]}"
     finally:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait(30)

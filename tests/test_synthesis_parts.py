@@ -121,6 +121,18 @@ def test_boolean_uses_all_three_operations():
     assert ops == {"UNION", "DIFFERENCE", "INTERSECT"}
 
 
+def test_canonical_faces_keep_winding_and_ignore_listing_order():
+    faces = np.array([[5, 3, 4], [2, 0, 1], [7, 9, 8]])
+    shuffled = np.array([[8, 7, 9], [1, 2, 0], [4, 5, 3]])
+    assert meshes.canonical_faces(faces).tolist() == [[0, 1, 2], [3, 4, 5], [7, 9, 8]]
+    assert np.array_equal(meshes.canonical_faces(shuffled), meshes.canonical_faces(faces))
+
+
+def test_array_covers_line_bend_path_and_grid():
+    funcs = {c.func for s in range(60) for c in draft("part", "array", s).parts[0].calls}
+    assert {"array_1d", "array_2d", "add_simple_deform_modifier", "add_curve_modifier_to_object"} <= funcs
+
+
 def test_orientation_turns_z_onto_the_given_axis():
     rng = np.random.default_rng(3)
     axis = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])

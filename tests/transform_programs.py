@@ -44,8 +44,8 @@ create_curve(name='tube_1', profile_name='circle_1', control_points=[[-0.3, -0.4
     "curve_sweep_polygon_bevel_point": """
 create_polygon(name='hex_1', sides=6, radius=0.02)
 create_curve(name='leg_1', profile_name='hex_1', control_points=[[-0.15, -0.5, -0.15], [-0.14, 0.18, -0.14], [0.2, 0.47, -0.13]], points_radius=[1.0, 1.75, 1.75], handle_type=[1, 1, 1, 1, 1, 1], thickness=0.005, bevel_width=0.05, bevel_segments=4, center='MEDIAN')
-create_curve(name='profile_2', control_points=[[0.0, 0.0, 0.0], [0.03, 0.0, 0.0], [0.03, 0.02, 0.0]], handle_type=[1, 1, 1, 1, 1, 1])
-create_curve(name='sheet_2', profile_name='profile_2', control_points=[[0.0, -0.3, 0.2], [0.1, 0.3, 0.25]], handle_type=[1, 1, 1, 1], volumn_origin=False, fill_caps='none', thickness=0.004)
+create_curve(name='profile_2', control_points=[[0.0, 0.0, 0.0], [0.03, 0.004, 0.0], [0.035, 0.02, 0.0]], handle_type=[1, 1, 1, 1, 1, 1])
+create_curve(name='sheet_2', profile_name='profile_2', control_points=[[0.0, -0.3, 0.2], [0.07, 0.05, 0.32], [0.1, 0.3, 0.25]], handle_type=[0, 0, 0, 0, 0, 0], volumn_origin=False, fill_caps='none', thickness=0.004)
 """,
     "curve_free_handles_batch_bridge": """
 create_curve(name=['loop_a', 'loop_b'], control_points=[[[0.2, 0.0, 0.0], [0.0, 0.0, 0.2], [-0.2, 0.0, 0.0], [0.0, 0.0, -0.2]], [[0.1, 0.4, 0.0], [0.0, 0.4, 0.1], [-0.1, 0.4, 0.0], [0.0, 0.4, -0.1]]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0], closed=True)

@@ -170,14 +170,13 @@ def synthesize(kind: str, jobs: Sequence[tuple[str, int]], runner: Runner, n_poi
                 del attempts[i]
             else:
                 reasons[i] = why
-        for i in list(attempts):
-            if i in drafts and out[i] is None:
-                attempts[i] += 1
-                if attempts[i] >= max_attempts:
-                    name, seed = jobs[i]
-                    out[i] = SynthesisError(f"{kind} {name!r} seed {seed}: no valid sample in {max_attempts} "
-                                            f"attempts; last: {reasons.get(i)}")
-                    del attempts[i]
+        for i in list(attempts):  # the jobs still without a sample: redraw, or give up
+            attempts[i] += 1
+            if attempts[i] >= max_attempts:
+                name, seed = jobs[i]
+                out[i] = SynthesisError(f"{kind} {name!r} seed {seed}: no valid sample in {max_attempts} "
+                                        f"attempts; last: {reasons.get(i)}")
+                del attempts[i]
     return out  # type: ignore[return-value]
 
 

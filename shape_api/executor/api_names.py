@@ -7,27 +7,35 @@ from dataclasses import dataclass, field
 
 @dataclass(frozen=True)
 class Signature:
-    """``order``: leading positional parameters; ``names``: those (and keyword-only ones) that carry object names.
-
-    ``more_positional``: whether positional arguments beyond ``order`` are known to carry no names.
+    """``order``: leading positional parameters, up to the last name-carrying one (later ones carry no names);
+    ``names``: the parameters that carry object names; ``defaults``: name parameters with a default name.
     """
 
     order: tuple[str, ...]
     names: frozenset[str]
-    more_positional: bool = True
     defaults: dict[str, str] = field(default_factory=dict)
 
 
-def _sig(*order: str, names: tuple[str, ...] = ("name",), more_positional: bool = True,
-         defaults: dict[str, str] | None = None) -> Signature:
-    return Signature(tuple(order), frozenset(names), more_positional, defaults or {})
+def _sig(*order: str, names: tuple[str, ...] = ("name",), defaults: dict[str, str] | None = None) -> Signature:
+    return Signature(tuple(order), frozenset(names), defaults or {})
 
 
 _PROFILE = ("name", "profile_name")
 _ARRAY_NAMES = ("fit_curve", "offset_object", "start_cap", "end_cap")
 _ARRAY_ORDER = ("fit_type", "count", "fit_length", "fit_curve", "relative_offset", "constant_offset",
                 "offset_object", "merge_threshold", "merge_cap", "start_cap", "end_cap")
-_SUFFIXED = tuple(f"{n}_{k}" for n in ("fit_curve", "offset_object") for k in (1, 2, 3))
+
+
+def _array_nd(dims: int) -> Signature:
+    """array_2d / array_3d: per-axis suffixed parameters after the fit types, then the shared caps."""
+    per_axis = ("count", "fit_length", "fit_curve", "relative_offset", "constant_offset", "offset_object",
+                "merge_threshold", "merge_cap")
+    order = ("name", *(f"fit_type_{k}" for k in range(1, dims + 1)),
+             *(f"{p}_{k}" for k in range(1, dims + 1) for p in per_axis), "start_cap", "end_cap")
+    names = ("name", "start_cap", "end_cap",
+             *(f"{p}_{k}" for k in range(1, dims + 1) for p in ("fit_curve", "offset_object")))
+    return _sig(*order, names=names)
+
 
 SCENE_FUNCTIONS: dict[str, Signature] = {
     "create_primitive": _sig("name"),
@@ -66,8 +74,8 @@ SCENE_FUNCTIONS: dict[str, Signature] = {
     "add_curve_modifier_to_object": _sig("name", "curve_name", names=("name", "curve_name")),
     "array_1d": _sig("name", *_ARRAY_ORDER, names=("name", *_ARRAY_NAMES)),
     "array": _sig("obj", *_ARRAY_ORDER, names=("obj", *_ARRAY_NAMES)),
-    "array_2d": _sig("name", names=("name", *_ARRAY_NAMES, *_SUFFIXED), more_positional=False),
-    "array_3d": _sig("name", names=("name", *_ARRAY_NAMES, *_SUFFIXED), more_positional=False),
+    "array_2d": _array_nd(2),
+    "array_3d": _array_nd(3),
     "array_rotate": _sig("name"),
     "join_obj": _sig("name", "seq_name", names=("name", "seq_name")),
     "transform_object": _sig("name"),

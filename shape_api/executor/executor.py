@@ -10,8 +10,8 @@ import time
 from pathlib import Path
 
 from shape_api.executor import sandbox
-from shape_api.executor.incremental import Baseline, analyse, next_baseline, plan_update
-from shape_api.executor.process import WorkerFailure, WorkerProcess
+from shape_api.executor.incremental import Analysis, Baseline, Plan, analyse, next_baseline, plan_update
+from shape_api.executor.process import WorkerFailure, WorkerProcess, WorkerStartError
 from shape_api.executor.protocol import SCRIPT_FILENAME
 from shape_api.executor.result import Part, Result, ScriptError
 
@@ -80,7 +80,7 @@ class Executor:
             result = self._execute(script, analysis, None)
         return result
 
-    def _execute(self, script: str, analysis, plan) -> Result:
+    def _execute(self, script: str, analysis: Analysis | None, plan: Plan | None) -> Result:
         previous, self._baseline, self._saved_generation = self._baseline, None, None
         request = {"op": "run", "script": script, "trusted": self.trusted,
                    "cpu_budget": self.timeout * (os.cpu_count() or 1) + 5.0}
@@ -90,10 +90,14 @@ class Executor:
             reply = self._worker.request(request, self.timeout)
         except WorkerFailure as failure:
             return _failed(ScriptError(failure.kind, _FAILURE_TYPES[failure.kind], failure.message, failure.line))
+        except WorkerStartError as exc:
+            return _failed(ScriptError("crash", "WorkerStartError", str(exc), None))
         if "internal_error" in reply:
             self._worker.restart()
             return _failed(ScriptError("crash", "ExecutorError", reply["internal_error"], None))
 
+        if reply["full"]:
+            plan = None  # the worker had no scene to build on
         error = ScriptError(**reply["error"]) if reply["error"] else None
         if error is not None and error.kind == "memory":
             if error.message == error.type:

@@ -115,8 +115,6 @@ def _classify(node: ast.stmt) -> tuple[bool, frozenset[str]]:
 
 
 def _call_names(func: str, signature: Signature, call: ast.Call) -> set[str]:
-    if len(call.args) > len(signature.order) and not signature.more_positional:
-        raise _Unanalysable(f"{func}() with more than {len(signature.order)} positional arguments")
     bound: dict[str, ast.expr] = {}
     other: list[ast.expr] = []
     for position, arg in enumerate(call.args):

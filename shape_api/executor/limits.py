@@ -15,11 +15,11 @@ def disable_core_dumps() -> None:
 
 
 def limit_address_space(total_bytes: int) -> None:
-    """Cap this process's virtual memory: allocations beyond it fail (MemoryError in Python)."""
+    """Cap this process's virtual memory for good (soft and hard): allocations beyond it fail."""
     _, hard = resource.getrlimit(resource.RLIMIT_AS)
     if hard != resource.RLIM_INFINITY:
         total_bytes = min(total_bytes, hard)
-    resource.setrlimit(resource.RLIMIT_AS, (total_bytes, hard))
+    resource.setrlimit(resource.RLIMIT_AS, (total_bytes, total_bytes))
 
 
 def cpu_seconds_used() -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import pickle
 import re
 import signal
 import subprocess
@@ -114,6 +115,9 @@ class WorkerProcess:
             failure = self._death(peak["vm"] >= 0.9 * vm_limit)
             self.restart()
             raise failure from None
+        except (pickle.UnpicklingError, ValueError, TypeError, EOFError, AttributeError) as exc:
+            self.restart()  # something in the worker wrote to the reply pipe: the stream cannot be trusted now
+            raise WorkerFailure("crash", f"worker sent a malformed reply ({exc})") from None
 
     def _dump_line(self) -> int | None:
         """Ask the stuck worker (faulthandler on SIGUSR1) where it is, then read the script line from its log."""

@@ -9,8 +9,8 @@ import bpy
 from shape_api.bpy_lib._scene import mesh_arrays, purge_orphans, remove_object
 from shape_api.executor.incremental import base_name
 
-# ID collections a script may fill; the scene, window manager, screens and workspaces are the fixed frame.
-_KEPT = frozenset({"scenes", "screens", "window_managers", "workspaces", "libraries"})
+# The window manager, screens and workspaces are the fixed frame; every other ID collection is reset.
+_KEPT = frozenset({"screens", "window_managers", "workspaces"})
 
 
 def _id_collections() -> dict[str, bpy.types.bpy_prop_collection]:
@@ -32,15 +32,18 @@ class SceneState:
 
     def __init__(self) -> None:
         bpy.ops.wm.read_factory_settings(use_empty=True)
-        self._baseline = {attr: set(coll.keys()) for attr, coll in _id_collections().items()}
+        # By pointer, not name: a script may rename the scene.
+        self._baseline = {attr: {block.as_pointer() for block in coll} for attr, coll in _id_collections().items()}
+        self._scene_name = bpy.context.scene.name
         self._parts: dict[str, tuple] = {}
 
     def reset(self) -> None:
         """Remove every datablock a script created and put the 3D cursor back: an empty scene."""
         doomed = [block for attr, coll in _id_collections().items()
-                  for block in coll if block.name not in self._baseline.get(attr, ())]
+                  for block in coll if block.as_pointer() not in self._baseline.get(attr, ())]
         if doomed:
             bpy.data.batch_remove(doomed)
+        bpy.context.scene.name = self._scene_name
         cursor = bpy.context.scene.cursor
         cursor.location = (0.0, 0.0, 0.0)
         cursor.rotation_euler = (0.0, 0.0, 0.0)

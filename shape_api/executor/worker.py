@@ -88,10 +88,11 @@ class Runner:
         out, err = io.StringIO(), io.StringIO()
         records: dict[int, tuple[list[str], list[str]]] = {}
         error = None
+        full = indices is None or self.namespace is None
         limits.set_cpu_budget(message.get("cpu_budget", 60.0))
         try:
             with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-                if indices is None or self.namespace is None:
+                if full:
                     self.state.reset()
                     self.namespace = _namespace(message.get("trusted", False))
                     indices = list(range(len(tree.body)))
@@ -111,7 +112,7 @@ class Runner:
         if error is not None:
             self.namespace = None
         return {"op": "run", "parts": parts, "error": error, "stdout": out.getvalue(), "stderr": err.getvalue(),
-                "records": records, "statements_run": len(records)}
+                "records": records, "statements_run": len(records), "full": full}
 
     def _execute(self, tree: ast.Module, indices: Sequence[int], records: dict) -> None:
         if any(isinstance(s, ast.ImportFrom) and s.module == "__future__" for s in tree.body):

@@ -50,7 +50,10 @@ def sweep_rewrites(call: Call, sim: Similarity) -> bool:
     """Whether a sweep's parameters can express it transformed (else it is kept and placed)."""
     if call.func in ("create_curve", "create_arc_by_3Dpoints"):
         # The path is world-space data: Blender's minimum-twist roll follows world Z, not the path's turn.
-        return sim.rotation_free
+        # With the origin left at the world origin, the normal fix-up (N) of an open sheet also depends on
+        # where that origin is, which a translation changes.
+        origin_moves = call.func == "create_curve" and call.get("center") == "POINT" and not call.get("volumn_origin")
+        return sim.rotation_free and (not origin_moves or sim.identity or not np.any(sim.T))
     if call.func == "create_circle":
         return not call.get("bend_angle")
     if call.func == "bezier_rotation":
@@ -354,10 +357,15 @@ def _bridge(call: Call, ctx: Context) -> None:
     name, loops = call.get("name"), call.get("profile_name")
     jobs = [(name, loops)] if isinstance(name, str) else list(zip(name, loops, strict=True))
     frames = {n: ctx.frame(job[0], call) for n, job in jobs}
-    for _, job in jobs:
-        for loop in job:
-            ctx.frame(loop, call)
-    ctx.delete({loop for _, job in jobs for loop in job})
+    loops = list(dict.fromkeys(loop for _, job in jobs for loop in job))
+    for loop in loops:
+        ctx.frame(loop, call)
+    if any(np.any(frame[:3, 3]) for frame in frames.values()):
+        # The surface is built (and its normals fixed) about the first loop's origin; when that origin does
+        # not follow the similarity (a curve left at the world origin) bridge in the original frame.
+        ctx.unwrap(call, loops, [n for n, _ in jobs])
+        return
+    ctx.delete(loops)
     for n, frame in frames.items():
         ctx.set_frame(n, frame)  # the surface is built in its first loop's frame
 

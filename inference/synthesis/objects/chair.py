@@ -15,7 +15,7 @@ def legs(rng: np.random.Generator, w: float, d: float, h: float, style: str) -> 
     """Four legs under a seat of width ``w``, depth ``d``, at height ``h`` (style straight/tapered/splayed)."""
     inset = rng.uniform(0.02, 0.08)
     r = rng.uniform(0.015, 0.03)
-    section = ("circle", "polygon", "square")[rng.integers(3)]
+    section, sides = ("circle", "polygon", "square")[rng.integers(3)], int(rng.integers(4, 9))
     splay = rng.uniform(0.03, 0.08) if style == "splayed" else 0.0
     parts = []
     for sx in (-1, 1):
@@ -23,7 +23,7 @@ def legs(rng: np.random.Generator, w: float, d: float, h: float, style: str) -> 
             top = np.array([sx * (w / 2 - inset), h, sz * (d / 2 - inset)])
             foot = top + np.array([sx * splay, -h, sz * splay])
             radii = [1.0, 1.0] if style == "straight" else [rng.uniform(0.5, 0.8), 1.0]
-            parts.append(kit.rod("leg", [foot, top], r, section, radii=radii))
+            parts.append(kit.rod("leg", [foot, top], r, section, radii=radii, sides=sides))
     return parts
 
 

@@ -42,9 +42,10 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
             parts.append(kit.box("side panel", [sx * (w / 2 - 0.015), (h - t) / 2, 0.0], [0.03, h - t, d]))
         else:
             r, section = rng.uniform(0.02, 0.035), ("circle", "square", "polygon")[rng.integers(3)]
+            sides = int(rng.integers(4, 9))
             for sz in (-1, 1):
                 x, z = sx * (w / 2 - 0.05), sz * (d / 2 - 0.05)
-                parts.append(kit.rod("leg", [[x, 0.0, z], [x, h - t, z]], r, section))
+                parts.append(kit.rod("leg", [[x, 0.0, z], [x, h - t, z]], r, section, sides=sides))
     if rng.random() < 0.6:
         parts.append(kit.box("modesty panel", [0.0, h - t - 0.2, -d / 2 + 0.03], [w - 0.1, 0.35, 0.02]))
     if rng.random() < 0.3:

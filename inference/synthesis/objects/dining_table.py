@@ -31,13 +31,13 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
         r = rng.uniform(0.025, 0.045)
         inset = rng.uniform(0.05, 0.12) + (w / 2 * (1 - 1 / np.sqrt(2)) if shape == "round" else 0.0)
         splay = rng.uniform(0.0, 0.08) if rng.random() < 0.4 else 0.0
-        section = ("circle", "square", "polygon")[rng.integers(3)]
+        section, sides = ("circle", "square", "polygon")[rng.integers(3)], int(rng.integers(4, 9))
         radii = [rng.uniform(0.5, 1.0), 1.0]
         for sx in (-1, 1):
             for sz in (-1, 1):
                 x, z = sx * (w / 2 - inset), sz * (d / 2 - inset)
                 parts.append(kit.rod("leg", [[x + sx * splay, 0.0, z + sz * splay], [x, h - t, z]], r, section,
-                                     radii=radii))
+                                     radii=radii, sides=sides))
         if rng.random() < 0.5:
             ah = rng.uniform(0.06, 0.1)
             for sz in (-1, 1):

@@ -1,5 +1,5 @@
 """Windows: a frame cut from a board (boolean difference), one to three sashes with glass, optional muntin
-grids (2D arrays), a sill and an optional arched head."""
+grids (arrays), a sill and an optional arched fanlight."""
 
 from __future__ import annotations
 
@@ -36,7 +36,11 @@ def generate(rng: np.random.Generator) -> tuple[str, list[Part]]:
             parts.append(kit.array_line(rail, ny, [0.0, gh / (ny + 1), 0.0]))
     parts.append(kit.box("window sill", [0.0, -0.02, depth * 0.3], [w + 0.08, 0.04, depth * 1.6], bevel=0.1))
     if rng.random() < 0.3:
+        # A fanlight: a half ring (disc minus its lower half minus an inner disc) holding a half-disc of glass.
         top = kit.cylinder("arched head", [0.0, h, 0.0], w / 2, depth, axis=[0.0, 0.0, 1.0])
         kit.cut(top, kit.box("lower half", [0.0, h - w / 4, 0.0], [w * 1.1, w / 2, depth * 2]))
-        parts.append(top)
+        kit.cut(top, kit.cylinder("inner", [0.0, h, 0.0], w / 2 - f, depth * 2, axis=[0.0, 0.0, 1.0]))
+        fan = kit.cylinder("fanlight glass", [0.0, h, 0.0], w / 2 - f, 0.006, axis=[0.0, 0.0, 1.0])
+        kit.cut(fan, kit.box("lower half", [0.0, h - w / 4, 0.0], [w * 1.1, w / 2, depth * 2]))
+        parts += [top, fan]
     return NAME, parts

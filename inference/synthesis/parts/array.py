@@ -1,4 +1,5 @@
-"""Array parts: a small element repeated along a line, along a bent line (a curve), or over a 2D grid."""
+"""Array parts: a small element repeated along a line, along a bent line (BEND), along a Bezier path (Curve
+modifier), or over a 2D grid."""
 
 from __future__ import annotations
 
@@ -6,9 +7,10 @@ import numpy as np
 
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.primitive import KINDS, primitive_call
+from inference.synthesis.parts.translation import walk
 from inference.synthesis.sampling import orientation, quat_matrix
 
-LAYOUTS = ("line", "curve", "grid")
+LAYOUTS = ("line", "bend", "path", "grid")
 
 
 def _element(rng: np.random.Generator) -> tuple[list, float]:
@@ -31,9 +33,20 @@ def generate(rng: np.random.Generator) -> Part:
                           constant_offset_2=L(frame[:, 1] * step * rng.uniform(0.7, 1.5))))
         return Part("array", calls)
     count = int(rng.integers(3, 12))
+    if layout == "path":
+        # Along +X from the origin, then laid along a Bezier path starting there (mesh x = distance on the path).
+        calls.append(call("array_1d", name=N(), fit_type="FIXED_COUNT", count=count,
+                          constant_offset=L([step, 0.0, 0.0])))
+        knots = int(rng.integers(3, 6))
+        pts = walk(rng, knots, max_turn=1.2)
+        pts *= 1.3 * step * count / max(float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()), 1e-9)
+        calls += [call("create_curve", name=N("path"), control_points=P(pts), handle_type=[0] * (2 * knots)),
+                  call("add_curve_modifier_to_object", name=N(), curve_name=N("path"), origin=P([0.0, 0.0, 0.0]),
+                       rotation=[1.0, 0.0, 0.0, 0.0], axis="POS_X")]
+        return Part("array", calls)
     calls.append(call("array_1d", name=N(), fit_type="FIXED_COUNT", count=count,
                       constant_offset=L(frame[:, 0] * step)))
-    if layout == "curve":
+    if layout == "bend":
         # Bend about the frame's Z, whose X is the array direction.
         calls.append(call("add_simple_deform_modifier", name=N(), mode="BEND",
                           angle=round(float(rng.uniform(0.3, 1.5) * rng.choice([-1, 1])), 3),

@@ -40,9 +40,10 @@ def sweep(rng: np.random.Generator, section: str, trajectory: str) -> list:
         pts = walk(rng, knots) if knots > 2 else np.array([np.zeros(3), direction(rng) * rng.uniform(0.8, 2.0)])
         size = rng.uniform(0.04, 0.2)
         handles = [1 if trajectory != "bezier" else 0] * (2 * knots)
+        extra = {"resolution": int(rng.integers(8, 33))} if trajectory == "bezier" else {}
         path = call("create_curve", name=N(), profile_name=prof, control_points=P(pts),
                     points_radius=[round(float(r), 2) for r in rng.uniform(0.4, 1.6, knots)],
-                    handle_type=handles, **caps_and_thickness(rng, section, size))
+                    handle_type=handles, **caps_and_thickness(rng, section, size), **extra)
     elif trajectory == "arc":
         radius, span = rng.uniform(0.4, 1.0), rng.uniform(np.pi / 3, 1.7 * np.pi)
         pts = arc_points(radius, span, rng.uniform(0, 2 * np.pi)) @ quat_matrix(orientation(rng)).T
