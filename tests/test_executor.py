@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 import pickle
 import struct
+import subprocess
+import sys
 import textwrap
 
 import numpy as np
@@ -179,6 +181,15 @@ def test_save_blend_round_trip(ex, limited, tmp_path):
     res = limited.run(f"import bpy\nwith bpy.data.libraries.load({str(path)!r}) as (src, dst):\n"
                       "    print(sorted(src.objects))\n")
     assert res.stdout.strip() == "['empty', 'path', 'tri']"
+
+
+def test_parent_side_never_imports_blender():
+    code = ("import sys\nfrom shape_api.executor import Executor\nimport shape_api.executor.incremental\n"
+            "with Executor() as ex:\n    assert ex.run('print(1)\\n').ok\n"
+            "print(sorted(m for m in ('bpy', 'bmesh', 'mathutils', 'shape_api.bpy_lib') if m in sys.modules))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == "[]\n"
 
 
 def test_bad_arguments():

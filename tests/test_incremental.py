@@ -13,6 +13,7 @@ from shape_api.executor import Executor, Result
 from shape_api.executor.api_names import PURE_FUNCTIONS, SCENE_FUNCTIONS
 from shape_api.executor.edits import single_number_edit
 from shape_api.executor.incremental import Baseline, analyse, base_name, next_baseline, plan_update
+from shape_api.executor.statements import statement_texts
 
 
 def _shared() -> Path | None:
@@ -152,6 +153,13 @@ def test_single_number_edit_changes_one_number():
         assert len(diffs) == 1 and edited == single_number_edit(source, random.Random(seed))
     with pytest.raises(ValueError, match="no numeric"):
         single_number_edit("delete_all()\n", random.Random(0))
+
+
+def test_statement_texts_follow_the_parser_lines():
+    source = "a = 'é\u2028x'\r\nb = (1,\n     2); c = 3\x0c\rd = 4\n"
+    assert statement_texts(ast.parse(source), source) == ["a = 'é\u2028x'", "b = (1,\n     2)", "c = 3", "d = 4"]
+    edited = single_number_edit("create_primitive(name='é', location=[1.5])\n", random.Random(1))
+    assert edited.startswith("create_primitive(name='é', location=[") and "1.5]" not in edited
 
 
 def test_next_baseline_refuses_unpredicted_objects():

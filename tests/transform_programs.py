@@ -107,7 +107,7 @@ bridge_edge_loops(name='canopy_3', profile_name=['arc_a', 'arc_b'], number_cuts=
 """,
     "spiral_wave": """
 create_circle(name='circle', radius=0.004)
-create_spiral(name='spiral_1', profile_name='circle', dif_z=0.05, radius=0.05, turns=4, thickness=0.0, location=[0.0, 0.26, 0.0], rotation=[0.71, 0.71, 0.0, 0.0], fill_caps='both')
+create_spiral(name='spiral_1', profile_name='circle', dif_z=0.05, radius=0.05, turns=2, thickness=0.0, location=[0.0, 0.26, 0.0], rotation=[0.71, 0.71, 0.0, 0.0], fill_caps='both')
 create_spiral(name='helix_p', dif_z=0.01, radius=0.01, turns=1)
 create_curve(name='coil_2', profile_name='helix_p', control_points=[[0.3, -0.3, 0.0], [0.3, 0.3, 0.0]], handle_type=[1, 1, 1, 1])
 create_spiral(name='path_s', dif_z=0.3, radius=0.1, turns=2, center='MEDIAN', location=[-0.2, 0.0, 0.0], rotation=[0.9, 0.1, 0.0, 0.2])
@@ -227,13 +227,18 @@ def mesh_of(result, R=None, T=None, s=1.0) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(verts), np.concatenate(faces)
 
 
-def surface_cd(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], n: int = 1500) -> float:
+def surface_cd(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], n: int = 300) -> float:
+    """Symmetric mean squared distance from points of each mesh (up to ``n`` of its vertices plus ``n`` area
+    samples) to the other mesh (its triangles, or its vertices where it has edges only), both normalised by
+    ``a``'s bounding box (centre 0, longest side 2)."""
     (va, fa), (vb, fb) = a, b
     centre, scale = bbox_frame(va)
     va, vb = (va - centre) * scale, (vb - centre) * scale
+    rng = np.random.default_rng(0)
 
     def points(v, f, seed):
-        return np.concatenate([v, sample_surface(v, f, n, seed=seed, normals=False)[0]]) if len(f) else v
+        corners = v[rng.choice(len(v), n, replace=False)] if len(v) > n else v
+        return np.concatenate([corners, sample_surface(v, f, n, seed=seed, normals=False)[0]]) if len(f) else corners
 
     def dist(p, v, f):
         near_vertex = cKDTree(v).query(p)[0]

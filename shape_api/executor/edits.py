@@ -5,6 +5,8 @@ from __future__ import annotations
 import ast
 import random
 
+from shape_api.executor.statements import source_lines
+
 
 def single_number_edit(source: str, rng: random.Random) -> str:
     """Change one numeric literal in a call argument: ints by ±1, floats by up to ±30 % (zero becomes 0.01)."""
@@ -19,7 +21,7 @@ def single_number_edit(source: str, rng: random.Random) -> str:
         new = repr(node.value + rng.choice((-1, 1)))
     else:
         new = repr(round(node.value * (1 + rng.uniform(-0.3, 0.3)) + (0.01 if node.value == 0 else 0), 4))
-    lines = source.splitlines(keepends=True)
-    line = lines[node.lineno - 1]
-    lines[node.lineno - 1] = line[:node.col_offset] + new + line[node.end_col_offset:]
-    return "".join(lines)
+    lines = [line.encode("utf-8") for line in source_lines(source)]
+    line = lines[node.lineno - 1]  # col offsets count UTF-8 bytes
+    lines[node.lineno - 1] = line[:node.col_offset] + new.encode() + line[node.end_col_offset:]
+    return b"".join(lines).decode("utf-8")

@@ -19,16 +19,19 @@ FORBIDDEN_BUILTINS = frozenset({
 _WITHHELD_BUILTINS = FORBIDDEN_BUILTINS | {"help", "exit", "quit", "copyright", "credits", "license", "memoryview"}
 
 # Attributes that reach the file system, the interpreter or other processes through allowed modules
-# (numpy file I/O, bpy.ops.wm / bpy.utils / text blocks, modules re-exported by allowed ones such as random._os).
+# (numpy file I/O and pickles, bpy.ops.wm / bpy.utils / text blocks / caches, modules re-exported by allowed
+# ones such as random._os, and shape_api.executor, which could start a trusted worker).
 FORBIDDEN_ATTRIBUTES = frozenset({
     "os", "sys", "subprocess", "builtins", "importlib", "ctypes", "ctypeslib", "shutil", "socket", "io", "types",
     "weakref", "gc", "inspect", "marshal", "pickle", "posix", "runpy", "threading", "multiprocessing", "signal",
-    "load", "loadtxt", "save", "savez", "savez_compressed", "savetxt", "genfromtxt", "fromfile", "tofile",
-    "fromregex", "memmap", "DataSource", "lib", "testing", "distutils", "f2py",
+    "pathlib", "tempfile", "glob", "executor",
+    "load", "loads", "loadtxt", "save", "savez", "savez_compressed", "savetxt", "genfromtxt", "fromfile", "tofile",
+    "fromregex", "memmap", "DataSource", "dump", "dumps", "lib", "compat", "testing", "distutils", "f2py",
     "utils", "app", "path", "libraries", "texts", "text", "handlers", "msgbus", "as_module", "filepath",
-    "filepath_raw", "save_render", "save_as_mainfile", "save_mainfile", "pack", "unpack", "reload",
-    "wm", "script", "preferences", "file", "render", "image", "sound",
-    "export_scene", "export_mesh", "import_scene", "import_mesh", "import_curve",
+    "filepath_raw", "directory", "cache_directory", "save_render", "save_as_mainfile", "save_mainfile", "pack",
+    "unpack", "reload", "wm", "script", "preferences", "extensions", "file", "render", "image", "sound",
+    "ptcache", "fluid", "bake", "bake_all", "export_scene", "export_mesh", "import_scene", "import_mesh",
+    "import_curve",
 })
 _FRAME_ATTRIBUTE = re.compile(r"^(gi|f|co|tb|cr|ag)_")
 

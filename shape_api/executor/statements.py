@@ -3,15 +3,21 @@
 from __future__ import annotations
 
 import ast
+import io
 from collections.abc import Callable
 from typing import TypeVar
 
 T = TypeVar("T")
 
 
+def source_lines(source: str) -> list[str]:
+    """Lines as Python's parser counts them (only \\n, \\r\\n and \\r end a line), endings kept."""
+    return io.StringIO(source, newline="").readlines()
+
+
 def statement_texts(tree: ast.Module, source: str) -> list[str]:
     """Source text of every statement in ``tree.body`` (col offsets are UTF-8 byte offsets)."""
-    lines = [line.encode("utf-8") for line in source.splitlines(keepends=True)]
+    lines = [line.encode("utf-8") for line in source_lines(source)]
     texts = []
     for node in tree.body:
         first, last = node.lineno - 1, node.end_lineno - 1
