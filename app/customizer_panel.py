@@ -49,6 +49,7 @@ class _Row:
             self.spin.setSingleStep(_float_step(value))
             self.spin.setValue(value)
         self.spin.setKeyboardTracking(False)
+        self.spin.setMinimumWidth(80)
         self.slider = QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(0, SLIDER_STEPS if not literal.integer else int(self.hi - self.lo))
         self.slider.setValue(self.to_slider(value))
@@ -119,6 +120,7 @@ class CustomizerPanel(QWidget):
                                             else self._on_slider(r, p, True))
             self.rows.append(row)
         self._grid.setRowStretch(len(site.literals), 1)
+        self._grid.setColumnStretch(2, 1)
 
     def _same_shape(self, site: CallSite) -> bool:
         old = self.site

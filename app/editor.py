@@ -118,7 +118,7 @@ class CodeEditor(ScintillaEdit):
         self.markerSetFore(ERROR_MARKER, _bgr("#ffffff"))
         self.markerSetBack(ERROR_MARKER, _bgr("#e5484d"))
         self.markerDefine(BLOCK_MARKER, int(Scintilla.MarkerSymbol.Background))
-        self.markerSetBack(BLOCK_MARKER, _bgr("#2f3a2f"))
+        self.markerSetBack(BLOCK_MARKER, _bgr("#27384a"))
         self.setMarginTypeN(FOLD_MARGIN, int(Scintilla.MarginType.Symbol))
         self.setMarginMaskN(FOLD_MARGIN, _MASK_FOLDERS)
         self.setMarginWidthN(FOLD_MARGIN, 14)

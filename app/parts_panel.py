@@ -26,8 +26,9 @@ class PartsPanel(QTreeWidget):
         super().__init__(parent)
         self.setHeaderLabels(["Part", "", "CD"])
         self.setRootIsDecorated(False)
-        self.setColumnWidth(NAME, 150)
-        self.setColumnWidth(COLOR, 24)
+        self.setColumnWidth(NAME, 130)
+        self.setColumnWidth(COLOR, 22)
+        self.header().setStretchLastSection(True)
         self._items: dict[str, QTreeWidgetItem] = {}
         self._colors: dict[str, tuple[float, float, float]] = {}
         self._quiet = False

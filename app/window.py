@@ -233,10 +233,9 @@ class StudioWindow(QMainWindow):
                                  + (f" (from {recovered.script_path})" if recovered.script_path else "") + "?\n\n"
                                  "It will not run until you press F5.", ("yes", "no"))
             if answer == "yes":
-                self.editor.set_text(recovered.text)
-                self.script_path = recovered.script_path
-                self._dirty = True
                 self.safe_mode = True
+                self.load_script_text(recovered.text, recovered.script_path)
+                self._dirty = True
                 self._update_title()
                 self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
                 if points is not None:
@@ -333,10 +332,11 @@ class StudioWindow(QMainWindow):
                 self.colors[name] = part_color(len(self.colors))
         self.hidden &= set(parts)
         for name in self.hidden:
-            self.part_view.set_visible(name, False)
-        self.part_view.set_parts({n: (p.vertices, p.faces) for n, p in parts.items()}, self.colors)
+            self.part_view.set_visible(name, False, render=False)
+        self.part_view.set_parts({n: (p.vertices, p.faces) for n, p in parts.items()}, self.colors, render=False)
         self.parts_panel.set_parts(self._code_order(list(parts)), self.colors, self.hidden)
-        self._highlight_line(self.editor.current_line())
+        self._highlight_line(self.editor.current_line(), render=False)
+        self.part_view.render()
         if self.overlay_action.isChecked():
             self.refresh_overlay()
         self.scene_updated.emit()
@@ -363,10 +363,10 @@ class StudioWindow(QMainWindow):
         site = customizer.call_at(self.editor.text(), self.editor.currentPos(), self.signatures)
         self.customizer.show_call(site)
 
-    def _highlight_line(self, line: int) -> None:
+    def _highlight_line(self, line: int, render: bool = True) -> None:
         block = code_blocks.block_at_line(self.blocks, line)
         names = code_blocks.parts_of_block(block, list(self.parts)) if block else []
-        self.part_view.highlight(names)
+        self.part_view.highlight(names, render=render)
         if block is not None:
             self.editor.mark_block(block.start_line, block.end_line)
         else:

@@ -77,7 +77,7 @@ def script_body(code: str) -> str:
                      if not re.match(r"\s*(import |from \S+ import )", line)).strip("\n")
 
 
-def object_frame_code(part: PartCode, digits: int = 4) -> str:
+def object_frame_code(part: PartCode, digits: int = 6) -> str:
     """The part's calls in object coordinates (its canonical frame undone)."""
     body = script_body(part.code)
     if part.frame is None:
@@ -147,9 +147,10 @@ def _mesh_points(executor, code: str, what: str) -> np.ndarray:
     return np.concatenate([p.vertices for p in result.parts.values()])
 
 
-def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits: int = 4) -> AssemblyResult:
+def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits: int = 6) -> AssemblyResult:
     """The object script of ``parts`` (see the module docstring). ``executor`` (a shape_api Executor) is only
-    used to build points for ordering when some part has none."""
+    used to build points for ordering when some part has none; rewritten numbers keep ``digits`` significant
+    digits (6 keeps a part within a normalized CD of about 1e-7 of its canonical-frame shape)."""
     if not parts:
         raise AssemblyError("assemble(): no parts given")
     bodies = []

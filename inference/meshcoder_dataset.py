@@ -74,11 +74,17 @@ def _record(path: Path, lineno: int, text: str) -> DatasetRecord:
 
 
 def read_records(path: str | Path, max_cd_loss: float | None = None) -> Iterator[DatasetRecord]:
-    """Yield the records of one jsonl file, skipping blank lines and, if given, those with cd_loss > max_cd_loss.
-
-    The paper's training filter is ``max_cd_loss=0.005``.
+    """Yield the records of a jsonl file (or of every ``*.jsonl`` in a folder, in name order), skipping blank
+    lines and, if given, records with cd_loss > max_cd_loss. The paper's training filter is ``max_cd_loss=0.005``.
     """
     path = Path(path)
+    if path.is_dir():
+        files = sorted(path.glob("*.jsonl"))
+        if not files:
+            raise DatasetError(f"{path}: no .jsonl files in this folder")
+        for file in files:
+            yield from read_records(file, max_cd_loss)
+        return
     try:
         handle = path.open(encoding="utf-8")
     except OSError as exc:

@@ -25,7 +25,11 @@ POST = ("create_primitive(name='post', primitive_type='cylinder', location=[0.0,
 BASE = ("create_primitive(name='base', primitive_type='cylinder', location=[0.0, -0.45, 0.0], "
         "scale=[0.2, 0.2, 0.03], rotation=[0.7071, 0.7071, 0.0, 0.0])\n"
         "bevel(name='base', width=0.1, segments=3)")
-PARTS = [("shade", SHADE), ("lamp post", POST), ("lamp base", BASE)]
+# A swept path under a turned canonical frame is kept and placed with transform_object, which is renamed too.
+CORD = ("create_circle(name='circle_2', radius=0.004)\n"
+        "create_curve(name='cord', profile_name='circle_2', control_points=[[0.05, -0.42, 0.0], [0.2, -0.4, 0.05], "
+        "[0.3, -0.45, 0.1]], handle_type=[0, 0, 0, 0, 0, 0])")
+PARTS = [("shade", SHADE), ("lamp post", POST), ("lamp base", BASE), ("cord", CORD)]
 
 
 @pytest.fixture(scope="module")
@@ -49,20 +53,22 @@ def canonical_parts(executor):
 
 def test_assembles_in_template_order_and_rebuilds_the_object(executor, canonical_parts):
     result = assemble(canonical_parts, object_name="desk lamp")
-    assert result.order == [2, 1, 0]  # bottom to top
-    assert result.names == ["lamp base_1", "lamp post_2", "shade_3"]
+    assert result.order == [2, 3, 1, 0]  # bottom to top, then left to right
+    assert result.names == ["lamp base_1", "cord_2", "lamp post_3", "shade_4"]
     lines = result.code.splitlines()
     assert lines[:8] == ["import bpy", "from math import radians, pi", "from bpy_lib import *", "",
                          "delete_all()", "", "# object name: desk lamp", "# part_1: lamp base"]
-    assert "# part_2: lamp post" in lines and "# part_3: shade" in lines
-    assert lines[lines.index("# part_2: lamp post") - 1] == ""
+    assert "# part_3: lamp post" in lines and "# part_4: shade" in lines
+    assert lines[lines.index("# part_3: lamp post") - 1] == ""
     assert "bevel(name='lamp base_1', width=0.1, segments=3)" in lines  # primitive: local-unit width kept
-    assert any(line.startswith("create_curve(name='curve_3'") for line in lines)  # helper renamed
-    assert "profile_name='curve_3'" in result.code
+    assert any(line.startswith("create_curve(name='curve_4'") for line in lines)  # helper renamed
+    assert "profile_name='curve_4'" in result.code
+    assert any(line.startswith("transform_object('cord_2', ") for line in lines)
+    assert "create_circle(name='circle_2', radius=0.004)" in lines
     built = executor.run(result.code)
     assert built.ok, built.error
     assert sorted(built.parts) == sorted(result.names)
-    for (label, body), name in zip(PARTS, ["shade_3", "lamp post_2", "lamp base_1"], strict=True):
+    for (label, body), name in zip(PARTS, ["shade_4", "lamp post_3", "lamp base_1", "cord_2"], strict=True):
         original = executor.run(HEADER + body)
         part = next(iter(original.parts.values()))
         got = built.parts[name]
@@ -72,8 +78,8 @@ def test_assembles_in_template_order_and_rebuilds_the_object(executor, canonical
 
 def test_order_from_executed_code_when_points_are_missing(executor):
     parts = [PartCode(label, HEADER + body) for label, body in PARTS]
-    assert assemble(parts, "lamp").order == [0, 1, 2]  # nothing to order by: input order
-    assert assemble(parts, "lamp", executor=executor).order == [2, 1, 0]
+    assert assemble(parts, "lamp").order == [0, 1, 2, 3]  # nothing to order by: input order
+    assert assemble(parts, "lamp", executor=executor).order == [2, 3, 1, 0]
 
 
 def test_rename_part_helpers_and_collisions():

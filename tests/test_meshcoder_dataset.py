@@ -62,6 +62,13 @@ def test_malformed_line_names_file_and_line(tmp_path, bad, message):
     assert f"{path}:3:" in str(info.value)
 
 
-def test_missing_file(tmp_path):
+def test_missing_file_and_folders(tmp_path):
     with pytest.raises(DatasetError, match="cannot open"):
         list(read_records(tmp_path / "absent.jsonl"))
+    with pytest.raises(DatasetError, match="no .jsonl files"):
+        list(read_records(tmp_path))
+    (tmp_path / "b.jsonl").write_text(json.dumps(row("b0", 0.1, "x.npz")) + "\n")
+    rows = [row("a0", 0.001, "x.npz"), row("a1", 0.0, "x.npz")]
+    (tmp_path / "a.jsonl").write_text("\n".join(json.dumps(r) for r in rows))
+    assert [r.id for r in read_records(tmp_path)] == ["a0", "a1", "b0"]
+    assert [r.id for r in read_records(tmp_path, max_cd_loss=0.005)] == ["a0", "a1"]

@@ -18,7 +18,8 @@ from app.recovery import HOME_ENV
 pytestmark = pytest.mark.gui
 
 ROOT = Path(__file__).resolve().parents[1]
-SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', scale=[0.3, 0.2, 0.1])\n"
+SCRIPT = ("from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\n"
+          "create_primitive(name='box_1', scale=[0.3, 0.2, 0.1])\n")
 
 CRASHING_STUDIO = textwrap.dedent("""
     import sys
@@ -60,59 +61,89 @@ def crashed_session(home, tmp_path):
     return script
 
 
-def _answer(reply: str, asked: list) -> None:
-    def handler(kind, title, text, buttons):
-        asked.append((title, text))
-        return reply
+class Answers:
+    def __init__(self) -> None:
+        self.asked: list[tuple[str, str]] = []
+        self.reply = "no"
 
-    dialogs.handler = handler
+    def __call__(self, kind, title, text, buttons):
+        self.asked.append((title, text))
+        return self.reply
 
 
-def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbot):
+@pytest.fixture
+def answers():
+    recorder = Answers()
+    dialogs.handler = recorder
+    yield recorder
+    dialogs.handler = None
+
+
+@pytest.fixture
+def studio(answers):
     from app.window import StudioWindow
 
-    asked: list = []
-    _answer("yes", asked)
-    try:
-        win = StudioWindow()
-        qtbot.addWidget(win)
-        win.start()
-        assert asked and asked[0][0] == "Recover unsaved script" and str(crashed_session) in asked[0][1]
-        assert win.editor.text() == "# unsaved edit\n" + SCRIPT
-        assert win.script_path == crashed_session and win.is_modified()
-        qtbot.wait(3 * win.runner.debounce_ms)
-        assert win.runner.runs_started == 0 and win.safe_mode and "F5" in win.status_message.text()
-        win.editor.insertText(0, "# more\n")  # editing still does not run in safe mode
-        qtbot.wait(3 * win.runner.debounce_ms)
-        assert win.runner.runs_started == 0
-        with qtbot.waitSignal(win.scene_updated, timeout=60000):
-            win.run_now()  # F5
-        assert list(win.parts) == ["box_1"] and not win.safe_mode
-        asked.clear()
-        _answer("discard", asked)
+    windows = []
+
+    def make():
+        windows.append(StudioWindow())
+        return windows[-1]
+
+    yield make
+    answers.reply = "discard"
+    for win in windows:
         win.close()
-        assert asked and asked[0][0] == "Unsaved changes"
-    finally:
-        dialogs.handler = None
+
+
+def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbot, answers, studio):
+    from app.recovery import RecoveryStore
+
+    answers.reply = "yes"
+    win = studio()
+    win.start()
+    assert answers.asked and answers.asked[0][0] == "Recover unsaved script"
+    assert str(crashed_session) in answers.asked[0][1]
+    assert win.editor.text() == "# unsaved edit\n" + SCRIPT
+    assert win.script_path == crashed_session and win.is_modified()
+    qtbot.wait(3 * win.runner.debounce_ms)
+    assert win.runner.runs_started == 0 and win.safe_mode and "F5" in win.status_message.text()
+    win.editor.insertText(0, "# more\n")  # editing still does not run in safe mode
+    qtbot.wait(3 * win.runner.debounce_ms)
+    assert win.runner.runs_started == 0
+    with qtbot.waitSignal(win.scene_updated, timeout=60000):
+        win.run_now()  # F5
+    assert list(win.parts) == ["box_1"] and not win.safe_mode
+    answers.asked.clear()
+    answers.reply = "discard"
+    assert win.close()
+    assert answers.asked and answers.asked[0][0] == "Unsaved changes"
     # A clean shutdown leaves nothing to recover.
+    assert RecoveryStore(home).pending_recovery() is None and not RecoveryStore(home).lock_path.exists()
+
+
+def test_declining_recovery_discards_it(crashed_session, home, qtbot, answers, studio):
     from app.recovery import RecoveryStore
 
-    assert RecoveryStore(home).pending_recovery() is None
+    answers.reply = "no"
+    win = studio()
+    with qtbot.waitSignal(win.scene_updated, timeout=60000):
+        win.start(crashed_session)
+    assert answers.asked and win.editor.text() == SCRIPT and not win.safe_mode
+    assert RecoveryStore(home).pending_recovery() is None  # our live session owns the lock now
 
 
-def test_declining_recovery_discards_it(crashed_session, home, qtbot):
-    from app.recovery import RecoveryStore
-    from app.window import StudioWindow
-
-    asked: list = []
-    _answer("no", asked)
-    try:
-        win = StudioWindow()
-        qtbot.addWidget(win)
-        with qtbot.waitSignal(win.scene_updated, timeout=60000):
-            win.start(crashed_session)
-        assert asked and win.editor.text() == SCRIPT and not win.safe_mode
-        assert not RecoveryStore(home).buffer_path.exists() or RecoveryStore(home).buffer_path.read_text() == SCRIPT
-        win.close()
-    finally:
-        dialogs.handler = None
+def test_layout_toggles_and_recent_files_persist_between_runs(home, answers, studio, tmp_path):
+    first = studio()
+    first.resize(1400, 800)
+    first.splitter.setSizes([200, 300, 500, 400])
+    sizes = first.splitter.sizes()
+    first.auto_action.setChecked(False)
+    first.runner.debounce_ms = 350
+    first.recent_points.add(tmp_path / "scan.ply")
+    assert first.close()
+    second = studio()
+    second.resize(1400, 800)
+    assert second.splitter.sizes() == sizes
+    assert not second.runner.auto and not second.auto_action.isChecked() and second.runner.debounce_ms == 350
+    assert second.recent_points.paths() == [str((tmp_path / "scan.ply").resolve())]
+    assert (home / "studio.ini").is_file()

@@ -104,6 +104,30 @@ def test_demo_opens_with_three_panes_showing_content(window, qtbot):
     # +Y is up in both views, and they share one camera while linked.
     assert window.part_view.camera.up == pytest.approx((0, 1, 0), abs=0.35)
     assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+    window.link_action.setChecked(False)
+    assert window.part_view.renderer.GetActiveCamera() is not window.point_view.renderer.GetActiveCamera()
+    window.link_action.setChecked(True)
+    assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+
+
+def test_dropping_files_opens_them(window, qtbot, tmp_path):
+    from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
+    from PySide6.QtGui import QDropEvent
+
+    from inference.pointcloud import PointCloud, save_points
+
+    cloud = tmp_path / "dropped.npz"
+    save_points(cloud, PointCloud(np.random.default_rng(0).random((500, 3), dtype=np.float32) - 0.5))
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(cloud))])
+    event = QDropEvent(QPointF(10, 10), Qt.DropAction.CopyAction, mime, Qt.MouseButton.LeftButton,
+                       Qt.KeyboardModifier.NoModifier)
+    window.editor.dropEvent(event)  # files dropped on the editor open instead of being pasted as text
+    assert window.points_path == cloud and len(window.point_view.points) == 500
+    assert window.editor.text() == DEMO_SCRIPT.read_text(encoding="utf-8")
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        window.open_points(window.recent_points.paths()[1])  # back to the demo cloud, from the recent list
+    assert len(window.point_view.points) == 16384
 
 
 def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
@@ -124,6 +148,10 @@ def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
     assert after[1, 0] - after[0, 0] == pytest.approx(0.8, abs=1e-3)
     assert before[1, 0] - before[0, 0] == pytest.approx(0.5, abs=1e-3)
     assert after[:, 1] == pytest.approx(before[:, 1], abs=1e-4)
+    # Only the edited part got new geometry in the scene; the other actors were kept as they were.
+    x0, x1 = window.part_view.actor("seat_1").GetBounds()[:2]
+    assert x1 - x0 == pytest.approx(0.8, abs=1e-3)
+    assert window.part_view.updated_parts() == 1
 
 
 def test_syntax_error_marks_its_line_keeps_meshes_and_fix_clears(window, qtbot):
@@ -224,6 +252,10 @@ def test_part_selection_syncs_code_and_3d_both_ways(window, qtbot):
     backrest = lines.index("# part_8: backrest") + 1
     assert editor.lineFromPosition(editor.selectionStart()) + 1 == backrest
     assert window.part_view.highlighted == {"backrest_8"}
+    # Hovering shows the part's name.
+    with qtbot.waitSignal(view.actor_hovered, timeout=5000) as hovered:
+        interactor.InvokeEvent("MouseMoveEvent")
+    assert hovered.args == ["backrest_8"] and view.toolTip() == "backrest_8"
 
 
 def test_visibility_colour_and_overlay(window, qtbot):

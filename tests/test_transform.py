@@ -75,6 +75,23 @@ def test_programs_cover_every_api_function():
     assert set(SIGNATURES) - harness_only <= called, sorted(set(SIGNATURES) - harness_only - called)
 
 
+def test_creator_table_matches_signatures():
+    from shape_api.transform.rules import CREATORS, RULES
+
+    assert set(RULES) == set(SIGNATURES)
+    makers = {f for f in SIGNATURES if f.startswith("create_")}
+    assert makers | {"bezier_rotation", "star_curve_rotation", "bridge_edge_loops"} == CREATORS
+
+
+def test_placement_rejects_non_similarities(executor):
+    result = executor.run(HEADER + "create_primitive(name='a')\n"
+                          "transform_object('a', matrix=[2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])\n")
+    assert not result.ok and result.error.line == 7
+    assert "transform_object(): argument 'matrix' must be 16 row-major numbers of a similarity" in result.error.message
+    result = executor.run(HEADER + "create_primitive(name='a')\nrebase_object('a', rotation=[0, 0, 0, 0])\n")
+    assert not result.ok and "rebase_object(): argument 'rotation'" in result.error.message
+
+
 def _spec_path() -> Path | None:
     for root in (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared")):
         path = root / "specs" / "meshcoder_api.md"
@@ -97,13 +114,30 @@ def test_synthesised_parts_of_every_family(executor):
     from inference.synthesis.parts import FAMILIES
 
     for i, (family, generate) in enumerate(sorted(FAMILIES.items())):
-        rng = np.random.default_rng(100 + i)
-        code = render_script([generate(rng)])
-        R, T, s = similarities(i)["general"]
+        for draw in range(3):
+            rng = np.random.default_rng(100 * draw + i)
+            code = render_script([generate(rng)])
+            R, T, s = similarities(10 * i + draw)["general"]
+            try:
+                assert_transform_exact(executor, code, R, T, s)
+            except AssertionError as exc:
+                raise AssertionError(f"family {family}, draw {draw}: {exc}") from None
+
+
+def test_synthesised_objects(executor):
+    """Whole objects from the category generators. (Not 'window': its arched head is a boolean whose cutter
+    face passes exactly through the cylinder's axis; such coplanar booleans are decided by rounding, so any
+    change of coordinates can change them.)"""
+    from inference.synthesis.codegen import render_script
+    from inference.synthesis.objects import CATEGORIES
+
+    for i, category in enumerate(["chair", "desk_lamp", "office_chair", "sofa", "vase"]):
+        name, parts = CATEGORIES[category](np.random.default_rng(i))
+        R, T, s = similarities(50 + i)["general"]
         try:
-            assert_transform_exact(executor, code, R, T, s)
+            assert_transform_exact(executor, render_script(parts, object_name=name), R, T, s)
         except AssertionError as exc:
-            raise AssertionError(f"family {family}: {exc}") from None
+            raise AssertionError(f"category {category}: {exc}") from None
 
 
 def test_reference_examples_round_trip(executor):

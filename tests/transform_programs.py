@@ -203,6 +203,14 @@ curve2meshgrid(name='seat_2', thickness=0.03, bevel_width=0.005, is_seat_subsurf
 create_fork(name='fork_1', x_tip=0.1, thickness=0.01, n_cuts=3, x_anchors=[-0.3, 0.0, 0.2], y_anchors=[0.01, 0.02, 0.03], z_anchors=[0.0, 0.01, 0.03], location=[0.0, 0.1, 0.0], rotation=[0.7, 0.7, 0.0, 0.1], scale=[1.0, 1.0, 1.0])
 create_spoon(name='spoon_2', z_depth=0.02, thickness=0.008, x_anchors=[-0.3, 0.1, 0.25], y_anchors=[0.01, 0.04, 0.02], z_anchors=[0.0, 0.01, 0.02], location=[0.2, -0.2, 0.0])
 """,
+    "profile_bevel": """
+create_rectangle(name='r_p', width=0.04, length=0.03)
+bevel(name='r_p', width=0.005, segments=2)
+create_circle(name='frame_1', profile_name='r_p', radius=0.25, location=[0.0, 0.1, 0.0], rotation=[0.7, 0.7, 0.0, 0.1], thickness=0.0, fill_caps='both')
+create_polygon(name='hex_p', sides=6, radius=0.02, center='POINT')
+bevel(name='hex_p', width=0.003, segments=1)
+create_curve(name='rod_2', profile_name='hex_p', control_points=[[0.3, -0.3, 0.0], [0.3, 0.3, 0.1]], handle_type=[1, 1, 1, 1])
+""",
     "placement_calls": """
 create_primitive(name='a_1', primitive_type='cube', scale=[0.2, 0.1, 0.05])
 transform_object('a_1', location=[0.1, 0.0, 0.0], rotation=[0.9, 0.0, 0.4, 0.0], scale=1.2)

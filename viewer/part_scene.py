@@ -22,6 +22,8 @@ class PartScene(View3D):
         self._hidden: set[str] = set()
         self._highlighted: set[str] = set()
         self._overlay: pv.Actor | None = None
+        self._meshes: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._rebuilt = 0
 
     @property
     def part_names(self) -> list[str]:
@@ -31,28 +33,45 @@ class PartScene(View3D):
         return self._actors[name]
 
     def set_parts(self, parts: dict[str, tuple[np.ndarray, np.ndarray]],
-                  colors: dict[str, tuple[float, float, float]]) -> None:
-        """Replace all part actors; the camera is kept after the first non-empty scene."""
-        for actor in self._actors.values():
-            self.remove_actor(actor, render=False)
-        self._actors.clear()
+                  colors: dict[str, tuple[float, float, float]], render: bool = True) -> None:
+        """Show exactly ``parts``: unchanged meshes keep their actors, changed ones get new geometry.
+
+        The camera is kept after the first non-empty scene.
+        """
+        parts = {n: (v, f) for n, (v, f) in parts.items() if len(f)}
+        self._rebuilt = 0
+        for name in [n for n in self._actors if n not in parts]:
+            self.remove_actor(self._actors.pop(name), render=False)
+            self._meshes.pop(name, None)
         self.clear_pickable()
         for name, (vertices, faces) in parts.items():
-            if len(faces) == 0:
-                continue
             color = colors.get(name, (0.8, 0.8, 0.8))
-            actor = self.add_mesh(as_polydata(vertices, faces), color=color, smooth_shading=False,
-                                  name=f"part:{name}", render=False, reset_camera=False, pickable=True)
-            self._actors[name] = actor
+            old = self._meshes.get(name)
+            if old is None or not (np.array_equal(old[0], vertices) and np.array_equal(old[1], faces)):
+                mesh = as_polydata(vertices, faces)
+                if name in self._actors:
+                    self._actors[name].mapper.dataset = mesh
+                else:
+                    self._actors[name] = self.add_mesh(mesh, color=color, smooth_shading=False, name=f"part:{name}",
+                                                       render=False, reset_camera=False, pickable=True)
+                self._meshes[name] = (vertices, faces)
+                self._rebuilt += 1
+            if self._colors.get(name) != color:
+                self._actors[name].prop.color = color
             self._colors[name] = color
-            self.register_pickable(actor, name)
+            self.register_pickable(self._actors[name], name)
         self._hidden &= set(self._actors)
         self._highlighted &= set(self._actors)
         for name in self._actors:
             self._style(name)
         if self._actors and not self.camera_set_up:
             self.view_y_up()
-        self.render()
+        if render:
+            self.render()
+
+    def updated_parts(self) -> int:
+        """How many part meshes the last :meth:`set_parts` (re)built — unchanged ones are reused."""
+        return self._rebuilt
 
     def set_color(self, name: str, color: tuple[float, float, float]) -> None:
         self._colors[name] = color
@@ -60,21 +79,24 @@ class PartScene(View3D):
             self._actors[name].prop.color = color
             self.render()
 
-    def set_visible(self, name: str, visible: bool) -> None:
+    def set_visible(self, name: str, visible: bool, render: bool = True) -> None:
         (self._hidden.discard if visible else self._hidden.add)(name)
         if name in self._actors:
             self._style(name)
-            self.render()
+            if render:
+                self.render()
 
     def visible_parts(self) -> list[str]:
         return [n for n in self._actors if n not in self._hidden]
 
-    def highlight(self, names: list[str]) -> None:
+    def highlight(self, names: list[str], render: bool = True) -> None:
         """Outline ``names`` (edges drawn in the highlight colour); an empty list clears it."""
         old, self._highlighted = self._highlighted, set(names) & set(self._actors)
-        for name in old ^ self._highlighted:
+        changed = old ^ self._highlighted
+        for name in changed:
             self._style(name)
-        self.render()
+        if render and changed:
+            self.render()
 
     @property
     def highlighted(self) -> set[str]:

@@ -20,7 +20,8 @@ class View3D(QtInteractor):
     actor_hovered = Signal(str)
 
     def __init__(self, parent=None) -> None:
-        super().__init__(parent)
+        # No periodic re-render timer: every change renders once itself, and VTK renders on interaction.
+        super().__init__(parent, auto_update=False)
         self.set_background(BACKGROUND)
         self.add_axes(interactive=False, line_width=2, color="white")
         self._linked: View3D | None = None

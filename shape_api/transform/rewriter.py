@@ -19,11 +19,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .rotations import Similarity
+from .rotations import IDENTITY, Similarity
+from .rules import RULES, profile_roles
 from .signatures import PURE_HELPERS, SIGNATURES
 from .source import Call, TransformError, bind_call, evaluate, format_call, format_statement
-
-IDENTITY = np.eye(4)
 
 
 @dataclass
@@ -203,8 +202,6 @@ def transform_code(code: str, R: np.ndarray, T: Sequence[float], s: float, digit
     Numbers are written with ``digits`` significant digits. Comments and untouched calls keep their text.
     Raises TransformError naming the line for scripts that are not straight-line calls with literal values.
     """
-    from .rules import RULES, profile_roles  # the rules import this module's Context
-
     sim = Similarity(R, T, s)
     statements = _bind_all(_parse(code))
     ctx = Context(sim, digits, profile_roles(statements, sim))

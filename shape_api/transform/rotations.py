@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+IDENTITY = np.eye(4)
 
 def check_similarity(R: np.ndarray, T: Sequence[float], s: float) -> tuple[np.ndarray, np.ndarray, float]:
     """(R, T, s) as float arrays; ValueError unless R is a proper rotation, T a 3-vector and s > 0."""

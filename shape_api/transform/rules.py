@@ -9,20 +9,29 @@ function's parameters cannot express the transformed shape. Semantics follow the
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .rewriter import IDENTITY, Context, Statement
-from .rotations import Similarity, quat_to_matrix
+from .rotations import IDENTITY, Similarity, quat_to_matrix
 from .source import Call, TransformError
 
-Rule = Callable[[Call, Context], None]
+if TYPE_CHECKING:
+    from .rewriter import Context, Statement
+
+Rule = Callable[[Call, "Context"], None]
 RULES: dict[str, Rule] = {}
 
 # Calls that sweep a profile curve (their ``profile_name`` is read in the profile's data coordinates).
 PROFILE_CONSUMERS = ("create_curve", "create_circle", "create_polygon", "create_rectangle", "create_square",
                      "create_arc_by_3Dpoints", "create_spiral", "bezier_rotation", "star_curve_rotation")
+
+
+# Calls that create the objects their ``name`` argument names (the others modify existing objects).
+CREATORS = frozenset({"create_primitive", "create_curve", "create_circle", "create_polygon", "create_rectangle",
+                      "create_square", "create_oval", "create_quad", "create_arc_by_3Dpoints", "create_arc_points",
+                      "create_star", "create_spiral", "create_wave", "bezier_rotation", "star_curve_rotation",
+                      "create_trapezoid_body", "create_fork", "create_spoon", "bridge_edge_loops"})
 
 
 def rule(*names: str) -> Callable[[Rule], Rule]:
@@ -81,10 +90,15 @@ def profile_roles(statements: list[Statement], sim: Similarity) -> dict[tuple[in
                 raise TransformError(f"line {call.line}: profile {profile!r} is shared by sweeps that need "
                                      "different rewrites")
             roles[key] = decision
-        for n in names_of(call.args.get("name", [])) if call.func != "join_obj" else []:
+        for n in names_of(call.args.get("name", [])) if call.func in CREATORS else []:
             if isinstance(n, str):
                 creator[n] = index
     return roles
+
+
+def scale_frame(s: float) -> np.ndarray:
+    """Frame map of an object whose data was scaled by ``s`` about its origin."""
+    return np.diag([s, s, s, 1.0])
 
 
 def per_entry(value: Any, count: int, nested: bool) -> list[Any]:
@@ -133,7 +147,7 @@ def _trapezoid(call: Call, ctx: Context) -> None:
     scaled(call, ctx, "size")
     set_location(call, "location", sim)
     set_rotation(call, ctx, "rotation", sim, call.get("rotation_mode"))
-    ctx.set_frame(call.get("name"), sim.matrix if call.get("apply") else np.diag([sim.s] * 3 + [1.0]))
+    ctx.set_frame(call.get("name"), sim.matrix if call.get("apply") else scale_frame(sim.s))
 
 
 @rule("create_fork", "create_spoon")
@@ -241,7 +255,7 @@ def _round_section(call: Call, ctx: Context) -> None:
             scale[i] = (np.asarray(scale[i], dtype=float) * ctx.sim.s).tolist()
         elif role:
             radius[i] = float(radius[i]) * ctx.sim.s
-        ctx.set_frame(n, IDENTITY)
+        ctx.set_frame(n, scale_frame(ctx.sim.s) if role else IDENTITY)
     unpack = (lambda v: v) if batch else (lambda v: v[0])
     for param, values, original in (("radius", radius, per_entry(call.get("radius"), count, False)),
                                     ("location", location, per_entry(call.get("location"), count, True)),
@@ -268,7 +282,7 @@ def _rectangle(call: Call, ctx: Context) -> None:
         # Data scaled by s about the origin, the object carries the rotation and location.
         set_location(call, "location", ctx.sim)
         set_rotation(call, ctx, "rotation", ctx.sim)
-    ctx.set_frame(name, np.diag([ctx.sim.s] * 3 + [1.0]))
+    ctx.set_frame(name, scale_frame(ctx.sim.s))
 
 
 def _profile_or_place(call: Call, ctx: Context, lengths: tuple[str, ...]) -> None:
@@ -279,7 +293,7 @@ def _profile_or_place(call: Call, ctx: Context, lengths: tuple[str, ...]) -> Non
         ctx.keep_and_place(call, [name])
     elif role and lengths:
         scaled(call, ctx, *lengths)
-        ctx.set_frame(name, IDENTITY)
+        ctx.set_frame(name, scale_frame(ctx.sim.s))
     elif role:
         # No scalable parameter: the sweep reads profile data times the profile object's X/Y scale.
         ctx.place([name], Similarity(np.eye(3), np.zeros(3), ctx.sim.s))
@@ -503,6 +517,11 @@ def _curve_deform(call: Call, ctx: Context) -> None:
 
 # --- arrays ------------------------------------------------------------------------------------------------
 
+def _with_helpers(name: str, helpers: list[str]) -> list[str]:
+    """The arrayed object and the other objects (caps, offset objects, fit curves) a call relates it to."""
+    return [name, *(h for h in dict.fromkeys(helpers) if h != name)]
+
+
 _ARRAY_AXES = {"array": [""], "array_1d": [""], "array_2d": ["_1", "_2"], "array_3d": ["_1", "_2", "_3"]}
 
 
@@ -518,8 +537,8 @@ def _array(call: Call, ctx: Context) -> None:
     if helpers or (relative and not ctx.local_rotation_free(name, call)):
         # Caps, offset objects and curve lengths relate several objects' frames; relative offsets follow the
         # local box, which a turned frame changes: run the array in the original frame.
-        others = [h for h in dict.fromkeys(helpers) if h != name]
-        ctx.unwrap(call, [name, *others], [name, *others])
+        objects = _with_helpers(name, helpers)
+        ctx.unwrap(call, objects, objects)
         return
     g = ctx.frame(name, call)[:3, :3]
     c = ctx.local_scale(name, call)
@@ -536,8 +555,8 @@ def _array_rotate(call: Call, ctx: Context) -> None:
     ctx.frame(name, call)
     caps = [call.get(p) for p in ("start_cap", "end_cap") if call.get(p) is not None]
     if caps:
-        ctx.unwrap(call, [name, *dict.fromkeys(c for c in caps if c != name)],
-                   [name, *dict.fromkeys(c for c in caps if c != name)])
+        objects = _with_helpers(name, caps)
+        ctx.unwrap(call, objects, objects)  # the caps' frames relate to the array's
         return
     # The step is conjugated by the similarity: origin moves, axis turns, the shift along it scales.
     call.set("rotation_origin", ctx.sim.point(call.get("rotation_origin")))

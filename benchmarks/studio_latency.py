@@ -1,0 +1,124 @@
+"""Edit -> mesh-updated latency of the studio for a one-number edit (p50/p95 over 50 edits).
+
+Measured from the editor change to the new part actors being in the scene, for the bundled demo
+(14 parts) and a generated 24-part script, with the debounce at 0 ms (add the debounce, 200 ms by
+default, for what a typing user sees). Baseline, measured in the same run: the same edits executed
+directly by a non-incremental Executor, without the GUI.
+
+    .venv/bin/python benchmarks/studio_latency.py [--edits 50]
+
+Needs a display; without one it re-runs itself under xvfb-run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+
+def many_parts_script(n: int = 24) -> str:
+    lines = ["from bpy_lib import *", "", "delete_all()", ""]
+    for i in range(1, n + 1):
+        x, z = (i % 6) * 0.16 - 0.4, (i // 6) * 0.16 - 0.4
+        lines.append(f"# part_{i}: block")
+        if i % 3 == 0:
+            lines.append(f"create_circle(name='circle_{i}', radius=0.02, center='MEDIAN')")
+            lines.append(f"create_curve(name='rod_{i}', profile_name='circle_{i}', control_points=[[{x}, -0.3, {z}], "
+                         f"[{x + 0.03}, 0.0, {z}], [{x}, 0.3, {z}]], handle_type=[0, 0, 0, 0, 0, 0], thickness=0.0, "
+                         "fill_caps='both')")
+        else:
+            kind = "cube" if i % 2 else "cylinder"
+            lines.append(f"create_primitive(name='block_{i}', primitive_type='{kind}', location=[{x}, 0.0, {z}], "
+                         f"scale=[0.05, 0.2, 0.05])")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def edits(script: str, count: int) -> list[tuple[str, int, int, str]]:
+    """``count`` one-number edits of the first ``scale=[`` x component: (new script, start, end, text)."""
+    from app.customizer import call_at, rewrite
+
+    offset = script.encode().index(b"scale=[")
+    out = []
+    current = script
+    for k in range(count):
+        site = call_at(current, offset)
+        literal = next(lit for lit in site.literals if lit.label == "scale[0]")
+        new, start, end, text = rewrite(current, literal, 0.05 + 0.01 * (k % 10 + 1))
+        out.append((new, start, end, text))
+        current = new
+    return out
+
+
+def studio_latencies(script: str, count: int) -> list[float]:
+    from PySide6.QtCore import QEventLoop, QTimer
+
+    from app.window import StudioWindow
+
+    win = StudioWindow()
+    win.show()
+    loop = QEventLoop()
+    win.scene_updated.connect(loop.quit)
+    win.load_script_text(script, None)
+    win.run_now()
+    QTimer.singleShot(60000, loop.quit)
+    loop.exec()
+    win.runner.debounce_ms = 0
+    times = []
+    for _new, start, end, text in edits(script, count):
+        t0 = time.perf_counter()
+        win.editor.replace_range(start, end, text)
+        loop.exec()
+        times.append(time.perf_counter() - t0)
+    win._dirty = False
+    win.editor.setSavePoint()
+    win.close()
+    return times
+
+
+def baseline_latencies(script: str, count: int) -> list[float]:
+    from shape_api.executor import Executor
+
+    with Executor(incremental=False) as executor:
+        executor.run(script)
+        times = []
+        for new, *_ in edits(script, count):
+            t0 = time.perf_counter()
+            result = executor.run(new)
+            times.append(time.perf_counter() - t0)
+            assert result.ok, result.error
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description="studio edit-to-mesh latency")
+    parser.add_argument("--edits", type=int, default=50)
+    args = parser.parse_args()
+    if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
+        sys.exit(subprocess.call(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", sys.executable, *sys.argv]))
+    os.environ.setdefault("MESHCODER_STUDIO_HOME", tempfile.mkdtemp(prefix="studio_bench_"))
+    from PySide6.QtWidgets import QApplication
+
+    from app.demo import DEMO_SCRIPT
+
+    app = QApplication.instance() or QApplication([])
+    scripts = {"demo chair (14 parts)": DEMO_SCRIPT.read_text(), "generated (24 parts)": many_parts_script()}
+    print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'full run p50':>13s} {'p95':>8s} {'p50 ratio':>10s}")
+    for label, script in scripts.items():
+        studio = np.array(studio_latencies(script, args.edits)) * 1000
+        base = np.array(baseline_latencies(script, args.edits)) * 1000
+        p50, p95 = np.percentile(studio, [50, 95])
+        b50, b95 = np.percentile(base, [50, 95])
+        print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {b50:11.1f}ms {b95:6.1f}ms {p50 / b50:9.2f}x")
+    del app
+
+
+if __name__ == "__main__":
+    main()
