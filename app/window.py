@@ -119,7 +119,7 @@ class StudioWindow(QMainWindow):
         self.splitter.addWidget(_titled("Input points", self.point_view))
         self.splitter.addWidget(_titled("Parts from code", self.part_view))
         self.splitter.addWidget(_titled("Code", code))
-        self.splitter.setSizes([230, 420, 420, 560])
+        self.splitter.setSizes([270, 420, 420, 520])
         self.setCentralWidget(self.splitter)
         self.status_message = QLabel()
         self.status_time = QLabel()
@@ -165,10 +165,9 @@ class StudioWindow(QMainWindow):
         file_menu.addSeparator()
         self._action(file_menu, "&Quit", self.close, QKeySequence.StandardKey.Quit)
         edit = bar.addMenu("&Edit")
-        self._action(edit, "&Undo", self.editor.undo, QKeySequence.StandardKey.Undo).setShortcutContext(
-            Qt.ShortcutContext.WidgetShortcut)
-        self._action(edit, "&Redo", self.editor.redo, QKeySequence.StandardKey.Redo).setShortcutContext(
-            Qt.ShortcutContext.WidgetShortcut)
+        # Menu entries only: Scintilla handles Ctrl+Z / Ctrl+Y itself while it has focus.
+        self._action(edit, "&Undo", self.editor.undo)
+        self._action(edit, "&Redo", self.editor.redo)
         self._action(edit, "&Find…", lambda: self.find_bar.open(False), QKeySequence.StandardKey.Find)
         self._action(edit, "&Replace…", lambda: self.find_bar.open(True), "Ctrl+H")
         self._action(edit, "Find &next", self.find_bar.find, QKeySequence.StandardKey.FindNext)
@@ -183,9 +182,6 @@ class StudioWindow(QMainWindow):
                                         checked=self.settings.value("view/link", "true") in (True, "true"))
         self.overlay_action = self._action(view, "Distance &overlay", self.set_overlay, "Ctrl+D", checkable=True)
         self._action(view, "&Reset views", self.reset_views, "Ctrl+0")
-        # Edit actions apply to the editor only: Scintilla handles its own Ctrl+Z/Ctrl+Y.
-        for action in edit.actions()[:2]:
-            self.removeAction(action)
 
     def _connect(self) -> None:
         self.editor.text_edited.connect(self._on_text_edited)
@@ -226,6 +222,10 @@ class StudioWindow(QMainWindow):
         """Offer crash recovery, then open ``script``/``points`` (or the bundled demo) and run."""
         recovered = self.store.pending_recovery()
         self.store.begin_session()
+        if demo:
+            from app.demo import DEMO_POINTS, DEMO_SCRIPT
+
+            script, points = DEMO_SCRIPT, DEMO_POINTS
         if recovered is not None:
             when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(recovered.saved_at))
             answer = dialogs.ask(self, "question", "Recover unsaved script",
@@ -237,19 +237,16 @@ class StudioWindow(QMainWindow):
                 self.load_script_text(recovered.text, recovered.script_path)
                 self._dirty = True
                 self._update_title()
-                self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
                 if points is not None:
                     self.open_points(points)
+                self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
                 return
             self.store.discard()
         if demo:
-            from app.demo import DEMO_POINTS, DEMO_SCRIPT
-
-            script, points = DEMO_SCRIPT, DEMO_POINTS
-            self.load_script_text(DEMO_SCRIPT.read_text(encoding="utf-8"), None)
+            self.load_script_text(script.read_text(encoding="utf-8"), None)
             self.message("Demo: a dining chair written with shape_api; edit the code to change it.")
         elif script is not None:
-            self.open_script(script)
+            self.open_script(script, run=False)
         else:
             self.load_script_text(NEW_SCRIPT, None)
         if points is not None:
@@ -498,7 +495,7 @@ class StudioWindow(QMainWindow):
             self.load_script_text(NEW_SCRIPT, None)
             self.run_now()
 
-    def open_script(self, path: str | Path | None = None) -> bool:
+    def open_script(self, path: str | Path | None = None, run: bool = True) -> bool:
         if not self.maybe_save():
             return False
         if path is None:
@@ -514,7 +511,8 @@ class StudioWindow(QMainWindow):
         self.load_script_text(text, path)
         self.recent_scripts.add(path)
         self.message(f"Opened {path}")
-        self.run_now()
+        if run:
+            self.run_now()
         return True
 
     def open_points(self, path: str | Path | None = None) -> bool:

@@ -127,7 +127,16 @@ def test_real_api_signatures_come_from_bpy_lib_sources():
     defined = {n.name for p in sources for n in ast.parse(p.read_text()).body
                if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
     assert set(sigs) <= defined and sigs
-    assert "bpy" not in sys.modules
+
+
+def test_studio_modules_never_import_blender():
+    code = ("import sys\nfrom app import window, main\nfrom app.completion import api_signatures\n"
+            "assert api_signatures()\nbad = sorted(m for m in sys.modules if m == 'bpy' or m.startswith('bpy.'))\n"
+            "print(bad)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
 
 
 def test_recovery_round_trip_and_crash_detection(tmp_path):

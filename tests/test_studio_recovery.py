@@ -129,6 +129,8 @@ def test_declining_recovery_discards_it(crashed_session, home, qtbot, answers, s
     with qtbot.waitSignal(win.scene_updated, timeout=60000):
         win.start(crashed_session)
     assert answers.asked and win.editor.text() == SCRIPT and not win.safe_mode
+    qtbot.wait(300)
+    assert win.runner.runs_started == 1  # opening the script on start runs it once
     assert RecoveryStore(home).pending_recovery() is None  # our live session owns the lock now
 
 

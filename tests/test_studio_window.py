@@ -125,8 +125,7 @@ def test_dropping_files_opens_them(window, qtbot, tmp_path):
     window.editor.dropEvent(event)  # files dropped on the editor open instead of being pasted as text
     assert window.points_path == cloud and len(window.point_view.points) == 500
     assert window.editor.text() == DEMO_SCRIPT.read_text(encoding="utf-8")
-    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
-        window.open_points(window.recent_points.paths()[1])  # back to the demo cloud, from the recent list
+    assert window.open_points(window.recent_points.paths()[1])  # back to the demo cloud, from the recent list
     assert len(window.point_view.points) == 16384
 
 
@@ -281,7 +280,7 @@ def test_killing_the_worker_mid_run_recovers(window, qtbot):
     _restore_demo(window, qtbot)
     editor = window.editor
     text = editor.text()
-    slow = text + "\nfor i in range(30000000):\n    pass\n"
+    slow = text + "\nwhile True:\n    pass\n"  # killed long before its 3 s time limit
     window.load_script_text(slow, None)
     window.run_now()
     qtbot.waitUntil(lambda: window.runner.busy)
@@ -410,3 +409,19 @@ def test_open_save_and_unsaved_prompt(window, answers, qtbot, tmp_path):
     with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
         assert window.open_script(path)
     assert window.editor.text() == path.read_text()
+
+
+def test_export_dialog_options(window, tmp_path):
+    from app.export_dialog import ExportDialog
+
+    dialog = ExportDialog(window, tmp_path / "chair.glb")
+    assert dialog.options().path == tmp_path / "chair.glb" and dialog.options().merged
+    dialog.format.setCurrentIndex(dialog.format.findData("stl"))
+    dialog.per_part.setChecked(True)
+    dialog.only_visible.setChecked(True)
+    options = dialog.options()
+    assert options.path == tmp_path / "chair.stl" and options.format == "stl"
+    assert not options.merged and options.only_visible
+    dialog.format.setCurrentIndex(dialog.format.findData("blend"))
+    assert dialog.options().format == "blend" and not dialog.per_part.isEnabled()
+    dialog.deleteLater()
