@@ -4,19 +4,9 @@ from __future__ import annotations
 
 import bpy
 import numpy as np
-import pytest
 import trimesh
 
-from shape_api.bpy_lib import delete_all
 from shape_api.bpy_lib._scene import mesh_arrays
-
-
-@pytest.fixture(autouse=True)
-def empty_scene():
-    """Every test starts (and leaves) an empty scene."""
-    delete_all()
-    yield
-    delete_all()
 
 
 def mesh(name: str) -> trimesh.Trimesh:

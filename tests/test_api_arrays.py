@@ -7,11 +7,13 @@ import math
 import bpy
 import numpy as np
 import pytest
-from bpy_mesh_helpers import bounds, counts, empty_scene, mesh, names, welded  # noqa: F401
+from bpy_mesh_helpers import bounds, counts, mesh, names
 
 from shape_api.bpy_lib import array, array_1d, array_2d, array_3d, array_rotate
 from shape_api.bpy_lib.curves import create_curve
 from shape_api.bpy_lib.primitives import create_primitive
+
+pytestmark = pytest.mark.usefixtures("blender_scene")  # each test starts from an empty scene
 
 
 def small_cube(name: str = "c", **kwargs) -> None:

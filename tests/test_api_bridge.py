@@ -9,12 +9,16 @@ import bmesh
 import numpy as np
 import pytest
 import trimesh
-from bpy_mesh_helpers import bounds, counts, empty_scene, mesh, names, welded  # noqa: F401
+from bpy_mesh_helpers import bounds, counts, mesh, names, welded
 
 from shape_api.bpy_lib import bridge_edge_loops, make_caps
-from shape_api.bpy_lib.sections import create_circle
+from shape_api.bpy_lib.curves import create_curve
+from shape_api.bpy_lib.sections import create_circle, create_rectangle
 
 N = 32  # a profile-less create_circle samples 4 Bezier segments at resolution 8
+
+
+pytestmark = pytest.mark.usefixtures("blender_scene")  # each test starts from an empty scene
 
 
 def polygon_area(r: float, n: int = N) -> float:
@@ -194,3 +198,23 @@ def test_make_caps_closes_first_last_or_every_ring():
     with pytest.raises(ValueError, match="type"):
         make_caps("loop_0", type="top")
 
+
+
+def test_loops_of_different_sizes_and_open_polylines_bridge():
+    create_circle(name="round", radius=0.5)
+    create_rectangle(name="square", width=1, length=1, location=[0, 0, 1], rotation=[1, 0, 0, 0])
+    bridge_edge_loops("transition", ["round", "square"], number_cuts=2, fill_caps="both")
+    m = welded("transition")
+    assert m.is_watertight and 0.78 < m.volume < 1.0  # between the cylinder (π/4) and the box (1)
+    create_curve(name="low", control_points=[[0, 0, 0], [1, 0, 0]], handle_type=[1] * 4)
+    create_curve(name="high", control_points=[[0, 0, 1], [1, 0, 1.5]], handle_type=[1] * 4)
+    bridge_edge_loops("strip", ["low", "high"], number_cuts=3, interpolation="LINEAR")
+    assert counts("strip") == (10, 4)
+    assert mesh("strip").area == pytest.approx(1.25, rel=1e-6)  # the planar quad between the two edges
+
+
+def test_a_bridge_may_take_the_name_of_one_of_its_loops():
+    loops = three_loops()[:2]
+    bridge_edge_loops(loops[0], loops, number_cuts=0)
+    assert names() == {"loop_0", "loop_2"}
+    assert bpy.data.objects["loop_0"].type == "MESH" and counts("loop_0") == (2 * N, N)

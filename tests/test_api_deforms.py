@@ -7,12 +7,14 @@ import math
 import bpy
 import numpy as np
 import pytest
-from bpy_mesh_helpers import empty_scene, mesh, names  # noqa: F401
+from bpy_mesh_helpers import mesh, names
 
 from shape_api.bpy_lib import add_curve_modifier_to_object, add_simple_deform_modifier
 from shape_api.bpy_lib.curves import create_curve
 from shape_api.bpy_lib.primitives import create_primitive
 from shape_api.bpy_lib.sections import create_circle
+
+pytestmark = pytest.mark.usefixtures("blender_scene")  # each test starts from an empty scene
 
 
 def bar(scale, name: str = "bar") -> np.ndarray:

@@ -7,8 +7,7 @@ import math
 import bpy
 import numpy as np
 import pytest
-import torch
-from bpy_mesh_helpers import bounds, counts, empty_scene, mesh, names, welded  # noqa: F401
+from bpy_mesh_helpers import bounds, counts, mesh, names, welded
 
 from shape_api.bpy_lib import (
     bevel,
@@ -35,6 +34,9 @@ from shape_api.bpy_lib.primitives import create_primitive
 from shape_api.bpy_lib.sections import create_circle, create_rectangle
 
 CIRCLE_32 = 0.5 * 32 * math.sin(2 * math.pi / 32)  # area of the 32-gon a unit create_circle meshes to
+
+
+pytestmark = pytest.mark.usefixtures("blender_scene")  # each test starts from an empty scene
 
 
 # --- scene calls -------------------------------------------------------------------------------------------
@@ -99,6 +101,8 @@ def test_get_faces_returns_world_triangles_of_meshes_only():
     create_primitive(name="ball", primitive_type="uv_sphere", scale=[0.5, 0.5, 0.5])
     create_circle(name="path", radius=0.3)  # curves are skipped
     verts, faces = get_faces()
+    import torch  # get_faces loaded it already
+
     assert isinstance(verts, torch.Tensor) and verts.dtype == torch.float32 and verts.shape[1] == 3
     assert faces.dtype == torch.int64 and faces.shape[1] == 3
     assert verts.shape[0] == 8 + 482 and faces.shape[0] == 12 + 960
@@ -304,3 +308,13 @@ def test_spoon_bowl_is_dented_and_default_rotation_turns_it_over():
     np.testing.assert_allclose(mesh("flipped").vertices[:, 1:] * [-1, -1], mesh("bowl").vertices[:, 1:], atol=1e-6)
     with pytest.raises(ValueError, match="y_anchors"):
         create_spoon("bad", z_depth=0.1, thickness=0.01, x_anchors=[0, 1], y_anchors=[0.1], z_anchors=[0, 0])
+
+
+def test_join_obj_rejects_repeats_and_unknown_names():
+    create_primitive(name="a", primitive_type="cube")
+    with pytest.raises(ValueError, match="twice"):
+        join_obj("j", ["a", "a"])
+    with pytest.raises(KeyError, match="missing"):
+        join_obj("j", ["a", "missing"])
+    with pytest.raises(ValueError, match="seq_name"):
+        join_obj("j", [])

@@ -122,7 +122,8 @@ def array_rotate(name: str, count: int | None = None, rotation_angle: float = 0,
 
     The axis is Z turned by ``rotation_axis`` (π-unit XYZ Euler angles, or a quaternion/matrix per
     ``rotation_mode``) through the world point ``rotation_origin``; ``scale`` multiplies each step in that
-    frame. The offset empty is deleted unless ``delete_empty`` is False (then it must stay for the live modifier).
+    frame. The offset empty is deleted once the array is applied, unless ``delete_empty`` is False; with
+    ``apply=False`` it stays, as the live modifier needs it.
     """
     func = "array_rotate"
     target = mesh_object(func, name)

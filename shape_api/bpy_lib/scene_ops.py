@@ -25,8 +25,8 @@ def delete_all() -> None:
 
 def delete_obj(sub_name: str) -> None:
     """Remove every object whose name contains ``sub_name``."""
-    if not isinstance(sub_name, str) or not sub_name:
-        raise ValueError(f"delete_obj(): argument 'sub_name' must be a non-empty string, got {sub_name!r}")
+    if not isinstance(sub_name, str):
+        raise ValueError(f"delete_obj(): argument 'sub_name' must be a string, got {sub_name!r}")
     for obj in [o for o in bpy.data.objects if sub_name in o.name]:
         remove_object(obj)
 
