@@ -7,6 +7,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import os
+import sys
+
 import pytest
 
 SHARED_CANDIDATES = (Path(__file__).resolve().parents[2] / "shared", Path("/work/shared"))
@@ -29,3 +32,23 @@ def shared_dir() -> Path:
         if candidate.is_dir():
             return candidate
     pytest.skip("reference folder ../shared (or /work/shared) is not available")
+
+
+_exit_status: list[int] = []
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    _exit_status.append(int(exitstatus))
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """Leave without bpy's interpreter teardown once the summary is out.
+
+    With bpy 4.5 and torch in one process, bpy's exit code waits forever on one of its own threads, so a suite that
+    ran in-process Blender tests would print its result and then never exit.
+    """
+    if "bpy" in sys.modules and _exit_status:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(_exit_status[-1])

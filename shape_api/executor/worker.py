@@ -171,4 +171,7 @@ def describe(exc: BaseException) -> dict:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    exit_code = main(sys.argv[1:])
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(exit_code)  # skip bpy's interpreter teardown: in bpy 4.5 it can hang forever once torch is loaded
