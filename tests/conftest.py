@@ -5,10 +5,9 @@ Nothing here imports Blender at import time: GUI test processes must never load 
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import os
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -23,6 +22,15 @@ def blender_scene():
     bpy.ops.wm.read_factory_settings(use_empty=True)
     yield bpy.context.scene
     bpy.ops.wm.read_factory_settings(use_empty=True)
+
+
+@pytest.fixture(scope="session")
+def executor():
+    """One full-run executor shared by the tests that only need scripts executed (a worker start costs ~1 s)."""
+    from shape_api.executor import Executor
+
+    with Executor(timeout=60.0, incremental=False) as ex:
+        yield ex
 
 
 @pytest.fixture

@@ -12,7 +12,6 @@ from inference.assembly import (
     script_body,
 )
 from inference.pointcloud import sample_surface
-from shape_api.executor import Executor
 from shape_api.transform import canonical_frame, transform_code
 
 # Object-frame part programs of a small lamp (Y up), listed top to bottom on purpose.
@@ -30,12 +29,6 @@ CORD = ("create_circle(name='circle_2', radius=0.004)\n"
         "create_curve(name='cord', profile_name='circle_2', control_points=[[0.05, -0.42, 0.0], [0.2, -0.4, 0.05], "
         "[0.3, -0.45, 0.1]], handle_type=[0, 0, 0, 0, 0, 0])")
 PARTS = [("shade", SHADE), ("lamp post", POST), ("lamp base", BASE), ("cord", CORD)]
-
-
-@pytest.fixture(scope="module")
-def executor():
-    with Executor(timeout=60.0, incremental=False) as ex:
-        yield ex
 
 
 @pytest.fixture(scope="module")

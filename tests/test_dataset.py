@@ -19,15 +19,8 @@ from inference.synthesis import dataset, meshes, stats
 from inference.synthesis.gallery import render_grid
 from inference.synthesis.pipeline import executor_runner, local_synth
 from inference.synthesis.ray_synth import SynthesisWorker
-from shape_api.executor import Executor
 
 POINTS = 256
-
-
-@pytest.fixture(scope="module")
-def executor():
-    with Executor(timeout=30.0, incremental=False) as ex:
-        yield ex
 
 
 class Counting:

@@ -15,15 +15,8 @@ from inference.synthesis import meshes
 from inference.synthesis.codegen import HEADER, render_script
 from inference.synthesis.objects import CATEGORIES
 from inference.synthesis.pipeline import ORDER_POINTS, SynthesisError, draft, executor_runner, synthesize
-from shape_api.executor import Executor
 
 POINTS = 512
-
-
-@pytest.fixture(scope="module")
-def executor():
-    with Executor(timeout=30.0, incremental=False) as ex:
-        yield ex
 
 
 @pytest.fixture(scope="module")

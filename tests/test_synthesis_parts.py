@@ -13,15 +13,8 @@ from inference.synthesis.codegen import HEADER, IDENTITY, L, N, P, Part, Similar
 from inference.synthesis.parts import FAMILIES
 from inference.synthesis.pipeline import SynthesisError, draft, executor_runner, synthesize
 from inference.synthesis.sampling import orientation, quat_matrix
-from shape_api.executor import Executor
 
 POINTS = 1024
-
-
-@pytest.fixture(scope="module")
-def executor():
-    with Executor(timeout=30.0, incremental=False) as ex:
-        yield ex
 
 
 @pytest.fixture(scope="module")

@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 from transform_programs import HEADER, PROGRAMS, mesh_of, surface_cd
 
-from shape_api.executor import Executor
 from shape_api.transform import TransformError, canonical_frame, invert_similarity, transform_code
 from shape_api.transform.rotations import euler_to_matrix, matrix_to_euler, matrix_to_quat, quat_to_matrix
 from shape_api.transform.signatures import SIGNATURES
@@ -35,12 +34,6 @@ def similarities(seed: int) -> dict[str, tuple[np.ndarray, np.ndarray, float]]:
     rng = np.random.default_rng(seed)
     R, T, s = random_rotation(rng), rng.uniform(-1, 1, 3), float(rng.uniform(0.3, 3.0))
     return {"general": (R, T, s), "no_rotation": (np.eye(3), T, s), "no_scale": (R, T, 1.0)}
-
-
-@pytest.fixture(scope="module")
-def executor():
-    with Executor(timeout=60.0, incremental=False) as ex:
-        yield ex
 
 
 def assert_transform_exact(executor, code: str, R, T, s) -> str:

@@ -103,16 +103,7 @@ def create_primitive(name, primitive_type="cube", location=None, scale=None, rot
     x_cuts = _count(func, "x_subdivisions", x_subdivisions, GRID_CUTS, 1)
     y_cuts = _count(func, "y_subdivisions", y_subdivisions, GRID_CUTS, 1)
     mesh = _unit_mesh(primitive_type, segments, x_cuts, y_cuts, name)
-    obj = new_object(name, mesh)
-    if location is not None and len(location):
-        obj.location = vector(func, "location", location, 3).tolist()
-    if scale is not None and len(scale):
-        obj.scale = vector(func, "scale", scale, 3).tolist()
-    if rotation is not None and len(rotation):
-        _set_rotation(func, obj, rotation, rotation_mode)
-    if apply:
-        bake_transform(obj)
-    return obj
+    return _place(func, new_object(name, mesh), location, scale, rotation, rotation_mode, apply)
 
 
 def create_trapezoid_body(name="trapezoid_body", size=[1, 1, 0.5, 0.5, 1], location=None, rotation=None,  # noqa: B006
@@ -134,9 +125,16 @@ def create_trapezoid_body(name="trapezoid_body", size=[1, 1, 0.5, 0.5, 1], locat
     mesh = bpy.data.meshes.new(name)
     mesh.from_pydata(verts, [], faces)
     mesh.validate()
-    obj = new_object(name, mesh)
+    return _place(func, new_object(name, mesh), location, None, rotation, rotation_mode, apply)
+
+
+def _place(func: str, obj: bpy.types.Object, location, scale, rotation, rotation_mode: str,
+           apply: bool) -> bpy.types.Object:
+    """Set the truthy transform arguments on ``obj`` (kept live unless ``apply`` bakes them)."""
     if location is not None and len(location):
         obj.location = vector(func, "location", location, 3).tolist()
+    if scale is not None and len(scale):
+        obj.scale = vector(func, "scale", scale, 3).tolist()
     if rotation is not None and len(rotation):
         _set_rotation(func, obj, rotation, rotation_mode)
     if apply:

@@ -166,18 +166,9 @@ def curve_frame(sim: Similarity, center: str) -> np.ndarray:
     return sim.matrix if center == "POINT" else sim.linear.matrix
 
 
-@rule("create_curve")
-def _curve(call: Call, ctx: Context) -> None:
+def rewrite_curve_data(call: Call, ctx: Context) -> None:
+    """Move the control points of profile-less curves (one or a batch) and record their frames."""
     name = call.get("name")
-    if call.get("profile_name") is not None:
-        if not sweep_rewrites(call, ctx.sim):
-            ctx.keep_and_place(call, [name])
-            return
-        call.set("control_points", ctx.sim.points(call.get("control_points")))
-        scaled(call, ctx, "thickness", "bevel_width")
-        moved_origin = call.get("center") != "POINT" or call.get("volumn_origin")
-        ctx.set_frame(name, ctx.sim.linear.matrix if moved_origin else ctx.sim.matrix)
-        return
     names = names_of(name)
     batch = not isinstance(name, str)
     point_lists = call.get("control_points") if batch else [call.get("control_points")]
@@ -190,17 +181,24 @@ def _curve(call: Call, ctx: Context) -> None:
     call.set("control_points", new_lists if batch else new_lists[0])
 
 
+@rule("create_curve")
+def _curve(call: Call, ctx: Context) -> None:
+    name = call.get("name")
+    if call.get("profile_name") is not None:
+        if not sweep_rewrites(call, ctx.sim):
+            ctx.keep_and_place(call, [name])
+            return
+        call.set("control_points", ctx.sim.points(call.get("control_points")))
+        scaled(call, ctx, "thickness", "bevel_width")
+        moved_origin = call.get("center") != "POINT" or call.get("volumn_origin")
+        ctx.set_frame(name, ctx.sim.linear.matrix if moved_origin else ctx.sim.matrix)
+        return
+    rewrite_curve_data(call, ctx)
+
+
 @rule("create_quad")
 def _quad(call: Call, ctx: Context) -> None:
-    name = call.get("name")
-    batch = not isinstance(name, str)
-    point_lists = call.get("control_points") if batch else [call.get("control_points")]
-    new_lists = []
-    for n, pts in zip(names_of(name), point_lists, strict=True):
-        sim = ctx.curve_sim(n)
-        new_lists.append(pts if sim is None else sim.points(pts))
-        ctx.set_frame(n, IDENTITY if sim is None else curve_frame(sim, call.get("center")))
-    call.set("control_points", new_lists if batch else new_lists[0])
+    rewrite_curve_data(call, ctx)
 
 
 @rule("create_arc_by_3Dpoints")
