@@ -51,6 +51,7 @@ class _Row:
         self.spin.setKeyboardTracking(False)
         self.spin.setMinimumWidth(80)
         self.slider = QSlider(Qt.Orientation.Horizontal)
+        self.slider.setMinimumWidth(60)  # long labels (control_points[3][2]) must not squash it to nothing
         self.slider.setRange(0, SLIDER_STEPS if not literal.integer else int(self.hi - self.lo))
         self.slider.setValue(self.to_slider(value))
 

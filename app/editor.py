@@ -79,6 +79,9 @@ class CodeEditor(ScintillaEdit):
         self.setCaretLineVisibleAlways(True)
         self.setCaretLineBack(_bgr("#2c313c"))
         self.setElementColour(int(Scintilla.Element.SelectionBack), 0xFF000000 | _bgr("#3e4451"))
+        # Selecting a part from the 3D view or the list leaves the focus there: the inactive selection
+        # must stay readable on the dark theme too (Scintilla's default is light grey).
+        self.setElementColour(int(Scintilla.Element.SelectionInactiveBack), 0xFF000000 | _bgr("#353b45"))
         self.setScrollWidthTracking(True)
         self.autoCSetIgnoreCase(True)
         self.autoCSetMaxHeight(12)
@@ -178,7 +181,9 @@ class CodeEditor(ScintillaEdit):
         end = self.lineEndPosition(last - 1)
         self.setSel(end, start)
         self.ensureVisible(first - 1)
-        self.scrollRange(end, start)
+        # Scroll to the block's line starts, not to its end: long lines would scroll the code out of view sideways.
+        self.scrollRange(self.positionFromLine(last - 1), start)
+        self.setXOffset(0)
         self.mark_block(first, last)
 
     def mark_block(self, first: int | None, last: int | None = None) -> None:

@@ -81,6 +81,7 @@ class StudioWindow(QMainWindow):
         self._dirty = False  # modified outside Scintilla's undo history (recovered text)
         self._quiet_edit = False
         self._pending_slider: tuple[customizer.NumericLiteral, float] | None = None
+        self._block_selection: tuple[int, int, int] | None = None  # (anchor, caret, naming offset) of select_part
         self._overlay_generation = 0
         self._progress: QProgressDialog | None = None
 
@@ -119,7 +120,7 @@ class StudioWindow(QMainWindow):
         self.splitter.addWidget(_titled("Input points", self.point_view))
         self.splitter.addWidget(_titled("Parts from code", self.part_view))
         self.splitter.addWidget(_titled("Code", code))
-        self.splitter.setSizes([270, 420, 420, 520])
+        self.splitter.setSizes([330, 400, 400, 520])
         self.setCentralWidget(self.splitter)
         self.status_message = QLabel()
         self.status_time = QLabel()
@@ -353,11 +354,28 @@ class StudioWindow(QMainWindow):
         self.parts_panel.select_part(name)
         if block is not None:
             self.editor.select_lines(block.start_line, block.end_line)
+            self._block_selection = (self.editor.anchor(), self.editor.currentPos(), self._naming_offset(block, name))
         self.part_view.highlight([name])
+
+    def _naming_offset(self, block: code_blocks.CodeBlock, name: str) -> int:
+        """Byte offset of the ``name`` literal that makes ``name`` inside ``block`` (the block start if none)."""
+        start = self.editor.positionFromLine(block.start_line - 1)
+        end = self.editor.lineEndPosition(block.end_line - 1)
+        data = self.editor.text().encode("utf-8")
+        base = code_blocks.base_name(name)
+        found = [at for q in ("'", '"') if (at := data.rfind(f"{q}{base}{q}".encode(), start, end)) >= 0]
+        return max(found) if found else start
 
     def _on_cursor_moved(self, line: int) -> None:
         self._highlight_line(line)
-        site = customizer.call_at(self.editor.text(), self.editor.currentPos(), self.signatures)
+        offset = self.editor.currentPos()
+        if self._block_selection is not None:
+            anchor, caret, naming = self._block_selection
+            if (self.editor.anchor(), offset) == (anchor, caret):
+                offset = naming  # a part's block is selected: edit the call that makes the part
+            else:
+                self._block_selection = None
+        site = customizer.call_at(self.editor.text(), offset, self.signatures)
         self.customizer.show_call(site)
 
     def _highlight_line(self, line: int, render: bool = True) -> None:

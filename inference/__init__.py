@@ -1,1 +1,1 @@
-"""Point cloud to code: I/O and sampling, metrics, shape tokenizer + language model, assembly and fitting."""
+"""Point cloud to code without Blender or Qt: point I/O, metrics, program synthesis, part order and assembly."""

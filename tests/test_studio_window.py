@@ -104,10 +104,15 @@ def test_demo_opens_with_three_panes_showing_content(window, qtbot):
     # +Y is up in both views, and they share one camera while linked.
     assert window.part_view.camera.up == pytest.approx((0, 1, 0), abs=0.35)
     assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+    for view in (window.point_view, window.part_view):  # pyvista's camera is the one VTK renders with
+        assert view.renderer.camera is view.renderer.GetActiveCamera()
+        assert view.camera.up == pytest.approx((0, 1, 0), abs=0.35)
     window.link_action.setChecked(False)
     assert window.part_view.renderer.GetActiveCamera() is not window.point_view.renderer.GetActiveCamera()
+    assert window.point_view.renderer.camera is window.point_view.renderer.GetActiveCamera()
     window.link_action.setChecked(True)
     assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+    assert window.point_view.renderer.camera is window.point_view.renderer.GetActiveCamera()
 
 
 def test_dropping_files_opens_them(window, qtbot, tmp_path):

@@ -5,8 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 from PySide6.QtCore import QTimer, Signal
+from PySide6.QtGui import QCursor
+from PySide6.QtWidgets import QToolTip
 from pyvistaqt import QtInteractor
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkPropPicker
+from vtkmodules.vtkRenderingCore import vtkPropPicker
 
 from viewer.colors import BACKGROUND
 
@@ -47,7 +49,9 @@ class View3D(QtInteractor):
 
     def link_camera(self, other: View3D) -> None:
         """Share one camera with ``other``: moving either view moves both."""
-        other.renderer.SetActiveCamera(self.renderer.GetActiveCamera())
+        # Through pyvista's setter: it also repoints pyvista's own camera reference, which
+        # view_vector/reset_camera/on-render defaults use (a bare SetActiveCamera leaves it stale).
+        other.renderer.camera = self.renderer.camera
         self._linked, other._linked = other, self
         other.render()
 
@@ -55,9 +59,9 @@ class View3D(QtInteractor):
         other = self._linked
         if other is None:
             return
-        camera = vtkCamera()
-        camera.DeepCopy(self.renderer.GetActiveCamera())
-        other.renderer.SetActiveCamera(camera)
+        camera = pv.Camera()
+        camera.DeepCopy(self.renderer.camera)
+        other.renderer.camera = camera
         self._linked = other._linked = None
 
     @property
@@ -99,6 +103,11 @@ class View3D(QtInteractor):
         if name != self._hovered:
             self._hovered = name
             self.setToolTip(name)
+            # Show it now: a plain tool tip would wait for the mouse to rest once more.
+            if name:
+                QToolTip.showText(QCursor.pos(), name, self)
+            else:
+                QToolTip.hideText()
             self.actor_hovered.emit(name)
 
     # output
