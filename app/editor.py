@@ -10,7 +10,7 @@ import keyword
 
 from lexilla import Language, create_lexer
 from lexilla.pyside6_scintilla import set_lexer
-from PySide6.QtCore import Signal
+from PySide6.QtCore import QTimer, Signal
 from PySide6.QtGui import QFontDatabase
 from pyside6_scintilla import Scintilla, ScintillaEdit
 
@@ -61,6 +61,9 @@ class CodeEditor(ScintillaEdit):
         self.updateUi.connect(self._on_update_ui)
         self.charAdded.connect(self._on_char_added)
         self.marginClicked.connect(self._on_margin_clicked)
+        # Opening the completion list cancels the call tip: bring it back once the list is gone.
+        self.autoCompleteSelection.connect(lambda *_: QTimer.singleShot(0, self._restore_call_tip))
+        self.autoCompleteCancelled.connect(lambda: QTimer.singleShot(0, self._restore_call_tip))
 
     # set-up
     def _setup_view(self) -> None:
@@ -254,6 +257,8 @@ class CodeEditor(ScintillaEdit):
             prefix = self._word_before_caret()
             if len(prefix) >= 2 and not self.autoCActive():
                 self.show_completions()
+        # The list may just have hidden itself (no match left), which Scintilla does not notify.
+        QTimer.singleShot(0, self._restore_call_tip)
 
     def _word_before_caret(self) -> str:
         before = self._text_before_caret(200)
@@ -286,6 +291,10 @@ class CodeEditor(ScintillaEdit):
         else:
             head = sig.head()
             self.callTipSetHlt(len(head[:span[0]].encode()), len(head[:span[1]].encode()))
+
+    def _restore_call_tip(self) -> None:
+        if not self.autoCActive() and not self.callTipActive():
+            self._update_call_tip()
 
     def call_tip_text(self) -> str | None:
         """The signature shown for the call at the caret (what the call tip displays), for tests and menus."""

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from PySide6.QtWidgets import QCheckBox, QHBoxLayout, QLineEdit, QPushButton, QWidget
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QKeySequence, QShortcut
+from PySide6.QtWidgets import QCheckBox, QHBoxLayout, QLineEdit, QToolButton, QWidget
 from pyside6_scintilla import Scintilla
 
 from app.editor import CodeEditor
@@ -17,20 +19,28 @@ class FindBar(QWidget):
         self.case = QCheckBox("Aa")
         self.case.setToolTip("Match case")
         buttons = [("◀", lambda: self.find(backwards=True)), ("▶", self.find), ("Replace", self.replace),
-                   ("All", self.replace_all), ("✕", self.hide)]
+                   ("All", self.replace_all), ("✕", self.close_bar)]
         layout = QHBoxLayout(self)
         layout.setContentsMargins(2, 2, 2, 2)
-        layout.addWidget(self.find_edit, 2)
-        layout.addWidget(self.replace_edit, 2)
+        layout.setSpacing(3)
+        for edit in (self.find_edit, self.replace_edit):
+            edit.setMinimumWidth(110)  # the code pane is narrow: buttons shrink, the fields stay usable
+            layout.addWidget(edit, 1)
         layout.addWidget(self.case)
         for label, slot in buttons:
-            button = QPushButton(label)
-            button.setMaximumWidth(70)
+            button = QToolButton(text=label)
             button.clicked.connect(slot)
             layout.addWidget(button)
         self.find_edit.returnPressed.connect(self.find)
         self.replace_edit.returnPressed.connect(self.replace)
+        escape = QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.close_bar)
+        escape.setContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
         self.hide()
+
+    def close_bar(self) -> None:
+        """Hide the bar and give the keyboard back to the editor."""
+        self.hide()
+        QWidget.setFocus(self.editor)  # ScintillaEdit.setFocus(bool) shadows the Qt one
 
     def open(self, replace: bool = False) -> None:
         self.replace_edit.setVisible(replace)

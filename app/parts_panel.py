@@ -55,6 +55,7 @@ class PartsPanel(QTreeWidget):
             self.addTopLevelItem(item)
             self._items[name] = item
         self._colors = dict(colors)
+        self.resizeColumnToContents(NAME)
         if selected in self._items:
             self._items[selected].setSelected(True)
         self._quiet = False

@@ -39,6 +39,7 @@ APP_NAME = "MeshCoder Studio"
 NEW_SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
 AUTOSAVE_MS = 3000
+SLOW_RUN_MS = 600
 
 
 def _titled(title: str, widget: QWidget) -> QWidget:
@@ -81,6 +82,7 @@ class StudioWindow(QMainWindow):
         self._dirty = False  # modified outside Scintilla's undo history (recovered text)
         self._quiet_edit = False
         self._pending_slider: tuple[customizer.NumericLiteral, float] | None = None
+        self._drag_undo_open = False
         self._block_selection: tuple[int, int, int] | None = None  # (anchor, caret, naming offset) of select_part
         self._overlay_generation = 0
         self._progress: QProgressDialog | None = None
@@ -94,6 +96,10 @@ class StudioWindow(QMainWindow):
         self._autosave_timer = QTimer(self, interval=AUTOSAVE_MS)
         self._autosave_timer.timeout.connect(self.autosave)
         self._autosave_timer.start()
+        # Only a run that takes a while is announced: quick edits would make the status bar flicker.
+        self._slow_run_timer = QTimer(self, singleShot=True, interval=SLOW_RUN_MS)
+        self._slow_run_timer.timeout.connect(lambda: self.message("Running the script… (you can keep editing; "
+                                                                  "only the newest version will be shown)"))
         self._restore_layout()
         self._update_title()
 
@@ -292,6 +298,10 @@ class StudioWindow(QMainWindow):
             self.runner.schedule(text)
 
     def _on_busy_changed(self, busy: bool) -> None:
+        if busy:
+            self._slow_run_timer.start()
+        else:
+            self._slow_run_timer.stop()
         if not busy and self._pending_slider is not None:
             literal, value = self._pending_slider
             self._pending_slider = None
@@ -320,7 +330,7 @@ class StudioWindow(QMainWindow):
                      "memory": " — the script used too much memory; the worker was restarted, your code is intact.",
                      "crash": " — Blender crashed; the worker was restarted, your code is intact."}.get(err.kind, "")
             self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
-            self.message(f"✗ {err.kind} error at {where}: {text}{extra} Showing the last good meshes.")
+            self.message(f"✗ {err.kind} error at {where}: {text.rstrip('.')}.{extra} Showing the last good meshes.")
         self.run_finished.emit(result)
 
     def _show_parts(self, parts: dict[str, Any]) -> None:
@@ -386,8 +396,8 @@ class StudioWindow(QMainWindow):
             self.editor.mark_block(block.start_line, block.end_line)
         else:
             self.editor.mark_block(None)
-        if names:
-            self.parts_panel.select_part(names[0])
+        if names or block is None:
+            self.parts_panel.select_part(names[0] if names else None)
 
     def _on_visibility(self, name: str, visible: bool) -> None:
         (self.hidden.discard if visible else self.hidden.add)(name)
@@ -399,11 +409,20 @@ class StudioWindow(QMainWindow):
 
     # customizer
     def _on_customizer(self, literal: customizer.NumericLiteral, value: float, final: bool) -> None:
+        if not final and not self._drag_undo_open:
+            # A whole slider drag is one undo step: Scintilla groups every edit until endUndoAction.
+            self.editor.beginUndoAction()
+            self._drag_undo_open = True
         if not final and self.runner.busy:
             self._pending_slider = (literal, value)  # dropped if a newer value arrives first
             return
         self._pending_slider = None
-        self._apply_literal(literal, value)
+        try:
+            self._apply_literal(literal, value)
+        finally:
+            if final and self._drag_undo_open:
+                self.editor.endUndoAction()
+                self._drag_undo_open = False
 
     def _apply_literal(self, literal: customizer.NumericLiteral, value: float) -> None:
         text = self.editor.text()
@@ -435,6 +454,7 @@ class StudioWindow(QMainWindow):
             self.part_view.clear_overlay()
             self.chamfer = {}
             self.parts_panel.set_chamfer({})
+            self.message("Overlay off.")
 
     def refresh_overlay(self) -> None:
         """Recompute distances and per-part Chamfer in a background thread (pure numpy/scipy)."""
@@ -467,7 +487,7 @@ class StudioWindow(QMainWindow):
         self.chamfer = comparison.chamfer
         self.parts_panel.set_chamfer(comparison.chamfer)
         mean = float(np.mean(comparison.distances))
-        self.message(f"Overlay: mean distance {mean:.4f}, 99th percentile {high:.4f}.")
+        self.message(f"Overlay: mean distance {mean:.3g}, 99th percentile {high:.3g}.")
         self.overlay_updated.emit()
 
     # views

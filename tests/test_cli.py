@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -81,6 +82,48 @@ def test_run_glb_named_nodes_and_y_up(table_glb):
     np.testing.assert_allclose(leg.bounds, LEG_BOUNDS, atol=1e-5)  # the leg stands tall along Y
 
 
+def test_run_glb_json_chunk_has_one_plain_node_per_part(table_glb):
+    """Read the GLB's own JSON chunk: nodes carry the part names and no transform, so any glTF reader sees the
+    script's Y-up coordinates as they are (no axis conversion hidden in a root node)."""
+    path, _ = table_glb
+    data = path.read_bytes()
+    magic, version, _ = struct.unpack("<4sII", data[:12])
+    length, kind = struct.unpack("<I4s", data[12:20])
+    assert (magic, version, kind) == (b"glTF", 2, b"JSON")
+    gltf = json.loads(data[20:20 + length])
+    nodes = gltf["nodes"]
+    assert sorted(n["name"] for n in nodes) == ["leg_1", "table top_2"]
+    assert all(set(n) <= {"name", "mesh"} for n in nodes), nodes
+    assert gltf["scenes"][gltf.get("scene", 0)]["nodes"] == list(range(len(nodes)))
+    leg = next(n for n in nodes if n["name"] == "leg_1")
+    position = gltf["accessors"][gltf["meshes"][leg["mesh"]]["primitives"][0]["attributes"]["POSITION"]]
+    np.testing.assert_allclose([position["min"], position["max"]], LEG_BOUNDS, atol=1e-6)
+
+
+def test_run_blend_opens_in_blender_with_the_parts(work):
+    done = meshcoder("run", "table.py", "-o", "scene.blend", cwd=work)
+    assert done.returncode == 0, done.stderr
+    probe = ("import bpy, json, sys\n"
+             "bpy.ops.wm.open_mainfile(filepath=sys.argv[1])\n"
+             "print(json.dumps({o.name: [len(o.data.vertices), [round(v, 4) for v in o.dimensions]]\n"
+             "                  for o in bpy.data.objects if o.type == 'MESH'}))\n")
+    opened = subprocess.run([sys.executable, "-c", probe, str(work / "scene.blend")], capture_output=True, text=True,
+                            timeout=120)
+    assert opened.returncode == 0, opened.stderr
+    assert json.loads(opened.stdout.strip().splitlines()[-1]) == {"leg_1": [8, [0.1, 1.0, 0.1]],
+                                                                   "table top_2": [8, [0.6, 0.05, 0.6]]}
+
+
+def test_run_json_script_error_exit_1(work):
+    (work / "late.py").write_text(TABLE + "\njoin_obj(name='all', seq_name=['leg_1', 'missing'])\n")
+    done = meshcoder("run", "late.py", "--json", cwd=work)
+    assert done.returncode == 1 and done.stdout == ""
+    assert "late.py: line 11: " in done.stderr and "missing" in done.stderr and "Traceback" not in done.stderr
+    for command in (("sample", "late.py", "-o", "late.npz"), ("metrics", "table.py", "late.py")):
+        done = meshcoder(*command, cwd=work)
+        assert done.returncode == 1 and "late.py: line 11: " in done.stderr, command
+
+
 @pytest.mark.parametrize("suffix", [".obj", ".stl", ".ply", ".blend"])
 def test_run_other_outputs(work, suffix):
     done = meshcoder("run", "table.py", "-o", f"table{suffix}", cwd=work)
@@ -142,6 +185,17 @@ def test_sample_mesh_file_npz(work):
     np.testing.assert_allclose(points.min(axis=0), [0, 0, 0], atol=0.02)
     np.testing.assert_allclose(points.max(axis=0), [1, 2, 0.5], atol=0.02)
     np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-5)
+
+
+def test_sample_default_count_and_seed(work):
+    _box_file(work / "seeded.obj", [0, 0, 0], [1, 1, 1])
+    for name, seed in (("s0.npz", "0"), ("s0_again.npz", "0"), ("s1.npz", "1")):
+        done = meshcoder("sample", "seeded.obj", "--seed", seed, "-o", name, cwd=work)
+        assert done.returncode == 0, done.stderr
+    first, again, other = (read_cloud(work / name).points for name in ("s0.npz", "s0_again.npz", "s1.npz"))
+    assert first.shape == (16384, 3)
+    np.testing.assert_array_equal(first, again)
+    assert not np.array_equal(first, other)
 
 
 def test_sample_script_to_ply(work):

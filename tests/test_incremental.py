@@ -11,7 +11,7 @@ import pytest
 
 from shape_api.executor import Executor, Result
 from shape_api.executor.api_names import PURE_FUNCTIONS, SCENE_FUNCTIONS
-from shape_api.executor.edits import single_number_edit
+from shape_api.executor.edits import STRUCTURAL_EDITS, single_number_edit, structural_edit
 from shape_api.executor.incremental import Baseline, analyse, base_name, next_baseline, plan_update
 from shape_api.executor.statements import statement_texts
 
@@ -292,3 +292,39 @@ def test_unchanged_script_reuses_everything(executors):
     again = incremental.run(SYNTHETIC.replace("delete_all()\n", "delete_all()\n\n# just a comment\n"))
     assert again.mode == "incremental" and again.statements_run == 0
     assert_same(again, first)
+
+
+# ---------------------------------------------------------------- synthesized programs, mixed edits (regression)
+# The synthesis generators' object programs (many lineages) under chains of number and structural edits: the
+# shapes the hunt in benchmarks/incremental_equivalence.py ran hundreds of. Families whose full runs are not
+# reproducible themselves (bridge_loop, boolean: face order varies run to run) are left out.
+
+@pytest.mark.parametrize("category, seed", [("chair", 3), ("desk_lamp", 11), ("bookcase", 5), ("office_chair", 2)])
+def test_synthesized_objects_mixed_edits_equal_full_runs(executors, category, seed):
+    from inference.synthesis.codegen import IDENTITY, render_script
+    from inference.synthesis.pipeline import draft
+
+    incremental, full = executors
+    d = draft("object", category, seed)
+    source = render_script(d.parts, IDENTITY, d.object_name)
+    assert incremental.run(source).ok
+    rng = random.Random(f"mixed-{category}-{seed}")
+    modes = []
+    for kind in ("number", *STRUCTURAL_EDITS, "number"):
+        edited = single_number_edit(source, rng) if kind == "number" else structural_edit(source, rng, kind)
+        got = incremental.run(edited)
+        assert_same(got, full.run(edited))
+        modes.append(got.mode)
+        if got.ok:
+            source = edited
+    assert modes.count("incremental") >= 4, modes
+
+
+def test_unpredicted_objects_in_an_incremental_run_rebuild_everything(executors):
+    incremental, full = executors
+    assert incremental.run(SYNTHETIC).ok
+    long_name = "n" * 80  # Blender cuts names to 63 bytes: the object made is not the one the analysis predicts
+    edited = SYNTHETIC + f"create_primitive(name='{long_name}', primitive_type='cube', location=[4.0, 0.0, 0.0])\n"
+    got = incremental.run(edited)
+    assert got.ok and got.mode == "full" and "n" * 63 in got.parts
+    assert_same(got, full.run(edited))

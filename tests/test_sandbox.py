@@ -48,6 +48,35 @@ HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"  # 
     ("bpy.ops.wm.save_as_mainfile(filepath='/tmp/x.blend')", "attribute 'wm'"),
     ("bpy.utils.execfile('x.py')", "attribute 'utils'"),
     ("f = (i for i in ()).gi_frame", "attribute 'gi_frame'"),
+    # string-formatting reads attributes and items named in the template
+    ("print('{0.__class__}'.format(()))", "format template field '0.__class__'"),
+    ("print('{0.__globals__[os]}'.format(create_primitive))", "format template field '0.__globals__[os]'"),
+    ("print('{:{0.real}}'.format(1))", "format template field"),
+    ("print(t.format(1))", "non-literal template"),
+    ("print(str.format('{0.__class__}', 1))", "non-literal template"),
+    ("print('{x.real}'.format_map({'x': 1}))", "attribute 'format_map'"),
+    # string-keyed RNA access would reach bpy.data.libraries / texts past the attribute check
+    ("bpy.data.path_resolve('libraries').write('/tmp/x.blend', set())", "attribute 'path_resolve'"),
+    ("t = bpy.data.path_resolve('texts')", "attribute 'path_resolve'"),
+    # Python drivers evaluate their expression with full builtins once auto-execution is on
+    ("d = bpy.data.objects[0].driver_add('location', 0)", "attribute 'driver_add'"),
+    ("fc.expression = \"__import__('os')\"", "attribute 'expression'"),
+    ("p.filepaths.use_scripts_auto_execute = True", "attribute 'use_scripts_auto_execute'"),
+    ("copy.dispatch_table[int] = print", "attribute 'dispatch_table'"),
+    ("g = np.emath.nx.operator.attrgetter('__globals__')(create_primitive)", "attribute 'operator'"),
+    ("w = np.rec.warnings", "attribute 'warnings'"),
+    ("bpy.ops.console.execute()", "attribute 'console'"),
+    ("x = np.ctypeslib.as_array", "attribute 'ctypeslib'"),
+    ("x = np.load('x.npy', allow_pickle=True)", "attribute 'load'"),
+    ("x = np.fromfile('/etc/passwd')", "attribute 'fromfile'"),
+    ("np.zeros(3).tofile('/tmp/x')", "attribute 'tofile'"),
+    ("x = bpy.app.handlers", "attribute 'app'"),
+    ("x = bpy.path.abspath('//')", "attribute 'path'"),
+    ("bpy.ops.script.python_file_run(filepath='x.py')", "attribute 'script'"),
+    ("bpy.ops.preferences.addon_enable(module='x')", "attribute 'preferences'"),
+    ("m = bpy.data.texts.new('x').as_module()", "attribute 'texts'"),
+    ("x = math.__loader__", "dunder attribute '__loader__'"),
+    ("print(f'{().__class__}')", "dunder attribute '__class__'"),
 ])
 def test_static_refusals_name_construct_and_line(line, fragment):
     script = HEADER + "\n" + "x = 1\n" + line + "\n"
@@ -55,6 +84,10 @@ def test_static_refusals_name_construct_and_line(line, fragment):
         check_script(ast.parse(script))
     assert fragment in info.value.message
     assert info.value.line == 6
+
+
+def test_plain_format_templates_pass():
+    check_script(ast.parse("name = 'leg_{}'.format(3)\ntext = '{0:>4} {x:.2f} {{literal}}'.format(1, x=2.0)\n"))
 
 
 def test_first_violation_by_line_is_reported():
@@ -127,3 +160,87 @@ def test_trusted_lifts_the_policy():
     with Executor(trusted=True, timeout=30.0) as trusted:
         res = trusted.run("import os\nprint(os.getpid() > 0, getattr(os, 'sep'), ().__class__.__name__)\n")
     assert res.ok and res.stdout == "True / tuple\n"
+
+
+@pytest.mark.parametrize("call, fragment", [
+    ("bpy.ops.anim.keying_set_export(filepath=TARGET)", "category 'anim'"),  # writes a Python file
+    ("bpy.ops.anim.keying_set_export(**{'filepath': TARGET})", "category 'anim'"),
+    ("bpy.ops.cachefile.open(filepath=TARGET)", "category 'cachefile'"),
+    ("bpy.ops.uv.export_layout(filepath=TARGET)", "takes file paths (filepath)"),
+    ("bpy.ops.object.empty_image_add(filepath=TARGET)", "takes file paths (filepath)"),
+    ("bpy.ops.outliner.orphans_purge()", "category 'outliner'"),
+])
+def test_operator_guard_refuses_at_run_time(untrusted, tmp_path, call, fragment):
+    target = tmp_path / "escape.out"
+    res = untrusted.run(HEADER + f"TARGET = {str(target)!r}\n" + call + "\n")
+    assert res.error.kind == "security" and res.error.line == 5, res.error
+    assert fragment in res.error.message and not target.exists()
+
+
+def test_operator_guard_keeps_geometry_operators(untrusted):
+    res = untrusted.run(HEADER + "delete_all()\nbpy.ops.mesh.primitive_cube_add(size=2)\n"
+                        "bpy.ops.object.select_all(action='SELECT')\nbpy.ops.transform.translate(value=(1, 0, 0))\n")
+    assert res.ok, res.error
+    assert list(res.parts) == ["Cube"] and res.parts["Cube"].vertices[:, 0].min() > -0.01
+
+
+def test_module_monkeypatching_does_not_reach_the_next_script(untrusted):
+    res = untrusted.run("import math\nimport bpy_lib\nmath.pi = 3\nbpy_lib.create_primitive = len\n"
+                        "math.extra = 1\ndel math.tau\nprint(math.pi)\n")
+    assert res.ok and res.stdout == "3\n"
+    res = untrusted.run("import math\nimport mathutils.bvhtree\nfrom bpy_lib import *\n"
+                        "print(math.pi > 3.14, hasattr(math, 'extra'), math.tau > 6, create_primitive is len)\n")
+    assert res.ok and res.stdout == "True False True False\n"
+
+
+def test_script_that_breaks_blenders_frame_gets_a_fresh_worker(untrusted):
+    pid = untrusted.worker_pid
+    res = untrusted.run(HEADER + "bpy.data.batch_remove(list(bpy.data.screens))\n")
+    assert res.ok and untrusted.worker_pid != pid
+    with pytest.raises(RuntimeError, match="no successful run"):
+        untrusted.save_blend("/tmp/never.blend")
+    res = untrusted.run(HEADER + "print(len(bpy.data.screens) > 0)\ndelete_all()\ncreate_primitive(name='a')\n")
+    assert res.ok and res.stdout == "True\n" and list(res.parts) == ["a"]
+
+
+CRAWL = '''
+import builtins, sys, types
+import bmesh, bpy, copy, math, mathutils, numpy, random
+import bpy_lib, shape_api
+from shape_api.executor.sandbox import ALLOWED_MODULES, FORBIDDEN_BUILTINS, _attribute_problem
+
+dangerous = {id(getattr(builtins, n)): n for n in FORBIDDEN_BUILTINS}
+frontier = [(m.__name__, m) for m in (bmesh, bpy, copy, math, mathutils, numpy, random, bpy_lib, shape_api)]
+seen, found = set(), set()
+for depth in range(5):
+    following = []
+    for path, obj in frontier:
+        if id(obj) in seen:
+            continue
+        seen.add(id(obj))
+        if isinstance(obj, types.ModuleType) and obj.__name__.split(".")[0] not in ALLOWED_MODULES:
+            found.add(f"module {obj.__name__} at {path}")
+        if id(obj) in dangerous:
+            found.add(f"builtin {dangerous[id(obj)]} at {path}")
+        if not isinstance(obj, (types.ModuleType, type)):
+            continue
+        for attr in dir(obj):
+            if not _attribute_problem(attr, attr):
+                try:
+                    following.append((f"{path}.{attr}", getattr(obj, attr)))
+                except Exception:
+                    pass
+    frontier = following
+print(len(seen), sorted(found))
+'''
+
+
+def test_no_other_module_or_forbidden_builtin_is_reachable_by_allowed_attributes():
+    """Crawl the allowed modules (in a worker, with Blender loaded) through every attribute the static check
+    lets through, five levels deep: no module outside the allowed list and no refused builtin may turn up
+    (np.emath.nx.operator.attrgetter would read '__globals__' by string)."""
+    with Executor(trusted=True, timeout=120.0) as trusted:
+        res = trusted.run(CRAWL)
+    assert res.ok, res.error
+    visited, found = res.stdout.split(" ", 1)
+    assert int(visited) > 3000 and found.strip() == "[]", found

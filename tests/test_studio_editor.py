@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QWidget
 
 from app import completion
@@ -66,6 +67,17 @@ def test_autocompletion_offers_api_functions_and_their_keywords(editor, qtbot):
     qtbot.keyClicks(editor, "name='b', sc")
     assert editor.autoCActive()
     assert bytes(editor.autoCCurrentText()) == b"scale="
+    # The completion list cancels the call tip; it comes back once a keyword is chosen (or the list is dismissed).
+    editor.autoCComplete()
+    qtbot.waitUntil(editor.callTipActive, timeout=2000)
+    qtbot.keyClicks(editor, "[1, 1, 1], loc")
+    assert editor.autoCActive()
+    qtbot.keyClick(editor, Qt.Key.Key_Escape)
+    qtbot.waitUntil(editor.callTipActive, timeout=2000)
+    qtbot.keyClicks(editor, ", sc")
+    assert editor.autoCActive() and not editor.callTipActive()
+    qtbot.keyClicks(editor, "qq")  # no keyword matches: the list hides itself
+    qtbot.waitUntil(lambda: editor.callTipActive() and not editor.autoCActive(), timeout=2000)
 
 
 def test_ctrl_space_completion_and_nothing_to_complete(editor, qtbot):
@@ -91,6 +103,15 @@ def test_error_marker_annotation_and_block_marker(editor):
     assert editor.markerGet(5) & (1 << BLOCK_MARKER)
 
 
+def test_selecting_a_block_of_long_lines_keeps_the_line_starts_in_view(editor):
+    long_line = "create_primitive(name='long', location=[" + ", ".join(["0.5"] * 80) + "])"
+    editor.set_text(TEXT + long_line + "\n" + long_line.replace("'long'", "'longer'") + "\n")
+    editor.setXOffset(200)
+    editor.select_lines(8, 9)
+    assert editor.xOffset() == 0  # scrolled to the block's start, not sideways to the end of its last line
+    assert editor.lineFromPosition(editor.currentPos()) == 7
+
+
 def test_replace_range_is_one_undo_step(editor):
     start = TEXT.encode().index(b"0.5")
     editor.replace_range(start, start + 3, "0.75")
@@ -110,6 +131,7 @@ def test_find_and_replace(editor, qtbot):
     first = editor.selectionStart()
     assert bar.find() and editor.selectionStart() > first
     assert bar.find() and editor.selectionStart() == first  # wraps around
+    assert bar.find_edit.minimumWidth() >= 100 and bar.replace_edit.minimumWidth() >= 100
     bar.find_edit.setText("BOX_")
     bar.case.setChecked(True)
     assert not bar.find()

@@ -122,16 +122,21 @@ def test_dropping_files_opens_them(window, qtbot, tmp_path):
     from inference.pointcloud import PointCloud, save_points
 
     cloud = tmp_path / "dropped.npz"
-    save_points(cloud, PointCloud(np.random.default_rng(0).random((500, 3), dtype=np.float32) - 0.5))
+    far = np.random.default_rng(0).random((500, 3), dtype=np.float32) * 10 + 50  # far away and large
+    save_points(cloud, PointCloud(far))
     mime = QMimeData()
     mime.setUrls([QUrl.fromLocalFile(str(cloud))])
     event = QDropEvent(QPointF(10, 10), Qt.DropAction.CopyAction, mime, Qt.MouseButton.LeftButton,
                        Qt.KeyboardModifier.NoModifier)
     window.editor.dropEvent(event)  # files dropped on the editor open instead of being pasted as text
     assert window.points_path == cloud and len(window.point_view.points) == 500
+    # The new cloud is framed, though the camera is shared with the part view.
+    assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
+    assert np.allclose(window.point_view.camera.focal_point, far.min(0) / 2 + far.max(0) / 2, atol=0.5)
     assert window.editor.text() == DEMO_SCRIPT.read_text(encoding="utf-8")
     assert window.open_points(window.recent_points.paths()[1])  # back to the demo cloud, from the recent list
     assert len(window.point_view.points) == 16384
+    assert np.allclose(window.point_view.camera.focal_point, window.point_view.points.mean(0), atol=0.3)
 
 
 def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
@@ -215,6 +220,7 @@ def test_slider_drag_drops_values_while_busy(window, qtbot):
     qtbot.waitUntil(lambda: window.customizer.site is not None and window.customizer.site.func == "create_primitive")
     row = window.customizer.row("scale[0]")
     runs = window.runner.runs_started
+    before = editor.text()
     row.slider.setSliderDown(True)
     for pos in range(row.slider.value(), row.slider.value() + 200, 10):
         row.slider.setSliderPosition(pos)  # emits sliderMoved, as a drag does
@@ -226,6 +232,10 @@ def test_slider_drag_drops_values_while_busy(window, qtbot):
     final = row.from_slider(row.slider.value())
     assert f"scale=[{final:.4f}".rstrip("0") in editor.text()
     assert window.last_result.ok
+    # The whole drag is one undo step.
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        editor.undo()
+    assert editor.text() == before
 
 
 def test_part_selection_syncs_code_and_3d_both_ways(window, qtbot):
@@ -324,6 +334,7 @@ def test_endless_loop_times_out_and_ui_stays_responsive(window, qtbot):
         with qtbot.waitSignal(window.run_finished, timeout=RUN_TIMEOUT_MS) as blocker:
             window.run_now()
             QTimer.singleShot(300, type_while_running)
+            QTimer.singleShot(1200, lambda: typed.append(window.status_message.text()))
         finished = time.monotonic()
         timer.stop()
     finally:
@@ -331,6 +342,7 @@ def test_endless_loop_times_out_and_ui_stays_responsive(window, qtbot):
     assert blocker.args[0].error.kind == "timeout"
     # The event loop kept running (timers fired, an edit went in) while Blender was stuck.
     assert typed and typed[0] < finished - 1.0
+    assert typed[1].startswith("Running the script")  # a slow run is announced while it goes on
     assert window.editor.text().startswith("# typed while running")
     gaps = np.diff(ticks)
     assert len(ticks) >= 5 and gaps.max() < 1.5, f"GUI thread stalled for {gaps.max():.2f} s"

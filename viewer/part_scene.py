@@ -121,8 +121,11 @@ class PartScene(View3D):
         self._overlay = self.add_mesh(cloud, scalars="distance", cmap=DISTANCE_CMAP, clim=clim, point_size=3,
                                       render_points_as_spheres=False, name=OVERLAY, render=False, reset_camera=False,
                                       pickable=False, scalar_bar_args={"title": "distance", "color": "white",
-                                                                       "vertical": True, "position_x": 0.86,
-                                                                       "position_y": 0.1, "height": 0.8})
+                                                                       "vertical": True, "position_x": 0.8,
+                                                                       "position_y": 0.1, "height": 0.8,
+                                                                       "width": 0.06, "fmt": "%.1e",
+                                                                       "title_font_size": 14,
+                                                                       "label_font_size": 12})
         self.render()
 
     def clear_overlay(self, render: bool = True) -> None:

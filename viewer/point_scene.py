@@ -25,9 +25,10 @@ class PointScene(View3D):
         cloud["height"] = self.points[:, 1]
         self._cloud = self.add_mesh(cloud, scalars="height", cmap="cividis", point_size=3, show_scalar_bar=False,
                                     name=CLOUD, render=False, reset_camera=False, pickable=False)
-        if not self.camera_set_up or self.linked is None:
-            self.view_y_up()
+        # A new cloud is framed even when the camera is shared: it may sit anywhere, at any scale.
+        self.view_y_up()
         self.render()
+        self._render_linked()
 
     def clear(self) -> None:
         if self._cloud is not None:

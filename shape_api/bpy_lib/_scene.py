@@ -153,9 +153,11 @@ def recalc_normals(obj: bpy.types.Object, inside: bool = False) -> None:
 
 
 def merge_by_distance(obj: bpy.types.Object, threshold: float) -> None:
-    """Weld vertices closer than ``threshold`` (Blender's Merge by Distance, mode ALL)."""
-    with edit_bmesh(obj) as bm:
-        bmesh.ops.remove_doubles(bm, verts=bm.verts, dist=threshold)
+    """Weld vertices closer than ``threshold`` with an applied Weld modifier in mode ALL, as the reference does.
+
+    (bmesh's remove_doubles clusters chains of near points differently, e.g. on a sweep ring shrunk below it.)
+    """
+    add_modifier(obj, "WELD", merge_threshold=float(threshold), mode="ALL")
 
 
 def mesh_arrays(obj: bpy.types.Object) -> tuple[np.ndarray, np.ndarray]:

@@ -132,21 +132,26 @@ SPIRAL_DIRECTIONS = ("COUNTER_CLOCKWISE", "CLOCKWISE")
 
 def spiral_knots(func: str, dif_z: float, radius: float, turns: object, direction: str,
                  handle_type: object) -> list[Knot]:
-    """Helix knots about +Z from (radius, 0, 0): 12 per turn plus the end knot (one more for 2-5 turns).
+    """Helix knots about +Z from (radius, 0, 0): 12 per turn, rising dif_z·turns/(12·turns-1) each.
 
-    Knots rise evenly, dif_z·turns/(12·turns-1) each, like the reference's spiral add-on settings.
+    The reference's spiral add-on steps the angle until it passes the full sweep, accumulating it in floating
+    point, so rounding decides whether one knot lies beyond the end: it does for 2-5 turns (5 turns give 62
+    knots) and again from 25 turns on. The same loop is run here to land on the same knots.
     """
     n_turns = count(func, "turns", turns, 1)
     if direction not in SPIRAL_DIRECTIONS:
         raise fail(func, "direction", direction, "'COUNTER_CLOCKWISE' or 'CLOCKWISE'")
     kind = _handle_name(func, handle_type)
-    n_knots = SPIRAL_KNOTS_PER_TURN * n_turns + 1 + (1 if 2 <= n_turns <= 5 else 0)
-    rise = float(dif_z) * n_turns / (SPIRAL_KNOTS_PER_TURN * n_turns - 1)
-    sign = 1.0 if direction == "COUNTER_CLOCKWISE" else -1.0
-    k = np.arange(n_knots)
-    angle = sign * 2.0 * math.pi * k / SPIRAL_KNOTS_PER_TURN
-    points = np.stack([radius * np.cos(angle), radius * np.sin(angle), rise * k], axis=1)
-    return [Knot(p, kind, kind) for p in points]
+    steps = SPIRAL_KNOTS_PER_TURN * n_turns
+    max_phi = math.pi * float(np.float32(360 * n_turns)) / 180  # the add-on keeps degrees in a float32 property
+    step_phi = max_phi / steps * (1.0 if direction == "COUNTER_CLOCKWISE" else -1.0)
+    step_z = float(dif_z) * n_turns / (steps - 1)
+    points, phi, z = [(radius, 0.0, 0.0)], 0.0, 0.0
+    while abs(phi) <= max_phi:
+        phi += step_phi
+        z += step_z
+        points.append((radius * math.cos(phi), radius * math.sin(phi), z))
+    return [Knot(np.array(p), kind, kind) for p in points]
 
 
 def _handle_name(func: str, handle_type: object) -> str:

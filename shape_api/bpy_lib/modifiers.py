@@ -81,7 +81,7 @@ def weld(name: str | Sequence[str], merge_threshold: float = 1e-3) -> None:
     """Merge vertices closer than ``merge_threshold`` in each named mesh (Weld modifier, mode ALL)."""
     threshold = positive("weld", "merge_threshold", merge_threshold, allow_zero=True)
     for n in name_list("weld", "name", name):
-        add_modifier(mesh_object("weld", n), "WELD", merge_threshold=threshold, mode="ALL")
+        merge_by_distance(mesh_object("weld", n), threshold)
 
 
 def fill_grid(name: str, thickness: float | None = None, use_interp_simple: bool = True) -> bpy.types.Object:

@@ -107,7 +107,7 @@ def finish(func: str, obj: bpy.types.Object, ends: PathEnds, steps: str, fill_ca
         if step == "V":
             volume_origin(obj)
         elif step == "K" and fill_caps in ("start", "end") and ends is not None:
-            cap_end(func, obj, *ends[0 if fill_caps == "start" else 1])
+            cap_end(func, obj, *ends[0 if fill_caps == "start" else 1], start=fill_caps == "start")
         elif step == "N":
             recalc_normals(obj, inside=flip_normals)
         elif step == "T" and (forced or thickness > SOLID_EPS):
@@ -150,11 +150,13 @@ def volume_origin(obj: bpy.types.Object) -> None:
     set_origin(obj, volume_centre(obj))
 
 
-def cap_end(func: str, obj: bpy.types.Object, point: Vector, tangent: Vector) -> None:
-    """K: close the end ring of the sweep (the boundary in the path's end plane) with one n-gon.
+def cap_end(func: str, obj: bpy.types.Object, point: Vector, tangent: Vector, start: bool) -> None:
+    """K: close the first (``start``) or last ring of the sweep (its boundary in the path's end plane) with one n-gon.
 
     ``point``/``tangent`` give that plane in world space. A closed profile's ring is a loop; an open
-    profile's ring is a chain that the n-gon closes. The cap is wound like its neighbouring face.
+    profile's ring is a chain that the n-gon closes. The cap is wound like its neighbouring face. Both end
+    rings can lie in that plane (a U-shaped path), so the ring taken is the one holding the sweep's first
+    (or last) vertex: Blender meshes a sweep ring by ring along the path.
     """
     inverse = obj.matrix_basis.inverted()
     local_point = inverse @ point
@@ -164,6 +166,9 @@ def cap_end(func: str, obj: bpy.types.Object, point: Vector, tangent: Vector) ->
         tol = 1e-5 * max(size, 1e-6)
         ring = {v for v in bm.verts if v.is_boundary and abs((v.co - local_point).dot(local_normal)) < tol}
         edges = [e for e in bm.edges if e.is_boundary and e.verts[0] in ring and e.verts[1] in ring]
+        bm.verts.ensure_lookup_table()
+        edges = _component(edges, bm.verts[0 if start else -1]) or edges
+        ring = {v for e in edges for v in e.verts} or ring
         if len(ring) < 3:
             raise fail(func, "fill_caps", "start/end", "used on a sweep whose end ring has 3 or more vertices")
         if fill_boundaries(bm, edges):
@@ -175,6 +180,23 @@ def cap_end(func: str, obj: bpy.types.Object, point: Vector, tangent: Vector) ->
         neighbour = next(f for f in face.edges[0].link_faces if f is not face)
         if _same_direction(face, neighbour, face.edges[0]):
             face.normal_flip()
+
+
+def _component(edges: list[bmesh.types.BMEdge], seed: bmesh.types.BMVert) -> list[bmesh.types.BMEdge]:
+    """The edges of ``edges`` connected (through each other) to the vertex ``seed``; empty when none touch it."""
+    links: dict = {}
+    for e in edges:
+        for v in e.verts:
+            links.setdefault(v, []).append(e)
+    if seed not in links:
+        return []
+    found, todo = set(), [seed]
+    while todo:
+        for e in links.pop(todo.pop(), []):
+            if e not in found:
+                found.add(e)
+                todo += [v for v in e.verts if v in links]
+    return [e for e in edges if e in found]
 
 
 def _chain(edges: list[bmesh.types.BMEdge]) -> list[bmesh.types.BMVert]:

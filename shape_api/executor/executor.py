@@ -78,6 +78,10 @@ class Executor:
         if plan is not None and result.error is not None and result.error.kind == "script":
             # A full run fails at the same statement but leaves a different partial scene: report that one.
             result = self._execute(script, analysis, None)
+        elif plan is not None and result.ok and result.mode == "incremental" and self._baseline is None:
+            # A re-run statement touched objects its analysis did not predict: the kept lineages may not be
+            # independent of it after all, so rebuild everything.
+            result = self._execute(script, analysis, None)
         return result
 
     def _execute(self, script: str, analysis: Analysis | None, plan: Plan | None) -> Result:
@@ -103,6 +107,8 @@ class Executor:
             if error.message == error.type:
                 error.message = f"script exceeded the memory limit of {self.memory_limit_mb} MB"
             self._worker.restart()  # an allocation failed somewhere: do not trust that process any further
+        elif reply.get("restart"):
+            self._worker.restart()  # the script broke Blender's window/scene frame: no baseline, no save_blend
         elif error is None:
             self._saved_generation = self._worker.generation
             if analysis is not None:

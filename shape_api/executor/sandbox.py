@@ -5,6 +5,9 @@ from __future__ import annotations
 import ast
 import builtins
 import re
+import string
+import sys
+import types
 from collections.abc import Callable
 
 from shape_api.executor.statements import TextMemo, statement_texts
@@ -32,6 +35,16 @@ FORBIDDEN_ATTRIBUTES = frozenset({
     "unpack", "reload", "wm", "script", "preferences", "extensions", "file", "render", "image", "sound",
     "ptcache", "fluid", "bake", "bake_all", "export_scene", "export_mesh", "import_scene", "import_mesh",
     "import_curve",
+    # String-keyed access that bypasses the attribute check (bpy.data.path_resolve('libraries').write(...)).
+    "path_resolve", "format_map",
+    # Python drivers run their expression with full builtins once auto-execution is on.
+    "driver_add", "drivers", "driver", "expression", "use_scripts_auto_execute", "driver_namespace",
+    # copy re-exports pickle's global reducer table; bpy.ops.console executes Python.
+    "dispatch_table", "copyreg", "console",
+    # Modules outside the allowed list that allowed ones re-export (np.emath.nx.operator.attrgetter reads any
+    # attribute by string); tests/test_sandbox.py crawls the allowed modules to keep this list complete.
+    "operator", "attrgetter", "methodcaller", "functools", "warnings", "contextlib", "itertools", "collections",
+    "textwrap", "enum", "abc", "numbers", "re",
 })
 _FRAME_ATTRIBUTE = re.compile(r"^(gi|f|co|tb|cr|ag)_")
 
@@ -103,6 +116,8 @@ def _problem(node: ast.AST) -> str | None:
             return f"use of builtin {node.id!r} is not allowed in untrusted scripts"
         return _binding_problem(node.id)
     elif isinstance(node, ast.Attribute):
+        if node.attr == "format":
+            return _format_problem(node.value)
         return _attribute_problem(node.attr, f"attribute {node.attr!r}")
     elif isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
         return _binding_problem(node.name)
@@ -113,6 +128,32 @@ def _problem(node: ast.AST) -> str | None:
             if _binding_problem(name):
                 return _binding_problem(name)
     return None
+
+
+def _format_problem(template: ast.expr) -> str | None:
+    """``str.format`` reads attributes and items named in its template ('{0.__class__}'): only literal
+    templates with plain fields are allowed."""
+    if not (isinstance(template, ast.Constant) and isinstance(template.value, str)):
+        return "str.format on a non-literal template is not allowed in untrusted scripts (use an f-string)"
+    try:
+        fields = _format_fields(template.value)
+    except ValueError as exc:
+        return f"malformed format template {template.value!r}: {exc}"
+    for field in fields:
+        if "." in field or "[" in field:
+            return f"format template field {field!r} (attribute or item access) is not allowed in untrusted scripts"
+    return None
+
+
+def _format_fields(template: str) -> list[str]:
+    """The field names of a format template, also those nested in format specs ('{:{width}}')."""
+    fields = []
+    for _, field, spec, _ in string.Formatter().parse(template):
+        if field is not None:
+            fields.append(field)
+        if spec and "{" in spec:
+            fields += _format_fields(spec)
+    return fields
 
 
 def _binding_problem(name: str) -> str | None:
@@ -159,3 +200,31 @@ def _guarded_import(real_import: Callable[..., object]) -> Callable[..., object]
         return real_import(name, globals, locals, fromlist, level)
 
     return guarded_import
+
+
+class ModuleSnapshot:
+    """The namespaces of every importable module, taken before a run, to undo what the run monkeypatched
+    (``math.pi = 3`` must not leak into the worker's next script). Submodules imported meanwhile are kept.
+    """
+
+    def __init__(self) -> None:
+        self._saved = [(module, dict(vars(module))) for name, module in list(sys.modules.items())
+                       if isinstance(module, types.ModuleType) and module_problem(name) is None]
+
+    def restore(self) -> list[str]:
+        """Put changed, added or deleted module attributes back; the names of the modules that needed it."""
+        touched = []
+        for module, saved in self._saved:
+            current = vars(module)
+            changed = [k for k, v in saved.items() if current.get(k, _MISSING) is not v]
+            added = [k for k, v in current.items() if k not in saved and not isinstance(v, types.ModuleType)]
+            if changed or added:
+                touched.append(module.__name__)
+                for key in added:
+                    del current[key]
+                for key in changed:
+                    current[key] = saved[key]
+        return touched
+
+
+_MISSING = object()

@@ -27,6 +27,10 @@ def _id_collections() -> dict[str, bpy.types.bpy_prop_collection]:
     return found
 
 
+def _pointers(attr: str) -> set[int]:
+    return {block.as_pointer() for block in getattr(bpy.data, attr)}
+
+
 class SceneState:
     """The worker's one scene, with the parts extracted so far cached by object name."""
 
@@ -35,7 +39,14 @@ class SceneState:
         # By pointer, not name: a script may rename the scene.
         self._baseline = {attr: {block.as_pointer() for block in coll} for attr, coll in _id_collections().items()}
         self._scene_name = bpy.context.scene.name
+        self._frame = {attr: set(self._baseline[attr]) if attr in self._baseline else _pointers(attr)
+                       for attr in (*_KEPT, "scenes")}
         self._parts: dict[str, tuple] = {}
+
+    def intact(self) -> bool:
+        """Whether the fixed frame (window manager, screens, workspaces, the scene) survived the last script;
+        a script that removed them leaves a process Blender may crash in later."""
+        return all(ptrs <= _pointers(attr) for attr, ptrs in self._frame.items())
 
     def reset(self) -> None:
         """Remove every datablock a script created and put the 3D cursor back: an empty scene."""

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 
 from shape_api.executor import limits
 from shape_api.executor.protocol import SCRIPT_FILENAME, ChannelClosed, recv, send
-from shape_api.executor.sandbox import SandboxViolation, restricted_builtins
+from shape_api.executor.sandbox import ModuleSnapshot, SandboxViolation, restricted_builtins
 
 
 def main(argv: Sequence[str]) -> int:
@@ -52,9 +52,12 @@ class Runner:
         import bpy  # noqa: F401  (first: it makes bmesh and mathutils importable)
 
         import shape_api.bpy_lib as bpy_lib
+        from shape_api.executor import op_guard
         from shape_api.executor.scene_state import SceneState
 
         sys.modules["bpy_lib"] = bpy_lib
+        op_guard.install()
+        self._untrusted = op_guard.untrusted
         self.state = SceneState()
         self._warm_up()
         self.namespace: dict | None = None
@@ -89,12 +92,14 @@ class Runner:
         records: dict[int, tuple[list[str], list[str]]] = {}
         error = None
         full = indices is None or self.namespace is None
+        trusted = message.get("trusted", False)
+        modules = ModuleSnapshot()
         limits.set_cpu_budget(message.get("cpu_budget", 60.0))
         try:
-            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), self._untrusted(not trusted):
                 if full:
                     self.state.reset()
-                    self.namespace = _namespace(message.get("trusted", False))
+                    self.namespace = _namespace(trusted)
                     indices = list(range(len(tree.body)))
                 else:
                     self.state.teardown(message.get("teardown", ()))
@@ -103,6 +108,7 @@ class Runner:
             error = describe(exc)
         finally:
             limits.clear_cpu_budget()
+            modules.restore()
         parts = {}
         if error is None or error["kind"] == "script":
             try:
@@ -112,7 +118,7 @@ class Runner:
         if error is not None:
             self.namespace = None
         return {"op": "run", "parts": parts, "error": error, "stdout": out.getvalue(), "stderr": err.getvalue(),
-                "records": records, "statements_run": len(records), "full": full}
+                "records": records, "statements_run": len(records), "full": full, "restart": not self.state.intact()}
 
     def _execute(self, tree: ast.Module, indices: Sequence[int], records: dict) -> None:
         if any(isinstance(s, ast.ImportFrom) and s.module == "__future__" for s in tree.body):
