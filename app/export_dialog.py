@@ -70,6 +70,7 @@ class ExportDialog(QDialog):
         for key, label in FORMATS.items():
             self.format.addItem(label, key)
         self.path = QLineEdit(str(default_path))
+        self.path.setMinimumWidth(360)  # room for a whole path
         browse = QPushButton("…")
         browse.clicked.connect(self._browse)
         path_row = QHBoxLayout()

@@ -317,7 +317,7 @@ class StudioWindow(QMainWindow):
             self.editor.clear_error()
             tris = sum(len(p.faces) for p in result.parts.values())
             self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
-            self.status_parts.setText(f"{len(result.parts)} parts")
+            self.status_parts.setText(f"{len(result.parts)} part{'' if len(result.parts) == 1 else 's'}")
             self.status_triangles.setText(f"{tris:,} triangles")
             self.message(f"Ran OK ({result.mode} run).")
             self._show_parts(result.parts)
@@ -511,6 +511,7 @@ class StudioWindow(QMainWindow):
             self._quiet_edit = False
         self.script_path = path
         self._dirty = False
+        self.part_view.camera_set_up = False  # another object: frame its first meshes
         try:
             self.blocks = code_blocks.parse_blocks(text)
         except SyntaxError:
@@ -606,10 +607,14 @@ class StudioWindow(QMainWindow):
         return self.save_script()
 
     def _last_dir(self) -> str:
+        """Folder of the newest recent file, never the bundled demo's (it lives inside the installed package)."""
+        from app.demo import DEMO_DIR
+
         for recent in (self.recent_scripts.paths(), self.recent_points.paths()):
-            if recent:
-                return str(Path(recent[0]).parent)
-        return str(Path.home())
+            folders = [Path(p).parent for p in recent if Path(p).parent.resolve() != DEMO_DIR]
+            if folders:
+                return str(folders[0])
+        return str(Path.cwd() if Path.cwd().resolve() != DEMO_DIR else Path.home())
 
     def _fill_recent_menus(self) -> None:
         for menu, recent, opener in ((self.recent_scripts_menu, self.recent_scripts, self.open_script),
@@ -620,7 +625,11 @@ class StudioWindow(QMainWindow):
             menu.setEnabled(bool(recent.paths()))
 
     def autosave(self) -> None:
-        self.store.save(self.editor.text(), self.script_path)
+        """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale."""
+        if self.is_modified():
+            self.store.save(self.editor.text(), self.script_path)
+        else:
+            self.store.discard()
 
     # export / screenshot
     def export(self, options: ExportOptions, done: Callable[[list[Path] | None, str | None], None] | None = None

@@ -88,7 +88,7 @@ def main() -> None:
     print(f"mismatches blamed on incremental execution: {len(blamed)}")
     for line in blamed:
         print("  " + line)
-    print(f"mismatches where two full runs disagree too (not reproducible): {dict(unreproducible)}")
+    print(f"mismatches where full runs disagree among themselves too (not reproducible): {dict(unreproducible)}")
 
 
 if __name__ == "__main__":

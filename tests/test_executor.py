@@ -92,7 +92,7 @@ def test_script_error_reports_line_of_the_script(ex):
                  "create_primitive(name='a')\nbevel(name='missing', width=0.1)\n")
     assert not res.ok
     assert res.error.kind == "script" and res.error.type == "KeyError"
-    assert res.error.line == 5 and "missing" in res.error.message
+    assert res.error.line == 5 and res.error.message == "no object named 'missing'"  # no KeyError quotes
     assert list(res.parts) == ["a"]  # what was built before the failure
 
 

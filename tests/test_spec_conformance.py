@@ -664,16 +664,17 @@ def test_arc_runs_from_p3_to_p1_with_interpolated_radii():
     assert (o.matrix_world @ cap.center).x == pytest.approx(-1, abs=1e-6)
 
 
-@pytest.mark.parametrize("turns, count", [(1, 13), (2, 26), (5, 62), (6, 73), (24, 289), (25, 302)])
+@pytest.mark.parametrize("turns, count", [(1, 13), (2, 26), (5, 62), (6, 73), (24, 289), (25, 302), (51, 614),
+                                          (52, 625)])
 def test_spiral_knot_counts_follow_the_add_on_quirk(turns, count):
     """'A helix about local +Z from (radius,0,0), with 12 `handle_type` knots per turn, rising
     dif_z·turns/(12·turns−1) per knot' / 'Quirk: turns 2–5 get one extra knot (turns=5 gives 62).' The quirk is
-    the add-on's floating-point loop, which gives the extra knot again from 25 turns on."""
+    the add-on's floating-point loop, which gives the extra knot again for 25-51 turns."""
     create_spiral("s", dif_z=0.6, radius=0.5, turns=turns, rotation=[1, 0, 0, 0])
     pts = knots("s")
     assert len(pts) == count
     np.testing.assert_allclose(pts[0], [0.5, 0, 0], atol=1e-6)
-    np.testing.assert_allclose(np.diff(pts[:, 2]), 0.6 * turns / (12 * turns - 1), atol=1e-6)
+    np.testing.assert_allclose(np.diff(pts[:, 2]), 0.6 * turns / (12 * turns - 1), atol=1e-5)  # float32 knots
     np.testing.assert_allclose(pts[12][:2], [0.5, 0], atol=1e-5)
 
 

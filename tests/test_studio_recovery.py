@@ -149,3 +149,16 @@ def test_layout_toggles_and_recent_files_persist_between_runs(home, answers, stu
     assert not second.runner.auto and not second.auto_action.isChecked() and second.runner.debounce_ms == 350
     assert second.recent_points.paths() == [str((tmp_path / "scan.ply").resolve())]
     assert (home / "studio.ini").is_file()
+
+
+def test_autosave_keeps_only_unsaved_edits(home, studio):
+    win = studio()
+    win.load_script_text(SCRIPT, None)
+    win.autosave()
+    assert not win.store.buffer_path.exists()  # nothing unsaved: a crash now offers nothing
+    win.editor.insertText(0, "# edit\n")
+    win.autosave()
+    assert win.store.buffer_path.read_text(encoding="utf-8") == "# edit\n" + SCRIPT
+    win.editor.undo()  # back at the save point
+    win.autosave()
+    assert not win.store.buffer_path.exists()

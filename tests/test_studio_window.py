@@ -6,6 +6,7 @@ import ast
 import os
 import signal
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -428,6 +429,21 @@ def test_open_save_and_unsaved_prompt(window, answers, qtbot, tmp_path):
     assert window.editor.text() == path.read_text()
 
 
+def test_opening_another_script_frames_its_meshes(window, answers, qtbot, tmp_path):
+    _restore_demo(window, qtbot)
+    far = tmp_path / "far.py"
+    far.write_text("from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', "
+                   "primitive_type='cube', location=[5.0, 5.0, 5.0], scale=[0.1, 0.1, 0.1])\n")
+    answers.replies[:] = ["discard"]
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        assert window.open_script(far)
+    assert window.status_parts.text() == "1 part"
+    assert np.allclose(window.part_view.camera.focal_point, (5, 5, 5), atol=0.05)
+    assert window.part_view.camera.distance < 2  # zoomed onto the small box, not left at the chair's framing
+    answers.replies[:] = ["discard"]
+    _restore_demo(window, qtbot)
+
+
 def test_export_dialog_options(window, tmp_path):
     from app.export_dialog import ExportDialog
 
@@ -441,4 +457,14 @@ def test_export_dialog_options(window, tmp_path):
     assert not options.merged and options.only_visible
     dialog.format.setCurrentIndex(dialog.format.findData("blend"))
     assert dialog.options().format == "blend" and not dialog.per_part.isEnabled()
+    # Exports and saves never default into the installed package's demo folder.
+    from app.demo import DEMO_POINTS
+
+    saved = window.recent_scripts.paths()
+    window.settings.setValue("recent/scripts", [])
+    try:
+        window.recent_points.add(DEMO_POINTS)
+        assert Path(window._last_dir()).resolve() != DEMO_POINTS.parent
+    finally:
+        window.settings.setValue("recent/scripts", saved)
     dialog.deleteLater()

@@ -136,7 +136,7 @@ def spiral_knots(func: str, dif_z: float, radius: float, turns: object, directio
 
     The reference's spiral add-on steps the angle until it passes the full sweep, accumulating it in floating
     point, so rounding decides whether one knot lies beyond the end: it does for 2-5 turns (5 turns give 62
-    knots) and again from 25 turns on. The same loop is run here to land on the same knots.
+    knots) and again for 25-51 turns. The same loop is run here to land on the same knots.
     """
     n_turns = count(func, "turns", turns, 1)
     if direction not in SPIRAL_DIRECTIONS:

@@ -172,7 +172,12 @@ def describe(exc: BaseException) -> dict:
         kind, line = "syntax", exc.lineno
     else:
         kind = "script"
-    message = exc.message if isinstance(exc, SandboxViolation) else str(exc)
+    if isinstance(exc, SandboxViolation):
+        message = exc.message
+    elif isinstance(exc, KeyError) and len(exc.args) == 1 and isinstance(exc.args[0], str):
+        message = exc.args[0]  # str(KeyError) would wrap the text in quotes
+    else:
+        message = str(exc)
     return {"kind": kind, "type": type(exc).__name__, "message": message or type(exc).__name__, "line": line}
 
 
