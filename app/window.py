@@ -263,6 +263,7 @@ class StudioWindow(QMainWindow):
     # messages
     def message(self, text: str) -> None:
         self.status_message.setText(text)
+        self.status_message.setToolTip("")
 
     def _update_title(self) -> None:
         name = self.script_path.name if self.script_path else "untitled"
@@ -323,14 +324,18 @@ class StudioWindow(QMainWindow):
             self._show_parts(result.parts)
         else:
             err = result.error
-            where = f"line {err.line}" if err.line else "unknown line"
+            where = f" at line {err.line}" if err.line else ""
             text = f"{err.type}: {err.message}"
             self.editor.show_error(err.line, text)
             extra = {"timeout": " — the script ran too long; the worker was restarted, your code is intact.",
                      "memory": " — the script used too much memory; the worker was restarted, your code is intact.",
                      "crash": " — Blender crashed; the worker was restarted, your code is intact."}.get(err.kind, "")
             self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
-            self.message(f"✗ {err.kind} error at {where}: {text.rstrip('.')}.{extra} Showing the last good meshes.")
+            summary = " ".join(text.split())  # one line: a worker log tail must not grow the status bar
+            if len(summary) > 160:
+                summary = summary[:157] + "…"
+            self.message(f"✗ {err.kind} error{where}: {summary.rstrip('.')}.{extra} Showing the last good meshes.")
+            self.status_message.setToolTip(text)
         self.run_finished.emit(result)
 
     def _show_parts(self, parts: dict[str, Any]) -> None:
@@ -482,7 +487,10 @@ class StudioWindow(QMainWindow):
         if error is not None:
             self.message(f"Overlay failed: {error}")
             return
-        high = float(np.percentile(comparison.distances, 99)) or 1e-6
+        # The colour range never goes below 0.1 % of the cloud's size: a near-perfect fit then reads as
+        # uniformly "close" instead of magnifying floating-point noise into a rainbow.
+        extent = float(np.linalg.norm(np.ptp(self.point_view.points, axis=0)))
+        high = max(float(np.percentile(comparison.distances, 99)), extent * 1e-3, 1e-9)
         self.part_view.set_overlay(self.point_view.points, comparison.distances, (0.0, high))
         self.chamfer = comparison.chamfer
         self.parts_panel.set_chamfer(comparison.chamfer)

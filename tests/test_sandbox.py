@@ -67,6 +67,7 @@ HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"  # 
     ("w = np.rec.warnings", "attribute 'warnings'"),
     ("bpy.ops.console.execute()", "attribute 'console'"),
     ("x = np.ctypeslib.as_array", "attribute 'ctypeslib'"),
+    ("np.os.system('true')", "attribute 'os'"),
     ("x = np.load('x.npy', allow_pickle=True)", "attribute 'load'"),
     ("x = np.fromfile('/etc/passwd')", "attribute 'fromfile'"),
     ("np.zeros(3).tofile('/tmp/x')", "attribute 'tofile'"),
@@ -76,6 +77,8 @@ HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"  # 
     ("bpy.ops.preferences.addon_enable(module='x')", "attribute 'preferences'"),
     ("m = bpy.data.texts.new('x').as_module()", "attribute 'texts'"),
     ("x = math.__loader__", "dunder attribute '__loader__'"),
+    ("f = np.ma.core.re.enum.bltns.open('/etc/passwd')", "attribute 're'"),
+    ("bpy.ops.cachefile.open(filepath='/etc/passwd')", "attribute 'open'"),
     ("print(f'{().__class__}')", "dunder attribute '__class__'"),
 ])
 def test_static_refusals_name_construct_and_line(line, fragment):
@@ -165,7 +168,7 @@ def test_trusted_lifts_the_policy():
 @pytest.mark.parametrize("call, fragment", [
     ("bpy.ops.anim.keying_set_export(filepath=TARGET)", "category 'anim'"),  # writes a Python file
     ("bpy.ops.anim.keying_set_export(**{'filepath': TARGET})", "category 'anim'"),
-    ("bpy.ops.cachefile.open(filepath=TARGET)", "category 'cachefile'"),
+    ("bpy.ops.sequencer.export_subtitles(filepath=TARGET)", "category 'sequencer'"),
     ("bpy.ops.uv.export_layout(filepath=TARGET)", "takes file paths (filepath)"),
     ("bpy.ops.object.empty_image_add(filepath=TARGET)", "takes file paths (filepath)"),
     ("bpy.ops.outliner.orphans_purge()", "category 'outliner'"),
@@ -207,18 +210,19 @@ CRAWL = '''
 import builtins, sys, types
 import bmesh, bpy, copy, math, mathutils, numpy, random
 import bpy_lib, shape_api
-from shape_api.executor.sandbox import ALLOWED_MODULES, FORBIDDEN_BUILTINS, _attribute_problem
+from shape_api.executor.sandbox import ALLOWED_MODULES, FORBIDDEN_BUILTINS, REACHABLE_MODULES, _attribute_problem
 
 dangerous = {id(getattr(builtins, n)): n for n in FORBIDDEN_BUILTINS}
 frontier = [(m.__name__, m) for m in (bmesh, bpy, copy, math, mathutils, numpy, random, bpy_lib, shape_api)]
 seen, found = set(), set()
-for depth in range(5):
+for depth in range(7):
     following = []
     for path, obj in frontier:
         if id(obj) in seen:
             continue
         seen.add(id(obj))
-        if isinstance(obj, types.ModuleType) and obj.__name__.split(".")[0] not in ALLOWED_MODULES:
+        if (isinstance(obj, types.ModuleType) and obj.__name__.split(".")[0] not in ALLOWED_MODULES
+                and obj.__name__ not in REACHABLE_MODULES):
             found.add(f"module {obj.__name__} at {path}")
         if id(obj) in dangerous:
             found.add(f"builtin {dangerous[id(obj)]} at {path}")
@@ -236,9 +240,9 @@ print(len(seen), sorted(found))
 
 
 def test_no_other_module_or_forbidden_builtin_is_reachable_by_allowed_attributes():
-    """Crawl the allowed modules (in a worker, with Blender loaded) through every attribute the static check
-    lets through, five levels deep: no module outside the allowed list and no refused builtin may turn up
-    (np.emath.nx.operator.attrgetter would read '__globals__' by string)."""
+    """Crawl the allowed modules (in a worker, with Blender loaded) through every attribute name the static
+    check lets through, seven levels deep (the graph saturates at about 5,000 objects): no module outside the
+    allowed list and no refused builtin may turn up (np.emath.nx.operator.attrgetter reads '__globals__')."""
     with Executor(trusted=True, timeout=120.0) as trusted:
         res = trusted.run(CRAWL)
     assert res.ok, res.error

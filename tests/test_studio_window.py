@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QWidget
 
 from app import dialogs
 from app.demo import DEMO_SCRIPT
-from viewer.colors import BACKGROUND
+from viewer.colors import BACKGROUND, HIGHLIGHT_EDGE
 
 pytestmark = pytest.mark.gui
 
@@ -267,6 +267,19 @@ def test_part_selection_syncs_code_and_3d_both_ways(window, qtbot):
     backrest = lines.index("# part_8: backrest") + 1
     assert editor.lineFromPosition(editor.selectionStart()) + 1 == backrest
     assert window.part_view.highlighted == {"backrest_8"}
+    # ... and the customizer shows the call that makes the part, though the caret is on the comment.
+    qtbot.waitUntil(lambda: window.customizer.site is not None and window.customizer.site.line == backrest + 1)
+    # The highlight is an outline: the part keeps its own colour (no wireframe painted over it).
+    assert not view.actor("backrest_8").prop.show_edges
+
+    def outline_pixels() -> int:
+        image = view.grab_image().astype(int)
+        return int(np.all(np.abs(image - np.array(HIGHLIGHT_EDGE) * 255) < 40, axis=2).sum())
+
+    lit = outline_pixels()
+    view.highlight([])
+    assert lit > outline_pixels() + 50
+    view.highlight(["backrest_8"])
     # Hovering shows the part's name.
     with qtbot.waitSignal(view.actor_hovered, timeout=5000) as hovered:
         interactor.InvokeEvent("MouseMoveEvent")
@@ -284,6 +297,9 @@ def test_visibility_colour_and_overlay(window, qtbot):
     with qtbot.waitSignal(window.overlay_updated, timeout=RUN_TIMEOUT_MS):
         window.overlay_action.setChecked(True)
     assert window.part_view.has_overlay and window.part_view.scalar_bars
+    # An exact fit reads as uniformly close: the colour range is not stretched over floating-point noise.
+    extent = np.linalg.norm(np.ptp(window.point_view.points, axis=0))
+    assert window.part_view._overlay.mapper.scalar_range[1] >= extent * 1e-3 * 0.999
     # The points were sampled from this very script: every part fits its points closely.
     assert set(window.chamfer) == set(window.parts)
     assert max(window.chamfer.values()) < 1e-3
@@ -312,6 +328,20 @@ def test_killing_the_worker_mid_run_recovers(window, qtbot):
         window.load_script_text(text, None)
         window.run_now()
     assert window.last_result.ok
+
+
+def test_a_multi_line_worker_error_stays_one_status_line(window, qtbot):
+    from shape_api.executor.result import Result, ScriptError
+
+    log_tail = "executor worker failed to start (pipe closed); its log ends:\n" + "Traceback line\n" * 40
+    window._on_result(Result(ok=False, error=ScriptError("crash", "WorkerStartError", log_tail)), window.editor.text())
+    shown = window.status_message.text()
+    assert "\n" not in shown and len(shown) < 320 and "restarted" in shown
+    assert window.status_message.toolTip().endswith("Traceback line\n")  # the whole text is one hover away
+    assert " at unknown line" not in shown and len(window.part_view.part_names) >= 10
+    window.message("ok")
+    assert window.status_message.toolTip() == ""
+    _restore_demo(window, qtbot)
 
 
 def test_endless_loop_times_out_and_ui_stays_responsive(window, qtbot):

@@ -5,11 +5,37 @@ from __future__ import annotations
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.vtkFiltersHybrid import vtkPolyDataSilhouette
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from viewer.colors import DISTANCE_CMAP, HIGHLIGHT_EDGE
 from viewer.view import View3D, as_polydata
 
 OVERLAY = "__overlay__"
+
+
+class _Outline:
+    """The silhouette of one highlighted part, as seen from ``camera``."""
+
+    def __init__(self, camera) -> None:
+        self.filter = vtkPolyDataSilhouette()
+        self.filter.SetCamera(camera)
+        self.filter.SetEnableFeatureAngle(False)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(self.filter.GetOutputPort())
+        mapper.SetResolveCoincidentTopologyToPolygonOffset()
+        self.actor = vtkActor()
+        self.actor.SetMapper(mapper)
+        self.actor.SetPickable(False)
+        prop = self.actor.GetProperty()
+        prop.SetColor(*HIGHLIGHT_EDGE)
+        prop.SetLineWidth(3.0)
+        prop.LightingOff()
+
+    def show(self, mesh, visible: bool) -> None:
+        if self.filter.GetInput() is not mesh:
+            self.filter.SetInputData(mesh)
+        self.actor.SetVisibility(visible)
 
 
 class PartScene(View3D):
@@ -23,6 +49,7 @@ class PartScene(View3D):
         self._highlighted: set[str] = set()
         self._overlay: pv.Actor | None = None
         self._meshes: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._outlines: dict[str, _Outline] = {}
         self._rebuilt = 0
 
     @property
@@ -43,6 +70,8 @@ class PartScene(View3D):
         for name in [n for n in self._actors if n not in parts]:
             self.remove_actor(self._actors.pop(name), render=False)
             self._meshes.pop(name, None)
+            if name in self._outlines:
+                self.renderer.RemoveActor(self._outlines.pop(name).actor)
         self.clear_pickable()
         for name, (vertices, faces) in parts.items():
             color = colors.get(name, (0.8, 0.8, 0.8))
@@ -104,13 +133,21 @@ class PartScene(View3D):
 
     def _style(self, name: str) -> None:
         actor = self._actors[name]
-        actor.SetVisibility(name not in self._hidden)
-        prop = actor.prop
+        visible = name not in self._hidden
+        actor.SetVisibility(visible)
         lit = name in self._highlighted
-        prop.show_edges = lit
-        prop.edge_color = HIGHLIGHT_EDGE
-        prop.line_width = 1.5 if lit else 1.0
-        prop.ambient = 0.35 if lit else 0.0
+        actor.prop.ambient = 0.3 if lit else 0.0
+        # An outline, not wireframe edges: edges would paint thin, dense parts solid yellow and hide
+        # their colour. The silhouette follows the mesh and this view's camera.
+        outline = self._outlines.get(name)
+        if lit and outline is None:
+            outline = self._outlines[name] = _Outline(self.renderer.GetActiveCamera())
+            self.renderer.AddActor(outline.actor)
+        if outline is not None:
+            if lit:
+                outline.show(actor.mapper.dataset, visible)
+            else:
+                self.renderer.RemoveActor(self._outlines.pop(name).actor)
 
     # overlay
     def set_overlay(self, points: np.ndarray, distances: np.ndarray, clim: tuple[float, float]) -> None:

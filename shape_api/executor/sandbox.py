@@ -43,9 +43,14 @@ FORBIDDEN_ATTRIBUTES = frozenset({
     "dispatch_table", "copyreg", "console",
     # Modules outside the allowed list that allowed ones re-export (np.emath.nx.operator.attrgetter reads any
     # attribute by string); tests/test_sandbox.py crawls the allowed modules to keep this list complete.
-    "operator", "attrgetter", "methodcaller", "functools", "warnings", "contextlib", "itertools", "collections",
-    "textwrap", "enum", "abc", "numbers", "re",
+    # (collections stays: bpy.data.collections; the module holds nothing dangerous.)
+    "operator", "attrgetter", "methodcaller", "functools", "warnings", "contextlib", "itertools", "textwrap",
+    "enum", "abc", "numbers", "re", "bltns",
+    # The refused builtins as attributes of modules that re-export them (enum.bltns.open, ...).
+    *FORBIDDEN_BUILTINS,
 })
+# Modules outside ALLOWED_MODULES that attributes may still reach (judged harmless).
+REACHABLE_MODULES = frozenset({"collections", "collections.abc"})
 _FRAME_ATTRIBUTE = re.compile(r"^(gi|f|co|tb|cr|ag)_")
 
 
