@@ -83,6 +83,7 @@ class StudioWindow(QMainWindow):
         self._quiet_edit = False
         self._pending_slider: tuple[customizer.NumericLiteral, float] | None = None
         self._drag_undo_open = False
+        self._untitled = "untitled"  # the title's name for a buffer without a file
         self._block_selection: tuple[int, int, int] | None = None  # (anchor, caret, naming offset) of select_part
         self._overlay_generation = 0
         self._progress: QProgressDialog | None = None
@@ -172,9 +173,10 @@ class StudioWindow(QMainWindow):
         file_menu.addSeparator()
         self._action(file_menu, "&Quit", self.close, QKeySequence.StandardKey.Quit)
         edit = bar.addMenu("&Edit")
-        # Menu entries only: Scintilla handles Ctrl+Z / Ctrl+Y itself while it has focus.
-        self._action(edit, "&Undo", self.editor.undo)
-        self._action(edit, "&Redo", self.editor.redo)
+        # With the shortcut on the action, Ctrl+Z undoes the script's last change wherever the focus is
+        # (after a slider drag it is on the slider); text fields such as spin boxes keep their own undo.
+        self._action(edit, "&Undo", self.editor.undo, QKeySequence.StandardKey.Undo)
+        self._action(edit, "&Redo", self.editor.redo, QKeySequence.StandardKey.Redo)
         self._action(edit, "&Find…", lambda: self.find_bar.open(False), QKeySequence.StandardKey.Find)
         self._action(edit, "&Replace…", lambda: self.find_bar.open(True), "Ctrl+H")
         self._action(edit, "Find &next", self.find_bar.find, QKeySequence.StandardKey.FindNext)
@@ -251,6 +253,8 @@ class StudioWindow(QMainWindow):
             self.store.discard()
         if demo:
             self.load_script_text(script.read_text(encoding="utf-8"), None)
+            self._untitled = f"{script.name} (demo)"  # not saved anywhere yet: Save asks where
+            self._update_title()
             self.message("Demo: a dining chair written with shape_api; edit the code to change it.")
         elif script is not None:
             self.open_script(script, run=False)
@@ -266,7 +270,7 @@ class StudioWindow(QMainWindow):
         self.status_message.setToolTip("")
 
     def _update_title(self) -> None:
-        name = self.script_path.name if self.script_path else "untitled"
+        name = self.script_path.name if self.script_path else self._untitled
         self.setWindowTitle(f"{name}{'*' if self.is_modified() else ''} — {APP_NAME}")
 
     def is_modified(self) -> bool:
@@ -518,6 +522,7 @@ class StudioWindow(QMainWindow):
         finally:
             self._quiet_edit = False
         self.script_path = path
+        self._untitled = "untitled"
         self._dirty = False
         self.part_view.camera_set_up = False  # another object: frame its first meshes
         try:

@@ -100,6 +100,7 @@ def test_demo_opens_with_three_panes_showing_content(window, qtbot):
     assert _non_background_fraction(points_img) > 0.02
     assert _non_background_fraction(parts_img) > 0.02
     assert "create_primitive(name='seat_1'" in window.editor.text()
+    assert window.windowTitle().startswith("chair.py (demo) — ")
     assert window.status_parts.text() == f"{len(window.parts)} parts"
     assert window.status_time.text().endswith(" ms") and "triangles" in window.status_triangles.text()
     # +Y is up in both views, and they share one camera while linked.
@@ -233,9 +234,25 @@ def test_slider_drag_drops_values_while_busy(window, qtbot):
     final = row.from_slider(row.slider.value())
     assert f"scale=[{final:.4f}".rstrip("0") in editor.text()
     assert window.last_result.ok
-    # The whole drag is one undo step.
+    # The whole drag is one undo step, and Ctrl+Z reaches the script though the slider has the focus.
+    from PySide6.QtCore import Qt
+
+    window.activateWindow()
+    QWidget.setFocus(row.slider)
+    qtbot.waitUntil(row.slider.hasFocus)
     with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
-        editor.undo()
+        qtbot.keyClick(row.slider, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
+    assert editor.text() == before
+    # In the editor, Ctrl+Z undoes exactly one step (the shortcut and Scintilla never both act).
+    start = before.encode().index(b"scale=[") + len("scale=[")
+    editor.replace_range(start, start + 4, "0.31")
+    once = editor.text()
+    editor.replace_range(start, start + 4, "0.32")
+    QWidget.setFocus(editor)
+    qtbot.waitUntil(editor.hasFocus)
+    qtbot.keyClick(editor, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
+    assert editor.text() == once
+    editor.undo()
     assert editor.text() == before
 
 
