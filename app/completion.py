@@ -13,6 +13,8 @@ from pathlib import Path
 
 import shape_api
 
+TIP_WIDTH = 80  # characters per call-tip line
+
 
 @dataclass(frozen=True)
 class Param:
@@ -38,8 +40,26 @@ class Signature:
     def positional_names(self) -> list[str]:
         return [p.name for p in self.params if p.kind == "positional"]
 
+    def _layout(self) -> tuple[str, list[tuple[int, int]]]:
+        """The signature wrapped at :data:`TIP_WIDTH` (a one-line tip of a long signature runs off the
+        screen, current argument included), and each parameter's character range in it."""
+        text, line_start, spans = f"{self.name}(", 0, []
+        for i, param in enumerate(self.params):
+            piece = param.render()
+            if i:
+                text += ","
+                if len(text) - line_start + 1 + len(piece) > TIP_WIDTH:
+                    text += "\n"
+                    line_start = len(text)
+                    text += "    "
+                else:
+                    text += " "
+            spans.append((len(text), len(text) + len(piece)))
+            text += piece
+        return text + ")", spans
+
     def head(self) -> str:
-        return f"{self.name}(" + ", ".join(p.render() for p in self.params) + ")"
+        return self._layout()[0]
 
     def call_tip(self) -> str:
         summary = self.doc.strip().split("\n\n")[0].strip() if self.doc else ""
@@ -49,10 +69,7 @@ class Signature:
         """Character range of parameter ``index`` inside :meth:`head` (for call-tip highlighting)."""
         if not 0 <= index < len(self.params):
             return None
-        start = len(self.name) + 1
-        for p in self.params[:index]:
-            start += len(p.render()) + 2
-        return start, start + len(self.params[index].render())
+        return self._layout()[1][index]
 
 
 def bpy_lib_dir() -> Path:

@@ -114,6 +114,14 @@ def test_completion_parses_sources_without_bpy(tmp_path):
     assert sig.call_tip() == sig.head() + "\nMake a thing."
     start, end = sig.param_span(1)
     assert sig.head()[start:end] == "size=1.0"
+    # Long signatures wrap, and the highlighted ranges still land on their parameters.
+    wide = completion.Signature("wide", tuple(completion.Param(f"argument_{i}", "0.0", "positional")
+                                              for i in range(12)), "", "m")
+    lines = wide.head().split("\n")
+    assert len(lines) > 1 and max(map(len, lines)) <= completion.TIP_WIDTH
+    for i in range(12):
+        start, end = wide.param_span(i)
+        assert wide.head()[start:end] == f"argument_{i}=0.0"
     assert completion.completions("", sigs, call="make") == ["location=", "name=", "size=", "make"]
     assert completion.completions("ma", sigs) == ["make"]
 

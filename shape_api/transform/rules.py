@@ -181,17 +181,22 @@ def rewrite_curve_data(call: Call, ctx: Context) -> None:
     call.set("control_points", new_lists if batch else new_lists[0])
 
 
+def rewrite_path_sweep(call: Call, ctx: Context, lengths: tuple[str, ...], moved_origin: bool) -> None:
+    """A profile swept along control points: move the points and scale the lengths, or keep it and place it."""
+    name = call.get("name")
+    if not sweep_rewrites(call, ctx.sim):
+        ctx.keep_and_place(call, [name])
+        return
+    call.set("control_points", ctx.sim.points(call.get("control_points")))
+    scaled(call, ctx, *lengths)
+    ctx.set_frame(name, ctx.sim.linear.matrix if moved_origin else ctx.sim.matrix)
+
+
 @rule("create_curve")
 def _curve(call: Call, ctx: Context) -> None:
-    name = call.get("name")
     if call.get("profile_name") is not None:
-        if not sweep_rewrites(call, ctx.sim):
-            ctx.keep_and_place(call, [name])
-            return
-        call.set("control_points", ctx.sim.points(call.get("control_points")))
-        scaled(call, ctx, "thickness", "bevel_width")
         moved_origin = call.get("center") != "POINT" or call.get("volumn_origin")
-        ctx.set_frame(name, ctx.sim.linear.matrix if moved_origin else ctx.sim.matrix)
+        rewrite_path_sweep(call, ctx, ("thickness", "bevel_width"), moved_origin)
         return
     rewrite_curve_data(call, ctx)
 
@@ -205,12 +210,7 @@ def _quad(call: Call, ctx: Context) -> None:
 def _arc3(call: Call, ctx: Context) -> None:
     name = call.get("name")
     if call.get("profile_name") is not None:
-        if not sweep_rewrites(call, ctx.sim):
-            ctx.keep_and_place(call, [name])
-            return
-        call.set("control_points", ctx.sim.points(call.get("control_points")))
-        scaled(call, ctx, "thickness")
-        ctx.set_frame(name, ctx.sim.linear.matrix)
+        rewrite_path_sweep(call, ctx, ("thickness",), moved_origin=True)
         return
     sim = ctx.curve_sim(name)
     if sim is not None:
