@@ -7,6 +7,7 @@ rather than from introspecting the module.
 from __future__ import annotations
 
 import ast
+import textwrap
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -63,6 +64,7 @@ class Signature:
 
     def call_tip(self) -> str:
         summary = self.doc.strip().split("\n\n")[0].strip() if self.doc else ""
+        summary = textwrap.fill(" ".join(summary.split()), TIP_WIDTH)
         return self.head() + (f"\n{summary}" if summary else "")
 
     def param_span(self, index: int) -> tuple[int, int] | None:
@@ -153,8 +155,20 @@ def call_context(before: str) -> tuple[str, int, str | None] | None:
     """For the text before the caret, the enclosing call: (function name, argument index, keyword or None).
 
     ``create_primitive(name='a', scale=[1, 2`` -> ("create_primitive", 1, "scale"). Strings are skipped,
-    so commas and brackets inside them do not count. None outside any call.
+    so commas and brackets inside them do not count. None outside any call. The index is -1 for a bare
+    argument after keyword ones: Python allows only another keyword there.
     """
+    found = _enclosing_call(before)
+    return None if found is None else found[:3]
+
+
+def call_name_start(before: str) -> int | None:
+    """Character index in ``before`` where the enclosing call's function name starts (None outside a call)."""
+    found = _enclosing_call(before)
+    return None if found is None else found[3]
+
+
+def _enclosing_call(before: str) -> tuple[str, int, str | None, int] | None:
     depth: list[tuple[str, int]] = []  # (bracket, position) of unclosed brackets
     commas: list[int] = [0]
     quote: str | None = None
@@ -193,13 +207,19 @@ def call_context(before: str) -> tuple[str, int, str | None] | None:
             return None
         arg_start = pos + 1
         inner = before[arg_start:]
-        last = max(_top_level_commas(inner), default=-1)
-        current = inner[last + 1:]
-        keyword = None
-        eq = current.find("=")
-        if eq > 0 and current[:eq].strip().isidentifier() and not current[eq:].startswith("=="):
-            keyword = current[:eq].strip()
-        return name, commas[level + 1], keyword
+        starts = [0] + [c + 1 for c in _top_level_commas(inner)]
+        keywords = [_keyword_of(inner[a:b]) for a, b in zip(starts, starts[1:] + [len(inner)], strict=True)]
+        position = commas[level + 1]
+        if keywords[-1] is None and any(k is not None for k in keywords[:-1]):
+            position = -1
+        return name, position, keywords[-1], name_start
+    return None
+
+
+def _keyword_of(argument: str) -> str | None:
+    eq = argument.find("=")
+    if eq > 0 and argument[:eq].strip().isidentifier() and not argument[eq:].startswith("=="):
+        return argument[:eq].strip()
     return None
 
 
@@ -224,4 +244,4 @@ def argument_index(sig: Signature, position: int, keyword: str | None) -> int:
     """Index into ``sig.params`` of the argument being typed (keyword wins over position)."""
     if keyword is not None:
         return next((i for i, p in enumerate(sig.params) if p.name == keyword), -1)
-    return position if position < len(sig.params) else -1
+    return position if 0 <= position < len(sig.params) else -1

@@ -54,6 +54,8 @@ class CodeEditor(ScintillaEdit):
         self.signatures = signatures if signatures is not None else completion.api_signatures()
         self._last_line = -1
         self._error_line: int | None = None
+        self._tip_call: str | None = None  # the function whose call tip is showing
+        self.tip_anchor = -1  # where it is shown
         self._setup_view()
         self._setup_lexer()
         self._setup_margins()
@@ -283,8 +285,16 @@ class CodeEditor(ScintillaEdit):
         if sig is None:
             self.callTipCancel()
             return
+        if show and self.callTipActive() and self._tip_call == sig.name:
+            show = False  # another argument of the same call: the tip stays where it is
         if show or not self.callTipActive():
-            self.callTipShow(self.currentPos(), sig.call_tip())
+            # Anchored at the call's name, so it does not drift right as arguments are typed.
+            before = self._text_before_caret()
+            start = completion.call_name_start(before)
+            anchor = self.currentPos() - len(before[start:].encode("utf-8")) if start is not None else None
+            self.tip_anchor = anchor if anchor is not None else self.currentPos()
+            self.callTipShow(self.tip_anchor, sig.call_tip())
+            self._tip_call = sig.name
         span = sig.param_span(completion.argument_index(sig, ctx[1], ctx[2]))
         if span is None:
             self.callTipSetHlt(0, 0)

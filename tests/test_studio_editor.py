@@ -74,6 +74,9 @@ def test_autocompletion_offers_api_functions_and_their_keywords(editor, qtbot):
     assert editor.autoCActive()
     qtbot.keyClick(editor, Qt.Key.Key_Escape)
     qtbot.waitUntil(editor.callTipActive, timeout=2000)
+    # The tip is anchored at the call, not at the caret, so typing arguments does not push it sideways.
+    call_start = editor.text().encode().rindex(b"create_primitive(")
+    assert editor.tip_anchor == call_start
     qtbot.keyClicks(editor, ", sc")
     assert editor.autoCActive() and not editor.callTipActive()
     qtbot.keyClicks(editor, "qq")  # no keyword matches: the list hides itself

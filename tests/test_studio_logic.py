@@ -119,6 +119,8 @@ def test_completion_parses_sources_without_bpy(tmp_path):
                                               for i in range(12)), "", "m")
     lines = wide.head().split("\n")
     assert len(lines) > 1 and max(map(len, lines)) <= completion.TIP_WIDTH
+    long_doc = completion.Signature("f", (), "word " * 60 + "\n\nDetails.", "m").call_tip()
+    assert max(map(len, long_doc.split("\n"))) <= completion.TIP_WIDTH and "Details" not in long_doc
     for i in range(12):
         start, end = wide.param_span(i)
         assert wide.head()[start:end] == f"argument_{i}=0.0"
@@ -175,10 +177,16 @@ def test_studio_home_env_override(tmp_path, monkeypatch):
 def test_call_context_tracks_nesting_strings_and_keywords():
     ctx = completion.call_context
     assert ctx("create_primitive(name='a, (b', scale=[1, 2") == ("create_primitive", 1, "scale")
-    assert ctx("create_primitive(name='a', ") == ("create_primitive", 1, None)
+    # After a keyword argument only another keyword may follow: no positional parameter is current.
+    assert ctx("create_primitive(name='a', ") == ("create_primitive", -1, None)
+    assert ctx("create_primitive(name='a', location=[0, 0, 0], ") == ("create_primitive", -1, None)
+    assert ctx("f(1, ") == ("f", 1, None)
+    assert completion.call_name_start("x = 1\nf(g(1), 2") == len("x = 1\n")
+    assert completion.call_name_start("f(1)") is None
     assert ctx("f(g(1), 2") == ("f", 1, None)
     assert ctx("f(g(1, ") == ("g", 1, None)
     assert ctx("x = [1, 2") is None and ctx("f(1)") is None
     sig = completion.Signature("f", (completion.Param("a", None, "positional"),
                                      completion.Param("b", "2", "positional")), "", "m")
     assert completion.argument_index(sig, 0, "b") == 1 and completion.argument_index(sig, 5, None) == -1
+    assert completion.argument_index(sig, -1, None) == -1

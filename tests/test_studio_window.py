@@ -301,6 +301,9 @@ def test_part_selection_syncs_code_and_3d_both_ways(window, qtbot):
     with qtbot.waitSignal(view.actor_hovered, timeout=5000) as hovered:
         interactor.InvokeEvent("MouseMoveEvent")
     assert hovered.args == ["backrest_8"] and view.toolTip() == "backrest_8"
+    from PySide6.QtWidgets import QToolTip
+
+    assert QToolTip.isVisible() and QToolTip.text() == "backrest_8"  # shown at once, no second rest needed
 
 
 def test_visibility_colour_and_overlay(window, qtbot):
