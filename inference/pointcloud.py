@@ -274,8 +274,11 @@ def _read_ply(path: Path) -> PointCloud:
         raise PointCloudError(f"{path}: is a mesh; use load_points() to sample it")
     try:
         loaded = trimesh.load(str(path), file_type="ply", process=False)
+    except KeyError as exc:
+        raise PointCloudError(f"{path}: PLY vertex element has no {exc.args[0]!r} property") from None
     except Exception as exc:
-        raise PointCloudError(f"{path}: not a readable PLY file ({exc})") from None
+        raise PointCloudError(f"{path}: not a readable PLY file (the header does not match the data: "
+                              f"{type(exc).__name__}: {exc})") from None
     vertex = loaded.metadata.get("_ply_raw", {}).get("vertex", {}).get("data")
     points = np.asarray(loaded.vertices, dtype=np.float32)
     normals = None

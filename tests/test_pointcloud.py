@@ -75,6 +75,14 @@ def test_ply_truncated_names_file(tmp_path):
         load_points(garbage)
 
 
+def test_ply_without_y_names_the_missing_property(tmp_path):
+    path = tmp_path / "no_y.ply"
+    path.write_text("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float z\nend_header\n"
+                    "0 0\n1 1\n")
+    with pytest.raises(PointCloudError, match="no_y.ply: PLY vertex element has no 'y' property"):
+        load_points(path)
+
+
 # --------------------------------------------------------------------------------------------- PCD
 
 def _pcd_header(data: str, fields="x y z normal_x normal_y normal_z", size=None, type_=None, count=None,
