@@ -37,6 +37,15 @@ def positive_float(text: str) -> float:
     return value
 
 
+def add_execution_options(parser: argparse.ArgumentParser) -> None:
+    """--timeout and --trusted, for every subcommand that may execute a shape program."""
+    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
+                        help="time limit for each shape program, seconds (default: 60)")
+    parser.add_argument("--trusted", action="store_true",
+                        help="run shape programs without the sandbox's import and file restrictions "
+                             "(your own scripts only)")
+
+
 def input_file(path: Path, suffixes: frozenset[str] | set[str], what: str) -> Path:
     """``path`` if it is an existing file with one of ``suffixes``; InputError naming the problem otherwise."""
     if path.suffix.lower() not in suffixes:

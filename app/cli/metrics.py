@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.cli._common import Stages, positive_float, positive_int
+from app.cli._common import Stages, add_execution_options, positive_int
 from app.cli._geometry import Geometry, GeometryLoader
 
 
@@ -32,9 +32,7 @@ def register(subparsers) -> None:
                              "the paper's normalised CD; each: map each shape by its own bounding box (for "
                              "shapes stored in different frames); none: raw coordinates")
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="sampling seed (default: 0)")
-    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
-                        help="time limit for each shape program, seconds (default: 60)")
-    parser.add_argument("--trusted", action="store_true", help="run shape programs without the sandbox")
+    add_execution_options(parser)
     parser.set_defaults(handler=handle, command="metrics")
 
 

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from app.cli._common import InputError, ScriptFailed, Stages, output_file, positive_float
+from app.cli._common import InputError, ScriptFailed, Stages, add_execution_options, output_file
 from app.cli._geometry import read_script, run_script
 
 OUTPUT_SUFFIXES = (".glb", ".obj", ".stl", ".ply", ".blend")
@@ -25,10 +25,7 @@ def register(subparsers) -> None:
                              "Y-up as written), .obj, .stl, .ply (merged) or .blend (the Blender scene)")
     parser.add_argument("--json", action="store_true",
                         help='print {"parts": [{"name", "vertices", "faces", "bbox"}], "seconds"} as JSON')
-    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
-                        help="stop the program after S seconds (default: 60)")
-    parser.add_argument("--trusted", action="store_true",
-                        help="run without the sandbox's import and file restrictions (your own scripts only)")
+    add_execution_options(parser)
     parser.set_defaults(handler=handle, command="run")
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.cli._common import InputError, Stages, output_file, positive_float, positive_int
+from app.cli._common import InputError, Stages, add_execution_options, output_file, positive_int
 from app.cli._geometry import GeometryLoader
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
@@ -27,9 +27,7 @@ def register(subparsers) -> None:
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
     parser.add_argument("-o", "--output", type=Path, required=True, metavar="OUT",
                         help="output file, .npz or .ply")
-    parser.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
-                        help="time limit for a shape program, seconds (default: 60)")
-    parser.add_argument("--trusted", action="store_true", help="run a shape program without the sandbox")
+    add_execution_options(parser)
     parser.set_defaults(handler=handle, command="sample")
 
 
