@@ -60,9 +60,6 @@ class PartsPanel(QTreeWidget):
             self._items[selected].setSelected(True)
         self._quiet = False
 
-    def is_visible(self, name: str) -> bool:
-        return self._items[name].checkState(NAME) == Qt.CheckState.Checked
-
     def set_visible(self, name: str, visible: bool) -> None:
         """Toggle like the user would (emits ``visibility_changed``)."""
         self._items[name].setCheckState(NAME, Qt.CheckState.Checked if visible else Qt.CheckState.Unchecked)

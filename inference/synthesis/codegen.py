@@ -46,11 +46,6 @@ class Similarity:
     scale: float = 1.0
     offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
-    def then(self, other: Similarity) -> Similarity:
-        """This similarity followed by ``other``."""
-        off = other.scale * np.asarray(self.offset) + np.asarray(other.offset)
-        return Similarity(self.scale * other.scale, tuple(float(v) for v in off))
-
 
 IDENTITY = Similarity()
 

@@ -6,8 +6,6 @@ ever touches the objects it names.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-
 import bmesh
 import bpy
 import numpy as np
@@ -35,13 +33,6 @@ def remove_object(obj: bpy.types.Object) -> None:
     bpy.data.objects.remove(obj, do_unlink=True)
     if data is not None and data.users == 0:
         _remove_datablock(data)
-
-
-def remove_named(names: Iterable[str]) -> None:
-    for name in names:
-        obj = bpy.data.objects.get(name)
-        if obj is not None:
-            remove_object(obj)
 
 
 def _remove_datablock(data: bpy.types.ID) -> None:

@@ -34,11 +34,6 @@ def sphere(label: str, centre: Sequence[float], radii: Sequence[float]) -> Part:
     return Part(label, [primitive_call("uv_sphere", centre, radii, upright())])
 
 
-def torus(label: str, centre: Sequence[float], size: float, axis: Sequence[float] = Y) -> Part:
-    """A torus of outer radius ``size`` (tube radius size/4, Blender's default ratio) about ``axis``."""
-    return Part(label, [primitive_call("torus", centre, [size, size, size], align([0, 0, 1], axis))])
-
-
 def section(kind: str, radius: float, name: N, sides: int = 6) -> list:
     """A profile: 'circle' of ``radius``, 'square' of side 2*radius, or regular 'polygon' with ``sides``."""
     if kind == "circle":
@@ -118,14 +113,6 @@ def array_line(part: Part, count: int, offset: Sequence[float]) -> Part:
     return part
 
 
-def array_grid(part: Part, counts: Sequence[int], offsets: Sequence[Sequence[float]]) -> Part:
-    part.calls.append(call("array_2d", name=N(), fit_type_1="FIXED_COUNT", fit_type_2="FIXED_COUNT",
-                           count_1=int(counts[0]), count_2=int(counts[1]),
-                           constant_offset_1=L(np.asarray(offsets[0], dtype=float)),
-                           constant_offset_2=L(np.asarray(offsets[1], dtype=float))))
-    return part
-
-
 def cut(part: Part, cutter: Part, operation: str = "DIFFERENCE") -> Part:
     """``part`` combined with ``cutter``'s object (renamed to a helper) by a boolean ``operation``."""
     helper = N(f"{cutter.label}")
@@ -136,7 +123,3 @@ def cut(part: Part, cutter: Part, operation: str = "DIFFERENCE") -> Part:
 
 def _rename(c, helper: N):
     return type(c)(c.func, {k: (helper if isinstance(v, N) and v.base is None else v) for k, v in c.args.items()})
-
-
-def mirrored_x(points: np.ndarray) -> np.ndarray:
-    return np.asarray(points, dtype=float) * np.array([-1.0, 1.0, 1.0])
