@@ -144,8 +144,9 @@ def _bridge(name: str, loops: list, number_cuts: object, smoothness: object, pro
         if not ret["faces"]:
             raise ValueError(f"bridge_edge_loops(): bridging {name!r} made no faces")
         if cuts:
-            bmesh.ops.subdivide_edgering(bm, edges=ret["edges"], interp_mode=interpolation, smooth=smooth,
-                                         cuts=cuts, profile_shape=profile_shape, profile_shape_factor=factor)
+            for ring in _edge_rings(ret["edges"], loop_verts, interpolation):
+                bmesh.ops.subdivide_edgering(bm, edges=ring, interp_mode=interpolation, smooth=smooth,
+                                             cuts=cuts, profile_shape=profile_shape, profile_shape_factor=factor)
         if fill_caps == "both":
             fill_boundaries(bm, [e for e in bm.edges if e.is_boundary])
         elif fill_caps != "none":
@@ -156,6 +157,23 @@ def _bridge(name: str, loops: list, number_cuts: object, smoothness: object, pro
     finally:
         bm.free()
     return mesh, frame, bool(flip_normals)
+
+
+def _edge_rings(edges: list, loop_verts: list[set], interpolation: str) -> list[list]:
+    """The bridge edges to subdivide in one go: one group per bridged pair of loops, in loop order, except for
+    SURFACE interpolation, which reads the neighbouring loops and so takes all of them at once (as Blender does).
+
+    Subdividing a chain of 3+ loops in one call orders the work by memory address inside bmesh, so the same script
+    gave different meshes in processes with different histories; pair by pair gives the result a fresh process gets.
+    """
+    if interpolation == "SURFACE":
+        return [list(edges)]
+    owner = {v: i for i, verts in enumerate(loop_verts) for v in verts}
+    groups: dict[tuple[int, int], list] = {}
+    for e in edges:
+        a, b = owner.get(e.verts[0]), owner.get(e.verts[1])
+        groups.setdefault((min(a, b), max(a, b)) if a is not None and b is not None else (-1, -1), []).append(e)
+    return [groups[k] for k in sorted(groups)]
 
 
 def make_caps(name: str, type: str = "start") -> bpy.types.Object:
