@@ -547,14 +547,18 @@ class StudioWindow(QMainWindow):
             self.load_script_text(NEW_SCRIPT, None)
             self.run_now()
 
+    def _chosen_path(self, path: str | Path | None, title: str, file_filter: str) -> Path | None:
+        """``path``, or the file the user picks in an open dialog (None when they cancel)."""
+        if path is None:
+            path = dialogs.choose_file(self, "open", title, self._last_dir(), file_filter)
+        return Path(path) if path else None
+
     def open_script(self, path: str | Path | None = None, run: bool = True) -> bool:
         if not self.maybe_save():
             return False
+        path = self._chosen_path(path, "Open script", files.SCRIPT_FILTER)
         if path is None:
-            path = dialogs.choose_file(self, "open", "Open script", self._last_dir(), files.SCRIPT_FILTER)
-            if not path:
-                return False
-        path = Path(path)
+            return False
         try:
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
@@ -570,11 +574,9 @@ class StudioWindow(QMainWindow):
     def open_points(self, path: str | Path | None = None) -> bool:
         from inference.pointcloud import PointCloudError, load_points
 
+        path = self._chosen_path(path, "Open point cloud or mesh", files.POINT_FILTER)
         if path is None:
-            path = dialogs.choose_file(self, "open", "Open point cloud or mesh", self._last_dir(), files.POINT_FILTER)
-            if not path:
-                return False
-        path = Path(path)
+            return False
         try:
             cloud = load_points(path)
         except (PointCloudError, OSError, ValueError) as exc:
