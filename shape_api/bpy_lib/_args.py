@@ -40,3 +40,21 @@ def positive(func: str, arg: str, value: object, allow_zero: bool = False) -> fl
     if not np.isfinite(number) or number < 0 or (number == 0 and not allow_zero):
         raise fail(func, arg, value, "a non-negative number" if allow_zero else "a positive number")
     return number
+
+
+def number(func: str, arg: str, value: object) -> float:
+    try:
+        out = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise fail(func, arg, value, "a number") from None
+    if not np.isfinite(out):
+        raise fail(func, arg, value, "a finite number")
+    return out
+
+
+def count(func: str, arg: str, value: object, minimum: int = 0) -> int:
+    """An integer >= ``minimum`` (integer-valued floats accepted)."""
+    out = number(func, arg, value)
+    if out != int(out) or out < minimum:
+        raise fail(func, arg, value, f"an integer >= {minimum}")
+    return int(out)

@@ -53,24 +53,6 @@ def world_matrix(obj: bpy.types.Object) -> Matrix:
     return obj.matrix_world.copy()
 
 
-def number(func: str, arg: str, value: object) -> float:
-    try:
-        out = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise fail(func, arg, value, "a number") from None
-    if not np.isfinite(out):
-        raise fail(func, arg, value, "a finite number")
-    return out
-
-
-def count(func: str, arg: str, value: object, minimum: int = 0) -> int:
-    """An integer >= ``minimum`` (integer-valued floats accepted)."""
-    out = number(func, arg, value)
-    if out != int(out) or out < minimum:
-        raise fail(func, arg, value, f"an integer >= {minimum}")
-    return int(out)
-
-
 def curve_polylines(obj: bpy.types.Object) -> list[tuple[np.ndarray, bool]]:
     """The splines of a curve object sampled at their resolution, in object coordinates: [(points (N,3), cyclic)]."""
     return [(sample_spline(s, obj.data.resolution_u)[0], s.use_cyclic_u) for s in obj.data.splines]

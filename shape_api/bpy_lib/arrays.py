@@ -8,9 +8,9 @@ from collections.abc import Sequence
 import bpy
 from mathutils import Matrix, Vector
 
-from ._args import choice, vector
-from ._ops import count as integer
-from ._ops import delete_helpers, mesh_object, number, object_of, world_matrix
+from ._args import choice, number, vector
+from ._args import count as integer
+from ._ops import delete_helpers, mesh_object, object_of, world_matrix
 from ._scene import add_modifier, new_object
 from .geometry_math import rotation_matrix
 

@@ -9,16 +9,8 @@ import bpy
 import numpy as np
 from mathutils import Matrix
 
-from ._ops import (
-    count,
-    curve_polylines,
-    delete_helpers,
-    fill_boundaries,
-    mesh_object,
-    number,
-    object_of,
-    world_matrix,
-)
+from ._args import count, number
+from ._ops import curve_polylines, delete_helpers, fill_boundaries, mesh_object, object_of, world_matrix
 from ._scene import edit_bmesh, evaluated_mesh, get_object, new_object, recalc_normals
 from .sweep import _boundary_loops
 

@@ -9,8 +9,7 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from ._args import choice, fail, positive, vector
-from ._ops import count
+from ._args import choice, count, fail, positive, vector
 from ._scene import bake_transform
 from .geometry_math import quaternion, turn_z
 from .splines import (

@@ -9,8 +9,8 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from ._args import choice, vector
-from ._ops import curve_polylines, delete_helpers, mesh_object, number, object_of, world_matrix
+from ._args import choice, number, vector
+from ._ops import curve_polylines, delete_helpers, mesh_object, object_of, world_matrix
 from ._scene import add_modifier, new_object
 from .geometry_math import quaternion
 from .splines import add_poly_spline, new_curve_data

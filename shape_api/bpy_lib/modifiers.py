@@ -9,8 +9,8 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from ._args import choice, fail, positive
-from ._ops import count, edit_mode, mesh_object, name_list, number, object_of
+from ._args import choice, count, fail, number, positive
+from ._ops import edit_mode, mesh_object, name_list, object_of
 from ._scene import add_modifier, bake_transform, edit_bmesh, merge_by_distance
 
 __all__ = ["solidify", "bevel", "corrective_smooth", "subsurf", "weld", "fill_grid", "curve2meshgrid",

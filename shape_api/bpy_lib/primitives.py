@@ -9,7 +9,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from ._args import fail, vector
+from ._args import count, fail, vector
 from ._scene import bake_transform, new_object
 from .geometry_math import rotation_matrix
 
@@ -57,18 +57,6 @@ def _torus(bm: bmesh.types.BMesh, major: float, minor: float, major_segments: in
             bm.faces.new((ring[j], nxt[j], nxt[k], ring[k]))
 
 
-def _count(func: str, arg: str, value: object, default: int, minimum: int) -> int:
-    if value is None:
-        return default
-    try:
-        number = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise fail(func, arg, value, f"an integer >= {minimum}") from None
-    if number != int(number) or number < minimum:
-        raise fail(func, arg, value, f"an integer >= {minimum}")
-    return int(number)
-
-
 def _set_rotation(func: str, obj: bpy.types.Object, rotation: object, mode: str) -> None:
     if mode == "QUATERNION":
         obj.rotation_mode = "QUATERNION"
@@ -99,9 +87,9 @@ def create_primitive(name, primitive_type="cube", location=None, scale=None, rot
         raise fail(func, "rotation_mode", rotation_mode, "one of " + ", ".join(repr(m) for m in ROTATION_MODES))
     segments = DEFAULT_SEGMENTS
     if not use_minimum_face and resolution:
-        segments = _count(func, "resolution", resolution, DEFAULT_SEGMENTS, 3)
-    x_cuts = _count(func, "x_subdivisions", x_subdivisions, GRID_CUTS, 1)
-    y_cuts = _count(func, "y_subdivisions", y_subdivisions, GRID_CUTS, 1)
+        segments = DEFAULT_SEGMENTS if resolution is None else count(func, "resolution", resolution, 3)
+    x_cuts = GRID_CUTS if x_subdivisions is None else count(func, "x_subdivisions", x_subdivisions, 1)
+    y_cuts = GRID_CUTS if y_subdivisions is None else count(func, "y_subdivisions", y_subdivisions, 1)
     mesh = _unit_mesh(primitive_type, segments, x_cuts, y_cuts, name)
     return _place(func, new_object(name, mesh), location, scale, rotation, rotation_mode, apply)
 

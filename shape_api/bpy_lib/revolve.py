@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import bpy
 
-from ._args import positive, vector
-from ._ops import count
+from ._args import count, positive, vector
 from .geometry_math import quaternion
 from .sections import circle_knots, star_knots
 from .splines import curve_object

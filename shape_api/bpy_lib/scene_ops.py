@@ -9,8 +9,8 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from ._args import vector
-from ._ops import mesh_object, name_list, number, object_of, world_matrix
+from ._args import number, vector
+from ._ops import mesh_object, name_list, object_of, world_matrix
 from ._scene import merge_by_distance, mesh_arrays, purge_orphans, recalc_normals, remove_object
 
 __all__ = ["delete_all", "delete_obj", "change_origin", "join_obj", "get_faces", "recalculate_normals", "curve2mesh"]

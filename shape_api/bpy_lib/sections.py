@@ -9,8 +9,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from ._args import fail, positive, vector
-from ._ops import count
+from ._args import count, fail, positive, vector
 from ._scene import add_modifier, convert_to_mesh, remove_object
 from .curves import round_path
 from .geometry_math import get_bezier_points_by_angles, quaternion, turn_z

@@ -9,8 +9,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from ._args import fail, vector
-from ._ops import count, number
+from ._args import count, fail, number, vector
 from ._scene import bake_transform, new_object
 from .geometry_math import quaternion
 from .modifiers import solidify, subsurf
