@@ -12,7 +12,8 @@ from inference.synthesis import meshes
 from inference.synthesis.codegen import HEADER, IDENTITY, L, N, P, Part, Similarity, call, fmt_number, render_script
 from inference.synthesis.parts import FAMILIES
 from inference.synthesis.pipeline import SynthesisError, draft, executor_runner, synthesize
-from inference.synthesis.sampling import orientation, quat_matrix
+from inference.synthesis.sampling import orientation
+from shape_api.transform.rotations import quat_to_matrix
 
 POINTS = 1024
 
@@ -88,7 +89,7 @@ def test_primitive_draws_follow_the_paper_distribution():
         kinds.add(c.args["primitive_type"])
         scale = np.asarray(c.args["scale"].value)
         ratios.append(np.log10(scale.max() / scale.min()))
-        axes.append(quat_matrix(c.args["rotation"]) @ [0.0, 0.0, 1.0])
+        axes.append(quat_to_matrix(c.args["rotation"]) @ [0.0, 0.0, 1.0])
     assert kinds == {"cube", "cylinder", "uv_sphere", "cone", "torus"}
     assert max(ratios) > 3.0 and np.median(ratios) > 1.0
     axes = np.array(axes)
@@ -129,7 +130,7 @@ def test_array_covers_line_bend_path_and_grid():
 def test_orientation_turns_z_onto_the_given_axis():
     rng = np.random.default_rng(3)
     axis = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
-    assert np.allclose(quat_matrix(orientation(rng, axis)) @ [0, 0, 1], axis)
+    assert np.allclose(quat_to_matrix(orientation(rng, axis)) @ [0, 0, 1], axis)
 
 
 def _flaky(rng: np.random.Generator) -> Part:

@@ -44,14 +44,6 @@ def orientation(rng: np.random.Generator, axis: np.ndarray | None = None) -> np.
     return quat_multiply(align(Z, d), axis_angle(Z, rng.uniform(0, 2 * np.pi)))
 
 
-def quat_matrix(q: np.ndarray) -> np.ndarray:
-    """The 3x3 rotation matrix of a [w, x, y, z] quaternion (normalised first, like Blender)."""
-    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
 # Local +Z turned onto world +Y: the "upright" orientation of a cylinder in the Y-up scripts.
 UPRIGHT = axis_angle([1.0, 0.0, 0.0], -np.pi / 2)
 

@@ -8,7 +8,8 @@ import numpy as np
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.primitive import KINDS, primitive_call
 from inference.synthesis.parts.translation import walk
-from inference.synthesis.sampling import orientation, quat_matrix
+from inference.synthesis.sampling import orientation
+from shape_api.transform.rotations import quat_to_matrix
 
 LAYOUTS = ("line", "bend", "path", "grid")
 
@@ -24,7 +25,7 @@ def generate(rng: np.random.Generator) -> Part:
     layout = LAYOUTS[rng.integers(len(LAYOUTS))]
     calls, radius = _element(rng)
     quat = orientation(rng)
-    frame = quat_matrix(quat)
+    frame = quat_to_matrix(quat)
     step = radius * rng.uniform(1.0, 3.0)
     if layout == "grid":
         counts = rng.integers(2, 6, 2)

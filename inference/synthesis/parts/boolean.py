@@ -8,7 +8,8 @@ import numpy as np
 from inference.synthesis.codegen import N, P, Part, call
 from inference.synthesis.parts.primitive import KINDS, primitive_call
 from inference.synthesis.parts.sections import profile
-from inference.synthesis.sampling import direction, orientation, quat_matrix
+from inference.synthesis.sampling import direction, orientation
+from shape_api.transform.rotations import quat_to_matrix
 
 PLACEMENTS = ("hole", "indent", "union", "intersect", "groove")
 OPERATION = {"hole": "DIFFERENCE", "indent": "DIFFERENCE", "groove": "DIFFERENCE", "union": "UNION",
@@ -16,7 +17,7 @@ OPERATION = {"hole": "DIFFERENCE", "indent": "DIFFERENCE", "groove": "DIFFERENCE
 
 def _operand(rng: np.random.Generator, how: str, name: N, q: np.ndarray, scale: np.ndarray) -> list:
     """Calls making operand ``name`` placed against a base of half-extents ``scale`` turned by ``q``."""
-    frame = quat_matrix(q)
+    frame = quat_to_matrix(q)
     small = float(scale.min())
     if how == "hole":
         axis = frame[:, rng.integers(3)] if rng.random() < 0.7 else direction(rng)

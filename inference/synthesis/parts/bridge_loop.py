@@ -8,7 +8,8 @@ import numpy as np
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.sections import blob
 from inference.synthesis.parts.translation import walk
-from inference.synthesis.sampling import align, axis_angle, quat_matrix, quat_multiply
+from inference.synthesis.sampling import align, axis_angle, quat_multiply
+from shape_api.transform.rotations import quat_to_matrix
 
 LOOPS = ("circle", "ellipse", "polygon", "quad", "bezier")
 INTERPOLATION = ("PATH", "LINEAR", "SURFACE")
@@ -28,10 +29,10 @@ def _loop(rng: np.random.Generator, kind: str, name: N, centre: np.ndarray, q: n
     if kind == "quad":
         w, h = size * rng.uniform(0.6, 1.2, 2)
         local = np.array([[-w, -h, 0], [w, -h, 0], [w, h, 0], [-w, h, 0]])
-        return [call("create_quad", name=name, control_points=P(local @ quat_matrix(q).T + centre))]
+        return [call("create_quad", name=name, control_points=P(local @ quat_to_matrix(q).T + centre))]
     knots = int(rng.integers(4, 7))
     local = blob(rng, size, knots)
-    return [call("create_curve", name=name, control_points=P(local @ quat_matrix(q).T + centre),
+    return [call("create_curve", name=name, control_points=P(local @ quat_to_matrix(q).T + centre),
                  handle_type=[0] * (2 * knots), closed=True)]
 
 

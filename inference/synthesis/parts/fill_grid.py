@@ -7,7 +7,8 @@ import numpy as np
 
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.sections import blob
-from inference.synthesis.sampling import orientation, quat_matrix
+from inference.synthesis.sampling import orientation
+from shape_api.transform.rotations import quat_to_matrix
 
 
 def generate(rng: np.random.Generator) -> Part:
@@ -20,7 +21,7 @@ def generate(rng: np.random.Generator) -> Part:
         knots = int(rng.integers(4, 9)) if style == 1 else 2 * int(rng.integers(2, 5))
         outline = blob(rng, 1.0, knots)
     codes = [0 if style != 2 else 1] * (2 * knots)
-    pts = outline @ quat_matrix(orientation(rng)).T
+    pts = outline @ quat_to_matrix(orientation(rng)).T
     thickness = float(rng.uniform(0.02, 0.12)) if rng.random() < 0.8 else 0.0
     args = {"thickness": L(thickness)} if thickness else {}
     return Part("panel", [call("create_curve", name=N(), control_points=P(pts), handle_type=codes, closed=True),

@@ -7,7 +7,8 @@ import numpy as np
 
 from inference.synthesis.codegen import L, N, P, Part, call
 from inference.synthesis.parts.sections import CLOSED, OUTLINES, SECTIONS, arc_points, outline, profile
-from inference.synthesis.sampling import direction, orientation, quat_matrix
+from inference.synthesis.sampling import direction, orientation
+from shape_api.transform.rotations import quat_to_matrix
 
 TRAJECTORIES = ("line", "polyline", "circle", "arc", "rectangle", "bezier")
 REVOLVE_SHARE = 1 / 7
@@ -46,7 +47,7 @@ def sweep(rng: np.random.Generator, section: str, trajectory: str) -> list:
                     handle_type=handles, **caps_and_thickness(rng, section, size), **extra)
     elif trajectory == "arc":
         radius, span = rng.uniform(0.4, 1.0), rng.uniform(np.pi / 3, 1.7 * np.pi)
-        pts = arc_points(radius, span, rng.uniform(0, 2 * np.pi)) @ quat_matrix(orientation(rng)).T
+        pts = arc_points(radius, span, rng.uniform(0, 2 * np.pi)) @ quat_to_matrix(orientation(rng)).T
         size = radius * rng.uniform(0.05, 0.25)
         path = call("create_arc_by_3Dpoints", name=N(), profile_name=prof, control_points=P(pts),
                     points_radius=[round(float(r), 2) for r in rng.uniform(0.5, 1.5, 2)],
