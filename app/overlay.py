@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.metrics import chamfer_distance, point_to_mesh_distance
+from inference.metrics import chamfer_distance, point_to_mesh_distance, surface_area
 from inference.pointcloud import sample_surface
 
 
@@ -22,15 +22,10 @@ class Comparison:
     chamfer: dict[str, float]  # per part: Chamfer distance between it and the input points nearest to it
 
 
-def _area(vertices: np.ndarray, faces: np.ndarray) -> float:
-    tri = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)]
-    return float(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum() / 2)
-
-
 def compare(points: np.ndarray, parts: dict[str, tuple[np.ndarray, np.ndarray]], samples: int = 60000,
             candidates: int = 8, seed: int = 0) -> Comparison:
     """Distances from ``points`` to the parts, the nearest part per point, and per-part Chamfer distances."""
-    areas = {n: _area(v, f) for n, (v, f) in parts.items() if len(f)}
+    areas = {n: surface_area(v, f) for n, (v, f) in parts.items() if len(f)}
     names = [n for n, a in areas.items() if a > 0]
     if not names:
         raise ValueError("compare(): no part with surface area to compare against")

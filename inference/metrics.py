@@ -16,6 +16,14 @@ from inference.pointcloud import sample_surface
 Shape = Any
 
 
+def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
+    """Total area of a triangle mesh (0 for no faces)."""
+    if len(faces) == 0:
+        return 0.0
+    tri = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)]
+    return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
+
+
 def chamfer_distance(a: np.ndarray, b: np.ndarray) -> float:
     """L2 Chamfer distance: mean squared nearest-neighbour distance a->b plus b->a."""
     a = _points("chamfer_distance", "a", a)
@@ -268,8 +276,7 @@ def _surface_occupancy(vertices: np.ndarray, faces: np.ndarray | None, grid: tup
     low, cell, dims = grid
     points = vertices
     if faces is not None:
-        tri = vertices[faces]
-        area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
+        area = surface_area(vertices, faces)
         if area > 0:
             n = int(np.clip(np.ceil(16 * area / cell ** 2), 20_000, 2_000_000))
             samples, _ = sample_surface(vertices, faces, n, seed=0, normals=False)

@@ -16,7 +16,7 @@ import pytest
 import trimesh
 
 import shape_api.bpy_lib as bpy_lib
-from inference.metrics import chamfer_distance, point_to_mesh_distance
+from inference.metrics import chamfer_distance, point_to_mesh_distance, surface_area
 from inference.pointcloud import sample_surface
 from shape_api.bpy_lib._scene import mesh_arrays
 
@@ -74,16 +74,11 @@ def rigid_registration(ours: Meshes, ref: Meshes) -> tuple[np.ndarray, np.ndarra
     return rot, cb - rot @ ca
 
 
-def area(vertices: np.ndarray, faces: np.ndarray) -> float:
-    tri = vertices[faces]
-    return float(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum() / 2)
-
-
 def normalized_cd(ours: tuple[np.ndarray, np.ndarray], ref: tuple[np.ndarray, np.ndarray]) -> tuple[float, int]:
     """L2 Chamfer distance after mapping both by the reference bbox (centre 0, longest side 1), and the sample size."""
     low, high = ref[0].min(axis=0), ref[0].max(axis=0)
     centre, scale = (low + high) / 2.0, 1.0 / float(np.max(high - low))
-    normalized_area = area(*ref) * scale ** 2
+    normalized_area = surface_area(*ref) * scale ** 2
     n = int(min(MAX_SAMPLES, max(10_000, 2 * normalized_area / (np.pi * NOISE_FLOOR))))
     a, _ = sample_surface(*ours, n, seed=1, normals=False)
     b, _ = sample_surface(*ref, n, seed=2, normals=False)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from inference.metrics import chamfer_distance
+from inference.metrics import chamfer_distance, surface_area
 from inference.pointcloud import sample_surface
 from inference.synthesis import meshes
 from inference.synthesis.codegen import HEADER, IDENTITY, L, N, P, Part, Similarity, call, fmt_number, render_script
@@ -57,7 +57,7 @@ def test_family_sample_is_valid_normalised_and_rebuilds_its_cloud(family, sample
         assert 0.97 <= float(np.max(hi - lo)) <= 2.0 + 1e-2
         assert sample.points.shape == (POINTS, 3) and sample.points.dtype == np.float32
         assert np.allclose(np.linalg.norm(sample.normals, axis=1), 1.0, atol=1e-3)
-        assert meshes.area(sample.vertices, sample.faces) > 1e-6
+        assert surface_area(sample.vertices, sample.faces) > 1e-6
         assert sample.code.startswith(HEADER) and len(sample.part_names) == 1
     # The stored code, run again, gives the same surface: same-seed sampling reproduces the cloud.
     sample = samples[(family, 11)]

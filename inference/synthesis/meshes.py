@@ -6,6 +6,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from inference.metrics import surface_area
+
 MIN_AREA = 1e-8
 
 
@@ -35,13 +37,6 @@ def merge(parts: Mapping[str, object], names: Sequence[str]) -> tuple[np.ndarray
     return np.concatenate(verts), np.concatenate(faces).astype(np.int32)
 
 
-def area(vertices: np.ndarray, faces: np.ndarray) -> float:
-    if len(faces) == 0:
-        return 0.0
-    tri = np.asarray(vertices, dtype=np.float64)[faces]
-    return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
-
-
 def bbox(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     v = np.asarray(vertices, dtype=np.float64)
     return v.min(axis=0), v.max(axis=0)
@@ -59,6 +54,6 @@ def problem(parts: Mapping[str, object], names: Sequence[str]) -> str | None:
         v, f = np.asarray(parts[name].vertices), np.asarray(parts[name].faces)
         if len(f) == 0 or not np.all(np.isfinite(v)):
             return f"part {name!r} has no faces or non-finite vertices"
-        if area(v, f) < MIN_AREA:
+        if surface_area(v, f) < MIN_AREA:
             return f"part {name!r} has (near) zero area"
     return None
