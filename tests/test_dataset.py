@@ -131,6 +131,16 @@ def test_foreign_generator_version_is_refused(tmp_path, parts_dir):
         dataset.read_table(tmp_path)
 
 
+def test_version_1_0_shards_are_read_but_not_appended_to(tmp_path, parts_dir):
+    table = pq.read_table(parts_dir / "parts-fork-00000.parquet").drop_columns(["part_ids"])
+    pq.write_table(table.replace_schema_metadata({"generator_version": "1.0"}),
+                   tmp_path / "parts-fork-00000.parquet")
+    rows = list(dataset.iter_rows(tmp_path))
+    assert len(rows) == table.num_rows and rows[0]["part_ids"].shape == (0,)
+    with pytest.raises(dataset.DatasetError, match="version 1.0.*write into a new folder"):
+        dataset.shard_ids(tmp_path / "parts-fork-00000.parquet")
+
+
 def test_bad_requests_name_the_problem():
     with pytest.raises(dataset.DatasetError, match="unknown family 'teapot'"):
         dataset.resolve_names("part", "teapot")

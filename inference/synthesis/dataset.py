@@ -24,6 +24,8 @@ from inference.synthesis.pipeline import KINDS, Sample, Synth, SynthesisError, g
 from shape_api.atomic import atomic_path, write_text
 
 GENERATOR_VERSION = "1.1"  # 1.1: per-point part_ids
+# Versions whose shards can still be read (1.0 lacks part_ids); only this version's shards can be appended to.
+READABLE_VERSIONS = ("1.0", GENERATOR_VERSION)
 SHARD_SIZE = 2000
 SPLITS = (("train", 70), ("val", 15), ("test", 15))
 INDEX = "index.json"
@@ -125,17 +127,19 @@ def write_shard(path: Path, table: pa.Table) -> None:
         pq.write_table(table, temp, compression="zstd")
 
 
-def shard_ids(path: Path) -> list[str]:
-    """The ids a finished shard holds; DatasetError if it is unreadable or from another generator version."""
+def shard_ids(path: Path, versions: Sequence[str] = (GENERATOR_VERSION,)) -> list[str]:
+    """The ids a finished shard holds; DatasetError if it is unreadable or written by a generator version
+    not in ``versions`` (by default only this one, as appending needs)."""
     try:
         meta = pq.read_schema(path).metadata or {}
         version = meta.get(b"generator_version", b"?").decode()
         ids = pq.read_table(path, columns=["id"]).column("id").to_pylist()
     except (OSError, pa.ArrowException) as exc:
         raise DatasetError(f"{path}: not a readable dataset shard ({exc}); delete it to regenerate") from exc
-    if version != GENERATOR_VERSION:
+    if version not in versions:
+        advice = "write into a new folder" if versions == (GENERATOR_VERSION,) else "regenerate it"
         raise DatasetError(f"{path}: written by generator version {version}, this is {GENERATOR_VERSION}; "
-                           "write into a new folder")
+                           f"{advice}")
     return ids
 
 
@@ -217,7 +221,7 @@ def read_table(folder: str | Path, columns: Sequence[str] | None = None, kind: s
         raise DatasetError(f"{folder}: no dataset shards (*.parquet) found")
     tables = []
     for path in paths:
-        shard_ids(path)
+        shard_ids(path, READABLE_VERSIONS)
         names = pq.read_schema(path).names
         tables.append(pq.read_table(path, columns=[c for c in columns if c in names] if columns else None))
     return pa.concat_tables(tables, promote_options="default")
@@ -229,5 +233,5 @@ def iter_rows(folder: str | Path, kind: str | None = None) -> Iterator[dict]:
         for row in batch.to_pylist():
             row["points"] = np.asarray(row["points"], np.float32).reshape(-1, 3)
             row["normals"] = np.asarray(row["normals"], np.float32).reshape(-1, 3)
-            row["part_ids"] = np.asarray(row["part_ids"], np.int32)
+            row["part_ids"] = np.asarray(row.get("part_ids") or [], np.int32)
             yield row
