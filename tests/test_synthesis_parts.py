@@ -9,11 +9,12 @@ import pytest
 from inference.metrics import chamfer_distance, surface_area
 from inference.pointcloud import sample_surface
 from inference.synthesis import meshes
-from inference.synthesis.codegen import HEADER, IDENTITY, L, N, P, PartCalls, Placement, call, fmt_number, render_script
+from inference.synthesis.codegen import HEADER, IDENTITY, L, N, P, PartCalls, Placement, call, render_script
 from inference.synthesis.parts import FAMILIES
 from inference.synthesis.pipeline import SynthesisError, draft, executor_runner, synthesize
 from inference.synthesis.sampling import orientation
 from shape_api.executor.result import canonical_faces, merge_parts
+from shape_api.program import format_number
 from shape_api.transform.rotations import quat_to_matrix
 
 POINTS = 1024
@@ -27,14 +28,14 @@ def samples(executor):
     return {job: s for job, s in zip(jobs, out, strict=True)}
 
 
-def test_fmt_number_matches_script_style():
-    assert fmt_number(0.1234567) == "0.123"
-    assert fmt_number(-0.0001) == "-0.0001"
-    assert fmt_number(-0.0) == "0.0"
-    assert fmt_number(0.004567) == "0.00457"
-    assert fmt_number(12.0) == "12.0"
+def test_format_number_matches_script_style():
+    assert format_number(0.1234567) == "0.123"
+    assert format_number(-0.0001) == "-0.0001"
+    assert format_number(-0.0) == "0.0"
+    assert format_number(0.004567) == "0.00457"
+    assert format_number(12.0) == "12.0"
     with pytest.raises(ValueError, match="non-finite"):
-        fmt_number(float("nan"))
+        format_number(float("nan"))
 
 
 def test_render_applies_similarity_to_tagged_values_only():

@@ -14,15 +14,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from shape_api.program import HEADER, format_number, format_value, part_name, render_program
+from shape_api.program import HEADER, format_value, part_name, render_program
 
-__all__ = ["HEADER", "DIGITS", "P", "L", "N", "Placement", "IDENTITY", "Call", "call", "PartCalls", "fmt_number",
-           "fmt_value", "resolve", "render_call", "render_part", "render_script", "part_names"]
+__all__ = ["HEADER", "DIGITS", "P", "L", "N", "Placement", "IDENTITY", "Call", "call", "PartCalls", "resolve",
+           "render_call", "render_part", "render_script", "part_names"]
 
 DIGITS = 3
-# The scripts' number style (``shape_api.program.format_number``'s default "short" style), under codegen's names.
-fmt_number = format_number
-fmt_value = format_value
 
 
 @dataclass(frozen=True)
@@ -97,7 +94,7 @@ def resolve(value: object, sim: Placement, name: str, index: int) -> object:
 
 
 def render_call(c: Call, sim: Placement, name: str, index: int, digits: int = DIGITS) -> str:
-    args = ", ".join(f"{k}={fmt_value(resolve(v, sim, name, index), digits)}" for k, v in c.args.items())
+    args = ", ".join(f"{k}={format_value(resolve(v, sim, name, index), digits)}" for k, v in c.args.items())
     return f"{c.func}({args})"
 
 
