@@ -24,7 +24,8 @@ _PURE_MODULES = frozenset({"math"})
 
 
 @dataclass(frozen=True)
-class Statement:
+class StatementFootprint:
+    """One top-level statement as incremental execution sees it: its source key and the objects it names."""
     index: int
     key: str
     prelude: bool
@@ -33,7 +34,7 @@ class Statement:
 
 @dataclass(frozen=True)
 class Analysis:
-    statements: tuple[Statement, ...]
+    statements: tuple[StatementFootprint, ...]
     reason: str | None = None
 
     @property
@@ -45,7 +46,7 @@ class Analysis:
         return tuple(s.key for s in self.statements if s.prelude)
 
     @property
-    def body(self) -> tuple[Statement, ...]:
+    def body(self) -> tuple[StatementFootprint, ...]:
         return tuple(s for s in self.statements if not s.prelude)
 
 
@@ -63,7 +64,7 @@ def analyse(tree: ast.Module, source: str | None = None) -> Analysis:
     while editing); without it, by their AST dump.
     """
     keys = statement_texts(tree, source) if source is not None else [ast.dump(node) for node in tree.body]
-    statements: list[Statement] = []
+    statements: list[StatementFootprint] = []
     seen_body = False
     for index, (node, key) in enumerate(zip(tree.body, keys, strict=True)):
         outcome = _MEMO.get(key, lambda node=node: _classify_or_reason(node)) if source is not None \
@@ -74,7 +75,7 @@ def analyse(tree: ast.Module, source: str | None = None) -> Analysis:
         if prelude and seen_body and not isinstance(node, ast.Import | ast.ImportFrom):
             return Analysis(tuple(statements), f"line {node.lineno}: {RESET_FUNCTION}() after scene statements")
         seen_body = seen_body or not prelude
-        statements.append(Statement(index, key, prelude, names))
+        statements.append(StatementFootprint(index, key, prelude, names))
     return Analysis(tuple(statements))
 
 
@@ -205,7 +206,7 @@ def plan_update(baseline: Baseline, new: Analysis) -> Plan | None:
             pairs[new_body[block.b + k].index] = old_body[block.a + k].index
     matched_old = set(pairs.values())
 
-    def old_names(s: Statement) -> set[str]:
+    def old_names(s: StatementFootprint) -> set[str]:
         return set(s.names) | {base_name(n) for n in baseline.created.get(s.index, ())}
 
     stale = {s.index for s in old_body if s.index not in matched_old}
