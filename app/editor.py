@@ -42,8 +42,9 @@ _BACK = "#1e2127"
 
 
 class CodeEditor(ScintillaEdit):
-    """``text_edited`` fires on every change of the text; ``cursor_moved(line)`` when the caret or selection
-    moves; ``files_dropped(paths)`` when files are dropped on it."""
+    """``text_edited`` fires on every change of the text (``programmatic`` is True while the change is the
+    studio's own: a loaded file, a customizer value, not the user's typing); ``cursor_moved(line)`` when the caret
+    or selection moves; ``files_dropped(paths)`` when files are dropped on it."""
 
     text_edited = Signal()
     cursor_moved = Signal(int)
@@ -53,6 +54,7 @@ class CodeEditor(ScintillaEdit):
         super().__init__(parent)
         self.signatures = signatures if signatures is not None else completion.api_signatures()
         self._last_line = -1
+        self.programmatic = False
         self._error_line: int | None = None
         self._tip_call: str | None = None  # the function whose call tip is showing
         self.tip_anchor = -1  # where it is shown
@@ -155,6 +157,25 @@ class CodeEditor(ScintillaEdit):
         self.wrap_action.toggled.connect(self.set_word_wrap)
         return [self.wrap_action]
 
+    def edit_actions(self, owner, find_bar) -> list[QAction]:
+        """The Edit menu: undo/redo of the script, find/replace in ``find_bar``, completion."""
+        # With the shortcut on the action, Ctrl+Z undoes the script's last change wherever the focus is
+        # (after a slider drag it is on the slider); text fields such as spin boxes keep their own undo.
+        entries = (("&Undo", self.undo, QKeySequence.StandardKey.Undo),
+                   ("&Redo", self.redo, QKeySequence.StandardKey.Redo),
+                   ("&Find…", lambda: find_bar.open(False), QKeySequence.StandardKey.Find),
+                   ("&Replace…", lambda: find_bar.open(True), "Ctrl+H"),
+                   ("Find &next", find_bar.find, QKeySequence.StandardKey.FindNext),
+                   ("&Complete", self.show_completions, None))
+        actions = []
+        for text, slot, shortcut in entries:
+            action = QAction(text, owner)
+            if shortcut is not None:
+                action.setShortcut(QKeySequence(shortcut))
+            action.triggered.connect(lambda _=False, slot=slot: slot())
+            actions.append(action)
+        return actions
+
     def set_word_wrap(self, on: bool) -> None:
         self.setWrapMode(1 if on else 0)  # SC_WRAP_WORD / SC_WRAP_NONE
         self.setWrapIndentMode(1)  # continuation lines indented like their line (SC_WRAPINDENT_SAME)
@@ -164,18 +185,26 @@ class CodeEditor(ScintillaEdit):
         return bytes(self.textRange(0, self.length())).decode("utf-8")
 
     def set_text(self, text: str) -> None:
-        """Replace the buffer (not undoable) and mark it unmodified."""
-        self.setText(text)
+        """Replace the buffer (not undoable, a programmatic change) and mark it unmodified."""
+        self.programmatic = True
+        try:
+            self.setText(text)
+        finally:
+            self.programmatic = False
         self.emptyUndoBuffer()
         self.setSavePoint()
         self.gotoPos(0)
 
-    def replace_range(self, start: int, end: int, text: str) -> None:
+    def replace_range(self, start: int, end: int, text: str, programmatic: bool = False) -> None:
         """Replace bytes ``start:end`` by ``text`` as one undo step, keeping the caret where it was."""
         caret = self.currentPos()
         self.beginUndoAction()
         self.setTargetRange(start, end)
-        self.replaceTarget(len(text.encode("utf-8")), text)
+        self.programmatic = programmatic
+        try:
+            self.replaceTarget(len(text.encode("utf-8")), text)
+        finally:
+            self.programmatic = False
         self.endUndoAction()
         delta = len(text.encode("utf-8")) - (end - start)
         self.gotoPos(caret + delta if caret > end else min(caret, start + len(text.encode("utf-8"))))

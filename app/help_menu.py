@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from importlib import metadata
 
-from PySide6.QtGui import QAction
-from PySide6.QtWidgets import QMenuBar
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import QMenu, QMenuBar
 
 QUICK_START = """<h3>Quick start</h3>
 <p><b>The panes</b>: <i>Parts / Parameters</i> (the part list — visibility, colour, family and Chamfer distance —
@@ -39,6 +40,17 @@ def shortcuts(menu_bar: QMenuBar) -> list[tuple[str, str, str]]:
 def shortcuts_html(menu_bar: QMenuBar) -> str:
     body = "".join(f"<tr><td>{m}</td><td>{a}</td><td><b>{k}</b></td></tr>" for m, a, k in shortcuts(menu_bar))
     return f"<h3>Keyboard shortcuts</h3><table cellspacing='6'>{body}</table>"
+
+
+def fill_menu(menu: QMenu, menu_bar: QMenuBar, show: Callable[[str, str], None], about: Callable[[], None]) -> None:
+    """The Help menu: Quick start (F1), Keyboard shortcuts (read from ``menu_bar``) and ``about``; ``show(title,
+    html)`` shows a text."""
+    quick = menu.addAction("&Quick start")
+    quick.setShortcut(QKeySequence("F1"))
+    quick.triggered.connect(lambda _=False: show("Quick start", QUICK_START))
+    menu.addAction("&Keyboard shortcuts").triggered.connect(
+        lambda _=False: show("Keyboard shortcuts", shortcuts_html(menu_bar)))
+    menu.addAction("&About").triggered.connect(lambda _=False: about())
 
 
 def versions(blender: str | None) -> dict[str, str]:

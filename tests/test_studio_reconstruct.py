@@ -149,7 +149,7 @@ def test_alternative_swaps_exactly_one_block_and_undo_restores(window, qtbot):
     alternatives.chooser = pick_second
     try:
         with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
-            window.show_alternatives(next(n for n in window.parts if n.startswith(part.name)))
+            window.reconstructor.show_alternatives(next(n for n in window.parts if n.startswith(part.name)))
     finally:
         alternatives.chooser = None
     (name, candidates, meshes), rows = offered

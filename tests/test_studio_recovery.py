@@ -30,7 +30,7 @@ CRASHING_STUDIO = textwrap.dedent("""
     w.show()
     w.start(sys.argv[1])
     w.editor.insertText(0, "# unsaved edit\\n")
-    w.autosave()
+    w.files.autosave()
     print("AUTOSAVED", flush=True)
     app.exec()
 """)
@@ -154,11 +154,11 @@ def test_layout_toggles_and_recent_files_persist_between_runs(home, answers, stu
 def test_autosave_keeps_only_unsaved_edits(home, studio):
     win = studio()
     win.load_script_text(SCRIPT, None)
-    win.autosave()
+    win.files.autosave()
     assert not win.store.buffer_path.exists()  # nothing unsaved: a crash now offers nothing
     win.editor.insertText(0, "# edit\n")
-    win.autosave()
+    win.files.autosave()
     assert win.store.buffer_path.read_text(encoding="utf-8") == "# edit\n" + SCRIPT
     win.editor.undo()  # back at the save point
-    win.autosave()
+    win.files.autosave()
     assert not win.store.buffer_path.exists()

@@ -92,6 +92,29 @@ def _bounds(part) -> np.ndarray:
     return np.stack([part.vertices.min(axis=0), part.vertices.max(axis=0)])
 
 
+def _on_screen(view, points: np.ndarray) -> bool:
+    """Whether every one of ``points`` projects inside ``view``'s viewport."""
+    renderer = view.renderer
+    width, height = renderer.GetSize()
+    for point in np.asarray(points, dtype=float):
+        renderer.SetWorldPoint(*point, 1.0)
+        renderer.WorldToDisplay()
+        x, y, _ = renderer.GetDisplayPoint()
+        if not (0 <= x <= width and 0 <= y <= height):
+            return False
+    return True
+
+
+def _corners(points: np.ndarray) -> np.ndarray:
+    low, high = np.min(points, axis=0), np.max(points, axis=0)
+    return np.array([[(low, high)[i][0], (low, high)[j][1], (low, high)[k][2]]
+                     for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+
+
+def _all_vertices(window) -> np.ndarray:
+    return np.concatenate([p.vertices for p in window.parts.values()])
+
+
 def test_demo_opens_with_three_panes_showing_content(window, qtbot):
     _restore_demo(window, qtbot)
     assert len(window.parts) >= 10
@@ -133,13 +156,40 @@ def test_dropping_files_opens_them(window, qtbot, tmp_path):
                        Qt.KeyboardModifier.NoModifier)
     window.editor.dropEvent(event)  # files dropped on the editor open instead of being pasted as text
     assert window.points_path == cloud and len(window.point_view.points) == 500
-    # The new cloud is framed, though the camera is shared with the part view.
+    # The new cloud is framed together with the parts (one camera, one framing): the offset is in sight.
     assert window.part_view.renderer.GetActiveCamera() is window.point_view.renderer.GetActiveCamera()
-    assert np.allclose(window.point_view.camera.focal_point, far.min(0) / 2 + far.max(0) / 2, atol=0.5)
+    both = np.concatenate([far, _all_vertices(window)])
+    assert np.allclose(window.point_view.camera.focal_point, both.min(0) / 2 + both.max(0) / 2, atol=0.5)
+    for view in (window.point_view, window.part_view):
+        assert _on_screen(view, _corners(far)) and _on_screen(view, _corners(_all_vertices(window)))
     assert window.editor.text() == DEMO_SCRIPT.read_text(encoding="utf-8")
     assert window.open_points(window.recent_points.paths()[1])  # back to the demo cloud, from the recent list
     assert len(window.point_view.points) == 16384
     assert np.allclose(window.point_view.camera.focal_point, window.point_view.points.mean(0), atol=0.3)
+
+
+def test_both_views_frame_points_and_parts_together_so_an_offset_shows(window, qtbot, tmp_path):
+    from app.demo import DEMO_POINTS
+    from inference.pointcloud import PointCloud, load_points, save_points
+
+    _restore_demo(window, qtbot)
+    shifted = tmp_path / "shifted.npz"
+    points = load_points(DEMO_POINTS).points + np.array([1.5, 0.0, 0.0], dtype=np.float32)
+    save_points(shifted, PointCloud(points))
+    assert window.open_points(shifted)
+    assert window.point_view.renderer.GetActiveCamera() is window.part_view.renderer.GetActiveCamera()
+    for view in (window.point_view, window.part_view):  # the input beside the program, in both views
+        assert _on_screen(view, _corners(points)) and _on_screen(view, _corners(_all_vertices(window)))
+    # Unlinked cameras still get one framing: Reset views puts both on the bounds of both datasets.
+    window.link_action.setChecked(False)
+    window.point_view.camera.zoom(3.0)
+    window.views.reset_action.trigger()
+    first, second = window.point_view.camera, window.part_view.camera
+    assert first is not second
+    for attribute in ("position", "focal_point", "up", "view_angle"):
+        assert np.allclose(getattr(first, attribute), getattr(second, attribute), atol=1e-6), attribute
+    window.link_action.setChecked(True)
+    assert window.open_points(DEMO_POINTS)
 
 
 def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
@@ -412,7 +462,7 @@ def test_export_every_format_round_trips(window, qtbot, tmp_path):
 
     def export(options: ExportOptions) -> list:
         got = []
-        window.export(options, lambda paths, error: got.append((paths, error)))
+        window.files.export(options, lambda paths, error: got.append((paths, error)))
         qtbot.waitUntil(lambda: bool(got), timeout=RUN_TIMEOUT_MS)
         assert got[0][1] is None, got[0][1]
         return got[0][0]
@@ -449,7 +499,7 @@ def test_export_every_format_round_trips(window, qtbot, tmp_path):
     assert "cushion_9" not in names and "seat_1" in names
     (blend,) = export(ExportOptions(tmp_path / "chair.blend"))
     assert blend.read_bytes()[:7] == b"BLENDER"
-    shot = window.screenshot(tmp_path / "view.png")
+    shot = window.files.screenshot(tmp_path / "view.png")
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -468,7 +518,7 @@ def test_open_save_and_unsaved_prompt(window, answers, qtbot, tmp_path):
     path = tmp_path / "mine.py"
     dialogs.file_handler = lambda mode, title, directory, filters: str(path)
     try:
-        assert window.save_script_as()
+        assert window.files.save_script_as()
     finally:
         dialogs.file_handler = None
     assert path.read_text() == window.editor.text() and not window.is_modified()
@@ -493,9 +543,13 @@ def test_opening_another_script_frames_its_meshes(window, answers, qtbot, tmp_pa
     with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
         assert window.open_script(far)
     assert window.status_parts.text() == "1 part"
-    assert np.allclose(window.part_view.camera.focal_point, (5, 5, 5), atol=0.05)
-    # zoomed onto the small box (0.2 across), not left at the chair's framing (about 10 in this narrow pane)
-    assert window.part_view.camera.distance < 2.5
+    # Framed again, on the box and the chair's points together (one framing for both views): the box is in sight
+    # though it sits far from the points, and the framing is no longer the chair's alone.
+    both = np.concatenate([window.point_view.points, _all_vertices(window)])
+    assert np.allclose(window.part_view.camera.focal_point, both.min(0) / 2 + both.max(0) / 2, atol=0.05)
+    for view in (window.point_view, window.part_view):
+        assert _on_screen(view, _corners(_all_vertices(window)))
+        assert _on_screen(view, _corners(window.point_view.points))
     answers.replies[:] = ["discard"]
     _restore_demo(window, qtbot)
 
@@ -531,7 +585,7 @@ def test_export_dialog_options(window, tmp_path):
     window.settings.setValue("recent/scripts", [])
     try:
         window.recent_points.add(DEMO_POINTS)
-        assert Path(window._last_dir()).resolve() != DEMO_POINTS.parent
+        assert Path(window.files.last_dir()).resolve() != DEMO_POINTS.parent
     finally:
         window.settings.setValue("recent/scripts", saved)
     dialog.deleteLater()
@@ -548,11 +602,11 @@ def test_export_never_overwrites_silently_and_defaults_to_an_edited_name(window,
     got = []
     answers.asked.clear()
     answers.replies[:] = []  # the default answer is the last button: "no"
-    window.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
+    window.files.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
     assert got == [(None, "cancelled")] and target.read_bytes() == b"precious"
     assert answers.asked[-1][1] == "Replace files?" and str(target) in answers.asked[-1][2]
     answers.replies[:] = ["yes"]
-    window.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
+    window.files.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
     qtbot.waitUntil(lambda: len(got) == 2, timeout=RUN_TIMEOUT_MS)
     assert got[1] == ([target], None) and target.read_bytes()[:4] == b"glTF"
 
@@ -569,7 +623,7 @@ def test_code_pane_wrap_outline_and_help(window, answers, qtbot):
     assert labels[0] == "part_1: seat" and "part_13: finial" in labels and len(labels) == 14
     line = window.editor.text().splitlines().index("# part_9: cushion") + 1
     window.outline.setCurrentIndex(labels.index("part_9: cushion"))
-    window._on_outline(labels.index("part_9: cushion"))
+    window.edits.on_outline(labels.index("part_9: cushion"))
     assert window.editor.current_line() == line
     from app import help_menu
 

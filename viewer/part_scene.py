@@ -63,7 +63,7 @@ class PartScene(View3D):
                   colors: dict[str, tuple[float, float, float]], render: bool = True) -> None:
         """Show exactly ``parts``: unchanged meshes keep their actors, changed ones get new geometry.
 
-        The camera is kept after the first non-empty scene.
+        The camera is left as it is: framing is the view pair's (``app.views``), over what both views show.
         """
         parts = {n: (v, f) for n, (v, f) in parts.items() if len(f)}
         self._rebuilt = 0
@@ -93,8 +93,6 @@ class PartScene(View3D):
         self._highlighted &= set(self._actors)
         for name in self._actors:
             self._style(name)
-        if self._actors and not self.camera_set_up:
-            self.view_y_up()
         if render:
             self.render()
 

@@ -20,8 +20,9 @@ class PointScene(View3D):
         self.colors: np.ndarray | None = None
         self.up_label = ""
 
-    def set_points(self, points: np.ndarray, colors: np.ndarray | None = None, frame: bool = True) -> None:
-        """Show ``points``, coloured by height or by ``colors`` ((N, 3) floats in 0..1); ``frame`` re-frames."""
+    def set_points(self, points: np.ndarray, colors: np.ndarray | None = None, render: bool = True) -> None:
+        """Show ``points``, coloured by height or by ``colors`` ((N, 3) floats in 0..1). The camera is left as it
+        is: framing is the view pair's (``app.views``), over what both views show."""
         if self._cloud is not None:
             self.remove_actor(self._cloud, render=False)
             self._cloud = None
@@ -36,11 +37,9 @@ class PointScene(View3D):
             cloud["rgb"] = (np.clip(self.colors, 0, 1) * 255).astype(np.uint8)
             self._cloud = self.add_mesh(cloud, scalars="rgb", rgb=True, point_size=3, name=CLOUD, render=False,
                                         reset_camera=False, pickable=False)
-        # A new cloud is framed even when the camera is shared: it may sit anywhere, at any scale.
-        if frame:
-            self.view_y_up()
-        self.render()
-        self._render_linked()
+        if render:
+            self.render()
+            self._render_linked()
 
     def set_up_label(self, text: str) -> None:
         """Name the up axis (e.g. "up: +Z (suggested)") in the view's corner."""

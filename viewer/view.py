@@ -40,7 +40,6 @@ class View3D(QtInteractor):
         self.iren.add_observer("MouseMoveEvent", lambda *_: self._hover_timer.start())
         self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
         self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
-        self.camera_set_up = False
 
     # camera
     up_axis = "y"  # which axis the views show as up: scripts are Y-up, scans are often Z-up
@@ -53,7 +52,6 @@ class View3D(QtInteractor):
         self.view_vector(front, viewup=tuple(up), render=False)
         self.reset_camera(render=False, bounds=bounds)
         self.reset_camera_clipping_range()
-        self.camera_set_up = True
 
     def content_bounds(self) -> np.ndarray | None:
         """(2, 3) low/high corners of the visible actors, or None when nothing is shown."""

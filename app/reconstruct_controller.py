@@ -1,0 +1,254 @@
+"""Reconstruction in the studio: runs ``inference.reconstruct`` on the session's points in a background job
+(progress, cancel keeping the best verified program), lists parts as they are solved, puts the program in the
+editor as one undo step, and fits single parts again (Refit, Alternatives…, Fit as) replacing only their block.
+
+The engine talks to its own Blender workers through the executor; nothing here imports bpy.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from PySide6.QtCore import QObject, QSettings, Signal
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import QWidget
+
+from app import alternatives, code_blocks
+from app.editor import CodeEditor
+from app.parts_panel import PartsPanel
+from app.reconstruct_panel import ReconstructPanel, engine, rename_part
+from app.runner import Runner
+from app.session import Session, part_body
+from app.views import ViewPair
+from app.workers import Job, JobThread
+from shape_api.program import HEADER
+from viewer.colors import part_color
+
+REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget
+
+
+class ReconstructController(QObject):
+    """Runs reconstructions and part fits (``action`` and :meth:`reconstruct` guard unsaved edits first).
+
+    ``part_solved(part)`` as parts arrive; ``finished(result)`` once the Reconstruction's program (also after a
+    cancel: the best verified program so far) is in the editor and the session; ``failed(message)``;
+    ``candidates_ready(part_name, candidates, mode)`` after a part fit (``refit`` or ``fit_as``);
+    ``message(text)``."""
+
+    part_solved = Signal(object)
+    finished = Signal(object)
+    failed = Signal(str)
+    candidates_ready = Signal(str, object, str)
+    message = Signal(str)
+
+    def __init__(self, host: QWidget, session: Session, settings: QSettings, editor: CodeEditor,
+                 parts_panel: PartsPanel, views: ViewPair, runner: Runner, maybe_save: Callable[[], bool]) -> None:
+        super().__init__(host)
+        self.host, self.session, self.editor, self.parts_panel = host, session, editor, parts_panel
+        self.views, self.runner, self._maybe_save = views, runner, maybe_save
+        self.jobs = JobThread("reconstruct", self)
+        self.panel = ReconstructPanel(settings)
+        self.action = QAction("Reconstruct from &points", self)
+        self.action.setShortcut(QKeySequence("Ctrl+R"))
+        self.action.setToolTip("Turn the input points into a part-by-part program (Ctrl+R)")
+        self.action.triggered.connect(lambda _=False: self.reconstruct())
+        self.job: Job | None = None
+        self.part_solved.connect(self._on_part_solved)
+        self.candidates_ready.connect(self.use_candidates)
+        parts_panel.refit_requested.connect(lambda name: self.fit(name, budget_factor=REFIT_FACTOR))
+        parts_panel.alternatives_requested.connect(self.show_alternatives)
+        parts_panel.fit_as_requested.connect(lambda name, family: self.fit(name, family))
+
+    @property
+    def running(self) -> bool:
+        return self.job is not None
+
+    def available(self) -> bool:
+        return engine() is not None
+
+    # whole object
+    def reconstruct(self) -> bool:
+        """Run ▸ Reconstruct from points: asks about unsaved edits first (the program replaces the script)."""
+        if self.running:
+            self.message.emit("A reconstruction is already running (Cancel it in the status bar).")
+            return False
+        if self.editor.text().strip() and not self._maybe_save():
+            return False
+        if not self.start():
+            return False
+        self.parts_panel.set_parts([], {}, set())
+        self.views.refresh_segmentation()
+        return True
+
+    def start(self) -> bool:
+        """Reconstruct the session's points in the background; False when it cannot start."""
+        module = engine()
+        if module is None:
+            self.message.emit("Reconstruction needs the engine (inference.reconstruct.reconstruct), "
+                              "which is not installed in this build.")
+            return False
+        points = self.session.points
+        if points is None:
+            self.message.emit("Open a point cloud or mesh first (File ▸ Open points or mesh…).")
+            return False
+        if self.running:
+            self.message.emit("A reconstruction is already running.")
+            return False
+        options = self.panel.options()
+        normals = self.session.normals
+        self.session.reconstruction.begin()
+
+        def work(job: Job) -> Any:
+            def progress(stage: str, fraction: float, message: str, part: Any = None) -> None:
+                job.report(stage, fraction, message, part)
+
+            return module.reconstruct(points, normals, up=options.up, budget_s=options.budget_s,
+                                      method=options.method, normalized=options.normalized,
+                                      progress=progress, cancel=job.cancelled)
+
+        self.job = self.jobs.submit(work, self._done, self._progress, name="Reconstruct")
+        self.message.emit(f"Reconstructing {len(points):,} points (up +{options.up.upper()}, "
+                          f"{options.budget_s:.0f} s budget, {options.method})…")
+        return True
+
+    def cancel(self) -> None:
+        if self.job is not None:
+            self.job.cancel()
+
+    def _progress(self, job: Job, stage: str, fraction: float, message: str, part: Any) -> None:
+        state = self.session.reconstruction
+        known = len(state.solved)
+        state.progress(stage, fraction, part)
+        if len(state.solved) > known:
+            self.part_solved.emit(part)
+
+    def _on_part_solved(self, part: Any) -> None:
+        """A part arrived: list it (family, CD) and colour its points in the segmentation view."""
+        session = self.session
+        if part.name not in session.colors:
+            session.colors[part.name] = part_color(len(session.colors))
+        solved = session.reconstruction.solved
+        self.parts_panel.set_parts([p.name for p in solved], session.colors, set())
+        self.parts_panel.set_families({p.name: p.family for p in solved})
+        self.parts_panel.set_chamfer({p.name: p.cd for p in solved})
+        self.views.refresh_segmentation()
+        self.message.emit(f"Reconstructing: {session.reconstruction.status()}")
+
+    def _done(self, result: Any, error: BaseException | None) -> None:
+        cancelled = self.job is not None and self.job.cancelled.is_set()
+        self.job = None
+        self.session.reconstruction.finish(result)
+        if error is not None:
+            self.failed.emit(f"{type(error).__name__}: {error}" if not isinstance(error, ValueError)
+                             else str(error))
+            return
+        self.message.emit(("Cancelled: kept the best verified program so far" if cancelled else "Reconstructed")
+                          + f" — {len(result.parts)} parts, CD {result.cd:.3g}, {result.seconds:.1f} s.")
+        # The program goes into the editor as one undo step; the window runs it.
+        self.editor.replace_range(0, self.editor.length(), result.code)
+        self.session.parse(result.code)
+        self.views.frame_parts = True
+        self.finished.emit(result)
+
+    def show_fit_columns(self) -> None:
+        """Family and (before any overlay) CD per part from the reconstruction, and whether parts can be refit."""
+        state = self.session.reconstruction
+        fitted = {n: state.fit_of(n) for n in self.parts_panel.names}
+        fitted = {n: fit for n, fit in fitted.items() if fit is not None}
+        self.parts_panel.set_families({n: family for n, (family, _cd) in fitted.items()})
+        if not self.session.chamfer:
+            self.parts_panel.set_chamfer({n: cd for n, (_family, cd) in fitted.items()})
+        self.parts_panel.fit_enabled = bool(fitted) and self.available()
+
+    # one part
+    def fit(self, part_name: str, family: str | None = None, budget_factor: float = 1.0) -> bool:
+        """Fit ``part_name``'s points again (optionally forcing ``family``); ``candidates_ready`` follows."""
+        module = engine()
+        points = self.session.points
+        part = self.session.reconstruction.part(part_name)
+        if module is None or points is None or part is None:
+            self.message.emit(f"{part_name} has no points assigned by a reconstruction to fit again.")
+            return False
+        mine = points[np.asarray(part.point_indices, dtype=np.int64)]
+        normals = None if self.session.normals is None else self.session.normals[part.point_indices]
+        options = self.panel.options()
+        count = max(1, len(self.session.reconstruction.result.parts) if self.session.reconstruction.result else 1)
+        budget = max(1.0, options.budget_s / count) * budget_factor
+
+        def work(job: Job) -> Any:
+            return module.fit_part(mine, normals, family=family, budget_s=budget, method=options.method,
+                                   cancel=job.cancelled)
+
+        what = f"Fit {part_name} as {family}" if family else f"Refit {part_name}"
+        mode = "fit_as" if family else "refit"
+        self.jobs.submit(work, lambda value, error: self._fitted(part_name, mode, value, error), name=what)
+        return True
+
+    def _fitted(self, part_name: str, mode: str, candidates: Any, error: BaseException | None) -> None:
+        if error is not None:
+            self.message.emit(f"Fitting {part_name} failed: {error}")
+            return
+        if not candidates:
+            self.message.emit(f"No candidate fits {part_name}.")
+            return
+        self.candidates_ready.emit(part_name, list(candidates), mode)
+
+    def show_alternatives(self, name: str) -> None:
+        """Part ▸ Alternatives…: the engine's candidates for ``name`` with thumbnails; the chosen one replaces
+        only that part's block (one undo step)."""
+        part = self.session.reconstruction.part(name)
+        if part is None or not part.candidates:
+            self.message.emit(f"{name} has no alternatives (it did not come from a reconstruction).")
+            return
+        self.use_candidates(name, list(part.candidates), "choose")
+
+    def use_candidates(self, name: str, candidates: list[Any], mode: str) -> None:
+        """``fit_as``: use the best candidate of the forced family; ``refit``: use it when it beats the part's
+        current fit; ``choose``: let the user pick in the Alternatives dialog."""
+        current = self.session.reconstruction.fit_of(name)
+        if mode == "refit" and current is not None and candidates[0].cd >= current[1]:
+            self.message.emit(f"Refit found nothing better for {name} (best CD {candidates[0].cd:.3g}, "
+                              f"current {current[1]:.3g}).")
+            return
+        if mode in ("refit", "fit_as"):
+            self.replace_part(name, candidates[0])
+            return
+
+        def meshes(executor: Any) -> list[list[tuple[np.ndarray, np.ndarray]]]:
+            out = []
+            for candidate in candidates:
+                result = executor.run(HEADER + candidate.code)  # a candidate is a part body
+                out.append([(p.vertices, p.faces) for p in result.parts.values()] if result.ok else [])
+            executor.run(self.session.good_script or "")  # the worker's scene is the document's again
+            return out
+
+        def show(rendered: Any, error: BaseException | None) -> None:
+            chosen = alternatives.choose(self.host, name, candidates, rendered if error is None else [])
+            if chosen is not None:
+                self.replace_part(name, chosen)
+
+        self.runner.call(meshes, show, name=f"Rendering alternatives for {name}")
+
+    def replace_part(self, name: str, candidate: Any) -> None:
+        """Replace ``name``'s block body by ``candidate``'s program (one undo step); the edit runs it."""
+        text = self.editor.text()
+        try:
+            first, last = self.session.block_body(text, name)
+        except ValueError as exc:
+            self.message.emit(str(exc))
+            return
+        body = part_body(rename_part(candidate.code, code_blocks.base_name(name)))
+        start = self.editor.positionFromLine(first - 1)
+        end = self.editor.lineEndPosition(last - 1) if last >= first else start
+        self.editor.replace_range(start, end, body if last >= first else body + "\n")
+        part = self.session.reconstruction.part(name)
+        if part is not None:
+            self.session.reconstruction.chosen[part.name] = candidate
+        self.message.emit(f"{name}: now {candidate.family} (CD {candidate.cd:.3g}). "
+                          "Ctrl+Z puts the previous one back.")
+
+    def close(self) -> None:
+        self.cancel()
+        self.jobs.close()
