@@ -21,10 +21,12 @@ SLOW_RUN_MS = 600
 
 
 class EditController(QObject):
-    """``message(text)`` for the status bar; ``title_changed`` after an edit (the title shows unsaved changes)."""
+    """``message(text)`` for the status bar; ``title_changed`` after an edit (the title shows unsaved changes);
+    ``blocks_changed`` when a parse found other part blocks than before (the part list's order may change)."""
 
     message = Signal(str)
     title_changed = Signal()
+    blocks_changed = Signal()
 
     def __init__(self, session: Session, editor: CodeEditor, runner: Runner, customizer_panel: CustomizerPanel,
                  parts_panel: PartsPanel, part_view: PartScene, signatures: dict, parent: QObject | None = None
@@ -93,8 +95,11 @@ class EditController(QObject):
             self._parse_now()
 
     def _parse_now(self) -> None:
+        before = self.session.blocks
         if self.session.parse(self.editor.text()):
             self.refresh_outline()
+            if self.session.blocks != before:
+                self.blocks_changed.emit()
 
     # part <-> code
     def select_part(self, name: str) -> None:

@@ -27,7 +27,8 @@ def default_executor_factory(**kwargs: Any) -> Callable[[], Any]:
 
 class Runner(QObject):
     """``result_ready(result, script)`` for the newest script; ``run_failed(message)`` when the executor itself
-    broke; ``about_to_run(script)`` just before a script is handed to the worker."""
+    broke; ``about_to_run(script)`` as a script is handed to the worker (just after it is queued, so what listens,
+    e.g. the autosave, overlaps the run instead of delaying it)."""
 
     result_ready = Signal(object, str)
     run_failed = Signal(str)
@@ -110,10 +111,10 @@ class Runner(QObject):
     def _start(self, generation: int, script: str) -> None:
         self._set_busy(True)
         self.runs_started += 1
-        self.about_to_run.emit(script)
         self.jobs.submit(lambda _job: self._ensure_executor().run(script),
                          lambda result, error: self._on_done(generation, script, result, error), name="run",
                          cancellable=False)
+        self.about_to_run.emit(script)
 
     def _set_busy(self, busy: bool) -> None:
         if busy != self._busy:

@@ -246,6 +246,7 @@ class StudioWindow(QMainWindow):
         for source in (self.edits, self.files, self.overlay, self.reconstructor, self.views):
             source.message.connect(self.message)
         self.edits.title_changed.connect(self._update_title)
+        self.edits.blocks_changed.connect(lambda: self._list_parts(render=True))
         self.files.title_changed.connect(self._update_title)
         self.files.script_loaded.connect(self.edits.refresh_outline)
         self.files.points_loaded.connect(self._on_points_loaded)
@@ -372,7 +373,8 @@ class StudioWindow(QMainWindow):
 
     # results
     def _on_result(self, result: Any, script: str) -> None:
-        self.edits.flush_parse()
+        # The part blocks are not parsed here: a parse still pending runs a moment later (blocks_changed), off the
+        # path from an edit to its pixels; a number edit leaves the blocks as they are.
         self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
         if self.session.take_result(result, script):
             self.editor.clear_error()
@@ -393,14 +395,20 @@ class StudioWindow(QMainWindow):
         if session.parts:
             self.part_stack.setCurrentWidget(self.part_view)
         self.views.show_parts(session.meshes(), session.colors, session.hidden)
-        self.parts_panel.set_parts(session.code_order(list(session.parts)), session.colors, session.hidden)
-        self.reconstructor.show_fit_columns()
-        self.edits.highlight_line(self.editor.current_line(), render=False)
-        self.part_view.render()
+        self._list_parts()
+        self.part_view.render_quick()
         if self.overlay.enabled:
             self.overlay.refresh()
         self.views.refresh_segmentation()
         self.scene_updated.emit()
+
+    def _list_parts(self, render: bool = False) -> None:
+        """The part list in code order with the reconstruction's columns, and the parts of the caret's block
+        outlined."""
+        session = self.session
+        self.parts_panel.set_parts(session.code_order(list(session.parts)), session.colors, session.hidden)
+        self.reconstructor.show_fit_columns()
+        self.edits.highlight_line(self.editor.current_line(), render=render)
 
     def _on_reconstructed(self, result: Any) -> None:
         """The program is in the editor: show its outline and run it."""

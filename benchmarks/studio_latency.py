@@ -3,8 +3,10 @@
 Measured from the editor change to the updated pixels (the part view rendered with the new meshes), for
 the bundled demo (14 parts) and the 22-part armchair of the published size (benchmarks/armchair.py: 87
 lines up to 576 characters, sweeps, bridge loops, revolutions), with the debounce at 0 ms (add the
-debounce, 200 ms by default, for what a typing user sees). Baseline, measured in the same run: the same
-edits executed directly by a non-incremental Executor, without the GUI.
+debounce, 200 ms by default, for what a typing user sees). Baselines, measured in the same run: the same
+edits executed directly by a non-incremental Executor (a full run), and by an incremental one as the studio's
+worker runs them (the floor: what is left above it is the studio's own work — the thread hops, the meshes into
+VTK, the part list, one render).
 
     .venv/bin/python benchmarks/studio_latency.py [--edits 50]
 
@@ -66,10 +68,10 @@ def studio_latencies(script: str, count: int) -> list[float]:
     return times
 
 
-def baseline_latencies(script: str, count: int) -> list[float]:
+def baseline_latencies(script: str, count: int, incremental: bool = False) -> list[float]:
     from shape_api.executor import Executor
 
-    with Executor(incremental=False) as executor:
+    with Executor(incremental=incremental) as executor:
         executor.run(script)
         times = []
         for new, *_ in edits(script, count):
@@ -94,13 +96,19 @@ def main() -> None:
 
     app = QApplication.instance() or QApplication([])
     scripts = {"demo chair (14 parts)": DEMO_SCRIPT.read_text(), "armchair (22 parts)": armchair_script()}
-    print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'full run p50':>13s} {'p95':>8s} {'p50 ratio':>10s}")
+    print(f"load average {os.getloadavg()[0]:.1f} at the start")
+    print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'incremental p50':>16s} {'p95':>8s} "
+          f"{'full run p50':>13s} {'p95':>8s}")
     for label, script in scripts.items():
         studio = np.array(studio_latencies(script, args.edits)) * 1000
+        floor = np.array(baseline_latencies(script, args.edits, incremental=True)) * 1000
         base = np.array(baseline_latencies(script, args.edits)) * 1000
         p50, p95 = np.percentile(studio, [50, 95])
+        f50, f95 = np.percentile(floor, [50, 95])
         b50, b95 = np.percentile(base, [50, 95])
-        print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {b50:11.1f}ms {b95:6.1f}ms {p50 / b50:9.2f}x")
+        print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {f50:14.1f}ms {f95:6.1f}ms {b50:11.1f}ms {b95:6.1f}ms",
+              flush=True)
+    print(f"load average {os.getloadavg()[0]:.1f} at the end")
     del app
 
 

@@ -77,10 +77,13 @@ class PartScene(View3D):
             color = colors.get(name, (0.8, 0.8, 0.8))
             old = self._meshes.get(name)
             if old is None or not (np.array_equal(old[0], vertices) and np.array_equal(old[1], faces)):
-                mesh = as_polydata(vertices, faces)
-                if name in self._actors:
-                    self._actors[name].mapper.dataset = mesh
+                if name in self._actors and np.array_equal(old[1], faces):
+                    # The same triangles moved (a number edited): new points into the existing polydata.
+                    self._actors[name].mapper.dataset.points = np.asarray(vertices, dtype=np.float32)
+                elif name in self._actors:
+                    self._actors[name].mapper.dataset = as_polydata(vertices, faces)
                 else:
+                    mesh = as_polydata(vertices, faces)
                     self._actors[name] = self.add_mesh(mesh, color=color, smooth_shading=False, name=f"part:{name}",
                                                        render=False, reset_camera=False, pickable=True)
                 self._meshes[name] = (vertices, faces)

@@ -13,6 +13,7 @@ from vtkmodules.vtkRenderingCore import vtkPropPicker
 from viewer.colors import BACKGROUND
 
 _CLICK_SLOP = 4  # pixels the mouse may move between press and release for a click
+SETTLE_MS = 500  # after a quick (not anti-aliased) frame, the anti-aliased one follows once this long is quiet
 
 
 class View3D(QtInteractor):
@@ -33,6 +34,8 @@ class View3D(QtInteractor):
         self._hover_timer = QTimer(self, singleShot=True, interval=80)
         self._hover_timer.timeout.connect(self._hover_pick)
         self._hovered = ""
+        self._settle_timer = QTimer(self, singleShot=True, interval=SETTLE_MS)
+        self._settle_timer.timeout.connect(self._settle)
         self._picker = vtkPropPicker()
         self._pickable: dict[int, str] = {}  # id(vtk actor) -> name
         self.iren.add_observer("LeftButtonPressEvent", self._on_press)
@@ -85,6 +88,17 @@ class View3D(QtInteractor):
         if self._linked is not None:
             self._linked.render()
 
+    def render_quick(self) -> None:
+        """Render now without anti-aliasing, and with it once nothing changed for ``SETTLE_MS``: on a software
+        renderer FXAA is about a third of a frame, so an edit's new pixels come that much sooner."""
+        self.renderer.SetUseFXAA(False)
+        self.render()
+        self._settle_timer.start()
+
+    def _settle(self) -> None:
+        self.renderer.SetUseFXAA(True)
+        self.render()
+
     # picking
     def register_pickable(self, actor, name: str) -> None:
         self._pickable[id(actor)] = name
@@ -125,12 +139,14 @@ class View3D(QtInteractor):
 
     # output
     def grab_image(self) -> np.ndarray:
-        """The rendered view as an (H, W, 3) uint8 array."""
-        self.render()
+        """The rendered view as an (H, W, 3) uint8 array (anti-aliased)."""
+        self._settle_timer.stop()
+        self._settle()
         return np.asarray(self.screenshot(return_img=True))
 
     def save_png(self, path: str) -> None:
-        self.render()
+        self._settle_timer.stop()
+        self._settle()
         self.screenshot(path)
 
 
