@@ -198,7 +198,7 @@ class EditController(QObject):
         if replacement == fresh.text:
             return
         self.editor.replace_range(start, end, replacement, programmatic=True)
+        if not self.safe_mode:
+            self.runner.run_now(new_text)  # first: the call's literals are scanned again while Blender works
         if site is not None:
             self.customizer.show_call(customizer.call_at(new_text, site.start, self.signatures))
-        if not self.safe_mode:
-            self.runner.run_now(new_text)

@@ -3,7 +3,9 @@ parts, the selection, the reconstruction's options and state, and the wording of
 
 from __future__ import annotations
 
+import io
 import time
+import tokenize
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -33,6 +35,62 @@ def suggest_up(points: np.ndarray) -> str:
     if middle > 2.0 * max(small, 1e-30):
         return "xyz"[order[0]]
     return "y"
+
+
+_NUMBER_CHARS = frozenset("0123456789.eE+-_jJxXoObBaAcCdDfF")
+
+
+def _common_prefix(a: str, b: str, limit: int) -> int:
+    """Length of the longest common prefix of ``a`` and ``b``, at most ``limit`` (binary search over slices)."""
+    low, high = 0, limit
+    while low < high:
+        mid = (low + high + 1) // 2
+        if a[:mid] == b[:mid]:
+            low = mid
+        else:
+            high = mid - 1
+    return low
+
+
+def _common_suffix(a: str, b: str, limit: int) -> int:
+    low, high = 0, limit
+    while low < high:
+        mid = (low + high + 1) // 2
+        if a[len(a) - mid:] == b[len(b) - mid:]:
+            low = mid
+        else:
+            high = mid - 1
+    return low
+
+
+def _number_token_at(text: str, start: int, end: int) -> bool:
+    """Whether characters ``start:end`` of ``text`` lie inside one NUMBER token of their line (a ``# part_i:``
+    comment, a string or a name is another token)."""
+    line_start = text.rfind("\n", 0, start) + 1
+    line_end = text.find("\n", end)
+    line = text[line_start:len(text) if line_end < 0 else line_end]
+    first, last = start - line_start, end - line_start
+    try:
+        for token in tokenize.generate_tokens(io.StringIO(line).readline):
+            if token.start[0] != 1 or token.start[1] > last:
+                break
+            if token.type == tokenize.NUMBER and token.start[1] <= first and last <= token.end[1]:
+                return True
+    except (tokenize.TokenError, SyntaxError):
+        return False
+    return False
+
+
+def number_edit(old: str, new: str) -> bool:
+    """Whether ``new`` differs from ``old`` only inside one number literal — the part blocks are then the same (the
+    studio's commonest edit: a customizer value, a typed digit), so the script need not be parsed again."""
+    limit = min(len(old), len(new))
+    head = _common_prefix(old, new, limit)
+    tail = _common_suffix(old, new, limit - head)
+    removed, added = old[head:len(old) - tail], new[head:len(new) - tail]
+    if old == new or not set(removed) | set(added) <= _NUMBER_CHARS:
+        return False
+    return _number_token_at(old, head, len(old) - tail) and _number_token_at(new, head, len(new) - tail)
 
 
 def error_status(result: Any) -> tuple[str, str]:
@@ -127,6 +185,7 @@ class Session:
         self.colors: dict[str, tuple[float, float, float]] = {}
         self.hidden: set[str] = set()
         self.blocks: list[code_blocks.CodeBlock] = []
+        self._parsed: str | None = None  # the text the blocks were parsed from
         self.selection: str | None = None
         self.chamfer: dict[str, float] = {}
         self.alignment: Any = None  # inference.comparison.Alignment applied to the shown points, or None
@@ -138,11 +197,16 @@ class Session:
         self.parse(text)
 
     def parse(self, text: str) -> bool:
-        """Refresh the part blocks; a script that does not parse keeps the previous ones (False)."""
+        """Refresh the part blocks; a script that does not parse keeps the previous ones (False). A text that
+        differs from the last parsed one only inside a number keeps its blocks without a parse."""
+        if text == self._parsed or (self._parsed is not None and number_edit(self._parsed, text)):
+            self._parsed = text
+            return True
         try:
             self.blocks = code_blocks.parse_blocks(text)
         except SyntaxError:
             return False
+        self._parsed = text
         return True
 
     def title(self, modified: bool, app_name: str) -> str:

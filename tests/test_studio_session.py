@@ -125,3 +125,24 @@ def test_alignment_recovers_a_z_up_scan_in_other_units():
     fit = align_similarity(scan, surface)
     assert fit.s == pytest.approx(1 / 1500, rel=0.02)
     assert np.abs(fit.apply(scan) - surface).max() < 0.02 and fit.residual < 0.01 < fit.residual_before
+
+
+def test_a_number_edit_keeps_the_blocks_without_a_parse():
+    from app.session import number_edit
+
+    assert number_edit("f(1.5)\n", "f(1.25)\n") and number_edit("a = [1,\n 2]\n", "a = [1,\n 3e-2]\n")
+    # a name, a part comment, a string, a sign, a merged token: the blocks may change, so the script is parsed
+    for old, new in (("x = leg_2\n", "x = leg_3\n"), ("# part_1: a\n", "# part_2: a\n"),
+                     ("f(name='a1')\n", "f(name='a2')\n"), ("f(1)\n", "f(-1)\n"), ("f(1, 2)\n", "f(12)\n"),
+                     ("f(1)\n", "f(1)\n")):
+        assert not number_edit(old, new), (old, new)
+    session = Session()
+    session.load(SCRIPT, None)
+    blocks = session.blocks
+    assert session.parse(SCRIPT.replace("scale=[0.3,", "scale=[0.35,"))
+    assert session.blocks is blocks  # kept, not parsed again
+    renamed = SCRIPT.replace("'leg_2'", "'foot_2'")
+    assert session.parse(renamed) and session.blocks[1].names == ("foot_2",)
+    assert not session.parse(renamed + "create_primitive(\n") and session.blocks[1].names == ("foot_2",)
+    # after a text that did not parse, a number edit is still judged against the last text that did
+    assert session.parse(renamed.replace("0.02]", "0.03]")) and session.blocks[1].names == ("foot_2",)
