@@ -42,7 +42,10 @@ def edits(script: str, count: int) -> list[tuple[str, int, int, str]]:
     return out
 
 
-def studio_latencies(script: str, count: int) -> list[float]:
+def studio_latencies(script: str, count: int) -> tuple[list[float], list[float]]:
+    """Per edit: wall seconds from the edit to the updated pixels, and the CPU seconds the studio's process
+    spent on it (every thread: GUI, job thread, the software renderer's; not the Blender worker) — the CPU
+    figure is what a loaded machine cannot inflate."""
     from PySide6.QtCore import QEventLoop, QTimer
 
     from app.window import StudioWindow
@@ -56,16 +59,17 @@ def studio_latencies(script: str, count: int) -> list[float]:
     QTimer.singleShot(60000, loop.quit)
     loop.exec()
     win.runner.debounce_ms = 0
-    times = []
+    times, cpu = [], []
     for _new, start, end, text in edits(script, count):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         win.editor.replace_range(start, end, text)
         loop.exec()
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     win.session.dirty = False
     win.editor.setSavePoint()
     win.close()
-    return times
+    return times, cpu
 
 
 def baseline_latencies(script: str, count: int, incremental: bool = False) -> list[float]:
@@ -97,17 +101,17 @@ def main() -> None:
     app = QApplication.instance() or QApplication([])
     scripts = {"demo chair (14 parts)": DEMO_SCRIPT.read_text(), "armchair (22 parts)": armchair_script()}
     print(f"load average {os.getloadavg()[0]:.1f} at the start")
-    print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'incremental p50':>16s} {'p95':>8s} "
+    print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'CPU/edit':>9s} {'incremental p50':>16s} {'p95':>8s} "
           f"{'full run p50':>13s} {'p95':>8s}")
     for label, script in scripts.items():
-        studio = np.array(studio_latencies(script, args.edits)) * 1000
+        studio, cpu = (np.array(v) * 1000 for v in studio_latencies(script, args.edits))
         floor = np.array(baseline_latencies(script, args.edits, incremental=True)) * 1000
         base = np.array(baseline_latencies(script, args.edits)) * 1000
         p50, p95 = np.percentile(studio, [50, 95])
         f50, f95 = np.percentile(floor, [50, 95])
         b50, b95 = np.percentile(base, [50, 95])
-        print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {f50:14.1f}ms {f95:6.1f}ms {b50:11.1f}ms {b95:6.1f}ms",
-              flush=True)
+        print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {np.median(cpu):7.1f}ms {f50:14.1f}ms {f95:6.1f}ms "
+              f"{b50:11.1f}ms {b95:6.1f}ms", flush=True)
     print(f"load average {os.getloadavg()[0]:.1f} at the end")
     del app
 

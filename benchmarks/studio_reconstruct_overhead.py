@@ -133,11 +133,17 @@ def run_studio(path: Path, budget: float, method: str, up: str) -> dict:
     if "drawn" not in stamps:
         raise RuntimeError("the studio's reconstruction did not finish in time")
     result = got[0]
+    # the program's box against the input's: the two views frame both, so a different frame or scale shows
+    drawn = np.concatenate([p.vertices for p in window.parts.values()])
+    points = window.session.points
+    size = float(np.linalg.norm(np.ptp(points, axis=0)))
+    offset = float(np.linalg.norm(drawn.min(0) + drawn.max(0) - points.min(0) - points.max(0)) / 2) / size
+    scale = float(np.linalg.norm(np.ptp(drawn, axis=0))) / size
     window.session.dirty = False
     window.editor.setSavePoint()
     window.close()
     return {"program": stamps["program"] - start, "drawn": stamps["drawn"] - start, "parts": len(result.parts),
-            "cd": float(result.cd), "engine": float(result.seconds)}
+            "cd": float(result.cd), "engine": float(result.seconds), "scale": scale, "offset": offset}
 
 
 def main() -> None:
@@ -165,7 +171,7 @@ def main() -> None:
     print(f"budget {args.budget:g} s, method {args.method}, up +{args.up.upper()}, seed 0; load average "
           f"{os.getloadavg()[0]:.1f} at the start")
     print(f"{'input':7s} {'engine':>8s} {'cli wall':>9s} {'cli eng':>8s} {'studio':>8s} {'drawn':>8s} "
-          f"{'overhead':>9s}  parts e/c/s   CD engine / studio")
+          f"{'overhead':>9s}  parts e/c/s   CD engine / studio   program box vs input (size ratio, offset)")
     for name in args.inputs:
         path = inputs[name]
         for _ in range(args.repeats):
@@ -175,8 +181,8 @@ def main() -> None:
             overhead = studio["program"] / engine["seconds"] - 1
             print(f"{name:7s} {engine['seconds']:7.2f}s {cli['wall']:8.2f}s {cli['seconds']:7.2f}s "
                   f"{studio['program']:7.2f}s {studio['drawn']:7.2f}s {overhead * 100:8.1f}%  "
-                  f"{engine['parts']}/{cli['parts']}/{studio['parts']}   {engine['cd']:.3g} / {studio['cd']:.3g}",
-                  flush=True)
+                  f"{engine['parts']}/{cli['parts']}/{studio['parts']}   {engine['cd']:.3g} / {studio['cd']:.3g}   "
+                  f"{studio['scale']:.3f}, {studio['offset']:.3f}", flush=True)
     print(f"load average {os.getloadavg()[0]:.1f} at the end")
     del app
 
