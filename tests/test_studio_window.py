@@ -216,6 +216,22 @@ def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
     assert window.part_view.updated_parts() == 1
 
 
+def test_a_new_block_takes_its_place_in_the_part_list(window, qtbot):
+    # The blocks are parsed off the edit's path to its pixels; the part list re-sorts once they are.
+    _restore_demo(window, qtbot)
+    editor = window.editor
+    pos = editor.positionFromLine(editor.text().splitlines().index("# part_1: seat"))
+    block = ("# part_0: cap\ncreate_primitive(name='cap_0', primitive_type='cube', location=[0.0, 1.2, 0.0], "
+             "scale=[0.1, 0.1, 0.1])\n\n")
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        editor.insertText(pos, block)
+    qtbot.waitUntil(lambda: window.parts_panel.names[:1] == ["cap_0"], timeout=2000)
+    assert window.session.blocks[0].names == ("cap_0",)
+    with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
+        editor.undo()
+    qtbot.waitUntil(lambda: "cap_0" not in window.parts_panel.names, timeout=2000)
+
+
 def test_syntax_error_marks_its_line_keeps_meshes_and_fix_clears(window, qtbot):
     _restore_demo(window, qtbot)
     editor = window.editor
