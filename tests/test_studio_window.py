@@ -174,12 +174,21 @@ def test_both_views_frame_points_and_parts_together_so_an_offset_shows(window, q
 
     _restore_demo(window, qtbot)
     shifted = tmp_path / "shifted.npz"
-    points = load_points(DEMO_POINTS).points + np.array([1.5, 0.0, 0.0], dtype=np.float32)
+    points = load_points(DEMO_POINTS).points + np.array([1.5, 0.0, 4.0], dtype=np.float32)
     save_points(shifted, PointCloud(points))
     assert window.open_points(shifted)
     assert window.point_view.renderer.GetActiveCamera() is window.part_view.renderer.GetActiveCamera()
     for view in (window.point_view, window.part_view):  # the input beside the program, in both views
         assert _on_screen(view, _corners(points)) and _on_screen(view, _corners(_all_vertices(window)))
+    # An interaction in the input view fits the near/far planes to its points alone; the next frame of either
+    # view takes in both datasets again, so the parts are not clipped away.
+    camera = window.point_view.camera
+    window.point_view.renderer.ResetCameraClippingRange()
+    window.part_view.render()
+    eye, ahead = np.array(camera.position), np.array(camera.direction)
+    depths = (_corners(np.concatenate([points, _all_vertices(window)])) - eye) @ ahead
+    near, far = camera.clipping_range
+    assert near <= depths.min() and depths.max() <= far
     # Unlinked cameras still get one framing: Reset views puts both on the bounds of both datasets.
     window.link_action.setChecked(False)
     window.point_view.camera.zoom(3.0)

@@ -43,6 +43,7 @@ class View3D(QtInteractor):
         self.iren.add_observer("MouseMoveEvent", lambda *_: self._hover_timer.start())
         self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
         self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
+        self.renderer.AddObserver("StartEvent", lambda *_: self._clip_to_linked())
 
     # camera
     up_axis = "y"  # which axis the views show as up: scripts are Y-up, scans are often Z-up
@@ -83,6 +84,16 @@ class View3D(QtInteractor):
     @property
     def linked(self) -> View3D | None:
         return self._linked
+
+    def _clip_to_linked(self) -> None:
+        """With a shared camera, the near and far planes take in what both views show: an interaction resets them
+        to this view's own actors, which could cut away the other view's (an input far from the program)."""
+        if self._linked is None:
+            return
+        boxes = [b for b in (self.content_bounds(), self._linked.content_bounds()) if b is not None]
+        if boxes:
+            low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+            self.renderer.ResetCameraClippingRange(*np.stack([low, high]).T.ravel())
 
     def _render_linked(self) -> None:
         if self._linked is not None:
