@@ -1,9 +1,10 @@
 """The File menu and what it does: new/open/save scripts (with the unsaved-changes question), open points or
-meshes, recent files, autosave to the recovery store, export of the meshes (never replacing a file without
-asking) and screenshots. Dialogs go through :mod:`app.dialogs`."""
+meshes, recent files, autosave to the recovery store and the crash-recovery offer, export of the meshes (never
+replacing a file without asking) and screenshots. Dialogs go through :mod:`app.dialogs`."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -151,6 +152,26 @@ class FileController(QObject):
             return False
         self.session.script_path = Path(path)
         return self.save_script()
+
+    def recover(self, app_name: str) -> bool:
+        """Start the session's lock; when the last session did not shut down cleanly, offer its autosaved script
+        and load it (not run, marked unsaved) if taken. True when it was."""
+        recovered = self.store.pending_recovery()
+        self.store.begin_session()
+        if recovered is None:
+            return False
+        when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(recovered.saved_at))
+        answer = dialogs.ask(self.host, "question", "Recover unsaved script",
+                             f"{app_name} did not shut down cleanly. Recover the script autosaved at {when}"
+                             + (f" (from {recovered.script_path})" if recovered.script_path else "") + "?\n\n"
+                             "It will not run until you press F5.", ("yes", "no"))
+        if answer != "yes":
+            self.store.discard()
+            return False
+        self.load_script_text(recovered.text, recovered.script_path)
+        self.session.dirty = True
+        self.title_changed.emit()
+        return True
 
     def autosave(self) -> None:
         """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale."""

@@ -12,7 +12,6 @@ The document lives in :class:`app.session.Session`; background work goes through
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -294,28 +293,16 @@ class StudioWindow(QMainWindow):
               reconstruct: bool = False) -> None:
         """Offer crash recovery, then open ``script``/``points`` (or the bundled demo) and run; points without a
         script show the empty state (and start reconstructing when ``reconstruct``)."""
-        recovered = self.store.pending_recovery()
-        self.store.begin_session()
         if demo:
             from app.demo import DEMO_POINTS, DEMO_SCRIPT
 
             script, points = DEMO_SCRIPT, DEMO_POINTS
-        if recovered is not None:
-            when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(recovered.saved_at))
-            answer = dialogs.ask(self, "question", "Recover unsaved script",
-                                 f"{APP_NAME} did not shut down cleanly. Recover the script autosaved at {when}"
-                                 + (f" (from {recovered.script_path})" if recovered.script_path else "") + "?\n\n"
-                                 "It will not run until you press F5.", ("yes", "no"))
-            if answer == "yes":
-                self.edits.safe_mode = True
-                self.load_script_text(recovered.text, recovered.script_path)
-                self.session.dirty = True
-                self._update_title()
-                if points is not None:
-                    self.open_points(points)
-                self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
-                return
-            self.store.discard()
+        if self.files.recover(APP_NAME):
+            self.edits.safe_mode = True  # a recovered script does not run until F5
+            if points is not None:
+                self.open_points(points)
+            self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
+            return
         if demo:
             self.load_script_text(script.read_text(encoding="utf-8"), None)
             self.session.untitled = f"{script.name} (demo)"  # not saved anywhere yet: Save asks where
