@@ -12,15 +12,7 @@ from app import code_blocks
 from app.session import Session
 from viewer.part_scene import PartScene
 from viewer.point_scene import PointScene
-
-
-def joint_bounds(boxes: list[np.ndarray | None]) -> tuple[float, ...] | None:
-    """(xmin, xmax, ymin, ymax, zmin, zmax) around every (2, 3) low/high box given (None when there is none)."""
-    boxes = [b for b in boxes if b is not None]
-    if not boxes:
-        return None
-    low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
-    return tuple(float(v) for v in np.stack([low, high]).T.ravel())
+from viewer.view import joint_bounds
 
 
 class ViewPair(QObject):

@@ -90,10 +90,9 @@ class View3D(QtInteractor):
         to this view's own actors, which could cut away the other view's (an input far from the program)."""
         if self._linked is None:
             return
-        boxes = [b for b in (self.content_bounds(), self._linked.content_bounds()) if b is not None]
-        if boxes:
-            low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
-            self.renderer.ResetCameraClippingRange(*np.stack([low, high]).T.ravel())
+        bounds = joint_bounds([self.content_bounds(), self._linked.content_bounds()])
+        if bounds is not None:
+            self.renderer.ResetCameraClippingRange(*bounds)
 
     def _render_linked(self) -> None:
         if self._linked is not None:
@@ -159,6 +158,15 @@ class View3D(QtInteractor):
         self._settle_timer.stop()
         self._settle()
         self.screenshot(path)
+
+
+def joint_bounds(boxes: list[np.ndarray | None]) -> tuple[float, ...] | None:
+    """(xmin, xmax, ymin, ymax, zmin, zmax) around every (2, 3) low/high box given (None when there is none)."""
+    boxes = [b for b in boxes if b is not None]
+    if not boxes:
+        return None
+    low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+    return tuple(float(v) for v in np.stack([low, high]).T.ravel())
 
 
 def as_polydata(vertices: np.ndarray, faces: np.ndarray) -> pv.PolyData:
