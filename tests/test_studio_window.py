@@ -223,6 +223,8 @@ def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
     x0, x1 = window.part_view.actor("seat_1").GetBounds()[:2]
     assert x1 - x0 == pytest.approx(0.8, abs=1e-3)
     assert window.part_view.updated_parts() == 1
+    # The edit's frame came without anti-aliasing; the anti-aliased one follows once the scene is quiet.
+    qtbot.waitUntil(lambda: window.part_view.renderer.GetUseFXAA(), timeout=3000)
 
 
 def test_a_new_block_takes_its_place_in_the_part_list(window, qtbot):
