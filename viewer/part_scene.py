@@ -63,7 +63,7 @@ class PartScene(View3D):
                   colors: dict[str, tuple[float, float, float]], render: bool = True) -> None:
         """Show exactly ``parts``: unchanged meshes keep their actors, changed ones get new geometry.
 
-        The camera is kept after the first non-empty scene.
+        The camera is left as it is: framing is the view pair's (``app.views``), over what both views show.
         """
         parts = {n: (v, f) for n, (v, f) in parts.items() if len(f)}
         self._rebuilt = 0
@@ -77,10 +77,13 @@ class PartScene(View3D):
             color = colors.get(name, (0.8, 0.8, 0.8))
             old = self._meshes.get(name)
             if old is None or not (np.array_equal(old[0], vertices) and np.array_equal(old[1], faces)):
-                mesh = as_polydata(vertices, faces)
-                if name in self._actors:
-                    self._actors[name].mapper.dataset = mesh
+                if name in self._actors and np.array_equal(old[1], faces):
+                    # The same triangles moved (a number edited): new points into the existing polydata.
+                    self._actors[name].mapper.dataset.points = np.asarray(vertices, dtype=np.float32)
+                elif name in self._actors:
+                    self._actors[name].mapper.dataset = as_polydata(vertices, faces)
                 else:
+                    mesh = as_polydata(vertices, faces)
                     self._actors[name] = self.add_mesh(mesh, color=color, smooth_shading=False, name=f"part:{name}",
                                                        render=False, reset_camera=False, pickable=True)
                 self._meshes[name] = (vertices, faces)
@@ -93,8 +96,6 @@ class PartScene(View3D):
         self._highlighted &= set(self._actors)
         for name in self._actors:
             self._style(name)
-        if self._actors and not self.camera_set_up:
-            self.view_y_up()
         if render:
             self.render()
 

@@ -13,6 +13,7 @@ from vtkmodules.vtkRenderingCore import vtkPropPicker
 from viewer.colors import BACKGROUND
 
 _CLICK_SLOP = 4  # pixels the mouse may move between press and release for a click
+SETTLE_MS = 500  # after a quick (not anti-aliased) frame, the anti-aliased one follows once this long is quiet
 
 
 class View3D(QtInteractor):
@@ -33,6 +34,8 @@ class View3D(QtInteractor):
         self._hover_timer = QTimer(self, singleShot=True, interval=80)
         self._hover_timer.timeout.connect(self._hover_pick)
         self._hovered = ""
+        self._settle_timer = QTimer(self, singleShot=True, interval=SETTLE_MS)
+        self._settle_timer.timeout.connect(self._settle)
         self._picker = vtkPropPicker()
         self._pickable: dict[int, str] = {}  # id(vtk actor) -> name
         self.iren.add_observer("LeftButtonPressEvent", self._on_press)
@@ -40,7 +43,7 @@ class View3D(QtInteractor):
         self.iren.add_observer("MouseMoveEvent", lambda *_: self._hover_timer.start())
         self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
         self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
-        self.camera_set_up = False
+        self.renderer.AddObserver("StartEvent", lambda *_: self._clip_to_linked())
 
     # camera
     up_axis = "y"  # which axis the views show as up: scripts are Y-up, scans are often Z-up
@@ -53,7 +56,6 @@ class View3D(QtInteractor):
         self.view_vector(front, viewup=tuple(up), render=False)
         self.reset_camera(render=False, bounds=bounds)
         self.reset_camera_clipping_range()
-        self.camera_set_up = True
 
     def content_bounds(self) -> np.ndarray | None:
         """(2, 3) low/high corners of the visible actors, or None when nothing is shown."""
@@ -83,9 +85,29 @@ class View3D(QtInteractor):
     def linked(self) -> View3D | None:
         return self._linked
 
+    def _clip_to_linked(self) -> None:
+        """With a shared camera, the near and far planes take in what both views show: an interaction resets them
+        to this view's own actors, which could cut away the other view's (an input far from the program)."""
+        if self._linked is None:
+            return
+        bounds = joint_bounds([self.content_bounds(), self._linked.content_bounds()])
+        if bounds is not None:
+            self.renderer.ResetCameraClippingRange(*bounds)
+
     def _render_linked(self) -> None:
         if self._linked is not None:
             self._linked.render()
+
+    def render_quick(self) -> None:
+        """Render now without anti-aliasing, and with it once nothing changed for ``SETTLE_MS``: on a software
+        renderer FXAA is about a third of a frame, so an edit's new pixels come that much sooner."""
+        self.renderer.SetUseFXAA(False)
+        self.render()
+        self._settle_timer.start()
+
+    def _settle(self) -> None:
+        self.renderer.SetUseFXAA(True)
+        self.render()
 
     # picking
     def register_pickable(self, actor, name: str) -> None:
@@ -127,13 +149,24 @@ class View3D(QtInteractor):
 
     # output
     def grab_image(self) -> np.ndarray:
-        """The rendered view as an (H, W, 3) uint8 array."""
-        self.render()
+        """The rendered view as an (H, W, 3) uint8 array (anti-aliased)."""
+        self._settle_timer.stop()
+        self._settle()
         return np.asarray(self.screenshot(return_img=True))
 
     def save_png(self, path: str) -> None:
-        self.render()
+        self._settle_timer.stop()
+        self._settle()
         self.screenshot(path)
+
+
+def joint_bounds(boxes: list[np.ndarray | None]) -> tuple[float, ...] | None:
+    """(xmin, xmax, ymin, ymax, zmin, zmax) around every (2, 3) low/high box given (None when there is none)."""
+    boxes = [b for b in boxes if b is not None]
+    if not boxes:
+        return None
+    low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+    return tuple(float(v) for v in np.stack([low, high]).T.ravel())
 
 
 def as_polydata(vertices: np.ndarray, faces: np.ndarray) -> pv.PolyData:
