@@ -112,8 +112,11 @@ class Decomposer:
             if delta < self.price and far < alive[i].far + alive[j].far + MIN_PART:
                 heapq.heappush(heap, (delta, min(i, j), max(i, j)))
 
-        for i, j in self._adjacent_pairs(owner):
-            push(i, j)
+        neighbours = self._neighbours(owner, len(pieces))
+        for i in range(len(pieces)):
+            for j in sorted(neighbours[i]):
+                if j > i:
+                    push(i, j)
         next_id = len(pieces)
         while heap and not self._cancelled():
             _, i, j = heapq.heappop(heap)
@@ -122,11 +125,23 @@ class Decomposer:
             union = np.concatenate([alive.pop(i).index, alive.pop(j).index])
             alive[next_id] = self.piece(union)
             owner[union] = next_id
-            for a, b in self._adjacent_pairs(owner):
-                if next_id in (a, b):
-                    push(a, b)
+            # the union's neighbours are its halves' (adjacency is point-wise, so no recount is needed)
+            joined = (neighbours.pop(i) | neighbours.pop(j)) - {i, j}
+            neighbours[next_id] = joined
+            for k in sorted(joined):
+                neighbours[k] -= {i, j}
+                neighbours[k].add(next_id)
+                push(k, next_id)
             next_id += 1
         return list(alive.values())
+
+    def _neighbours(self, owner: np.ndarray, count: int) -> dict[int, set[int]]:
+        """Piece id -> the ids of the pieces adjacent to it."""
+        out: dict[int, set[int]] = {k: set() for k in range(count)}
+        for i, j in self._adjacent_pairs(owner):
+            out[i].add(j)
+            out[j].add(i)
+        return out
 
     def merge_groups(self, pieces: list[Piece]) -> tuple[list[Piece], bool]:
         """Join a piece with all of its neighbours at once when one primitive explains the group: the pairwise
@@ -134,10 +149,7 @@ class Decomposer:
         owner = np.full(len(self.points), -1)
         for k, p in enumerate(pieces):
             owner[p.index] = k
-        neighbours: dict[int, set[int]] = {k: set() for k in range(len(pieces))}
-        for i, j in self._adjacent_pairs(owner):
-            neighbours[i].add(j)
-            neighbours[j].add(i)
+        neighbours = self._neighbours(owner, len(pieces))
         order = sorted(range(len(pieces)), key=lambda k: -len(pieces[k].index))
         for k in order:
             group = sorted({k} | neighbours[k])
