@@ -27,6 +27,7 @@ from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
 from inference.reconstruct.segmentation import learned_hint
+from inference.reconstruct.whole import whole_revolution
 from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
@@ -78,6 +79,7 @@ class _Job:
     to_caller: Similarity | None
     warnings: list[str] = field(default_factory=list)
     category: str | None = None
+    verified: set[int] = field(default_factory=set)  # part ids a whole-object candidate explained: not split
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -132,7 +134,9 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         learned = learned_hint(work.points, work.normals, job.warnings)
         if learned is not None:
             job.category = learned.category
-        ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.cancel)
+        ids = None if hint is not None else _around_whole(job)
+        if ids is None:
+            ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.cancel)
         if learned is not None:
             for k in np.unique(ids):
                 label = learned.label_of(ids == k)
@@ -142,13 +146,37 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
     return ids, labels_of
 
 
+def _around_whole(job: _Job) -> np.ndarray | None:
+    """Part ids when one executed revolution explains most of the object (part 0; what it leaves, such as a
+    handle, decomposed into the next parts), else None."""
+    work = job.work
+    spacing = _spacing(work.points)
+    whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
+    if whole is None:
+        return None
+    ids = np.zeros(len(work.points), dtype=int)
+    job.verified.add(0)
+    rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
+    pieces = _connected(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
+    rest = np.concatenate(pieces) if pieces else rest[:0]  # scattered stragglers stay with the revolution
+    if len(rest):
+        ids[rest] = 1 + decompose(work.points[rest], work.normals[rest], seed=job.seed, cancel=job.cancel)
+    job.report("decomposition", 0.5, f"one revolution explains {whole.share:.0%} of the points")
+    return ids
+
+
+def _spacing(points: np.ndarray) -> float:
+    """Median nearest-neighbour distance."""
+    return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
+
+
 def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of: dict[int, str],
                  share: float, split: bool) -> tuple[list[list[Candidate]], list[str]]:
     """Candidates (best first) and a label for every part, each reported as it is solved. With ``split``,
     points a part's program leaves unexplained become parts of their own (``groups`` and ``ids`` grow)."""
     solved: list[list[Candidate]] = []
     labels: list[str] = []
-    spacing = float(np.median(cKDTree(job.work.points).query(job.work.points, k=2)[0][:, 1]))
+    spacing = _spacing(job.work.points)
     extra = 0
     k = -1
     while k + 1 < len(groups):
@@ -162,7 +190,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             runs = solve(pts, nrm, pool=job.pool, budget_s=0.0 if late else share, method=job.method,
                          seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals,
                          warnings=job.warnings)
-        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS:
+        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.verified:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
                 extra += len(residual)
@@ -230,10 +258,15 @@ def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, se
     far = index[dist > RESIDUAL_FAR * spacing]
     if len(far) < max(RESIDUAL_MIN, RESIDUAL_SHARE * len(index)) or len(index) - len(far) < RESIDUAL_MIN:
         return []
-    pairs = cKDTree(points[far]).query_pairs(RESIDUAL_LINK * spacing, output_type="ndarray").reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(far), len(far)))
+    return _connected(points, far, spacing)
+
+
+def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np.ndarray]:
+    """The connected sets (points within RESIDUAL_LINK spacings) of ``index`` with RESIDUAL_MIN points or more."""
+    pairs = cKDTree(points[index]).query_pairs(RESIDUAL_LINK * spacing, output_type="ndarray").reshape(-1, 2)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(index), len(index)))
     count, labels = connected_components(graph, directed=False)
-    return [far[labels == c] for c in range(count) if np.count_nonzero(labels == c) >= RESIDUAL_MIN]
+    return [index[labels == c] for c in range(count) if np.count_nonzero(labels == c) >= RESIDUAL_MIN]
 
 
 def _box_only(points: np.ndarray, pool, seed: int) -> list[tuple[Candidate, Scored]]:
