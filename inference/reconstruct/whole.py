@@ -28,6 +28,9 @@ MATCH = 2.0
 NEAR_AXIS = 1.5  # cells from the axis within which any cell counts as revolved (too few points to tell)
 CORE_SHARE = 0.6  # the revolved core must hold this share of the points for a whole-object try
 CENTRE_ROUNDS = 3  # refine the axis on its core this many times
+SIDE_NORMAL = 0.7  # normals at least this far across the axis are a side wall's
+TRIM_ROUNDS = 3
+TRIM_KEEP = 0.7  # share of the side-wall normal lines kept in each round of the meeting point
 MIN_CORE = 0.2  # share of the points a core needs to refine an axis on
 EXPLAIN_FAR = 4.0  # spacings from the executed surface within which a point is explained
 EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's points to be kept
@@ -46,23 +49,27 @@ class Whole:
 
 def revolved_core(points: np.ndarray, normals: np.ndarray | None, spacing: float) -> np.ndarray | None:
     """Indices of the points that lie on a surface of revolution about the best candidate axis, or None when
-    under CORE_SHARE of the points do. Each candidate axis (normals' and principal directions) is moved onto
-    its core's centroid (a handle pulls the whole's aside) while that grows the core (coarse cells that go all
-    round), then the core is the points matched at their (height, radius) in every quarter turn (a handle's
-    root beside a wall is not)."""
+    under CORE_SHARE of the points do. Each candidate axis (normals' and principal directions) passes where
+    the side walls' normal lines meet; the axis is refitted on its core while that grows the core (coarse
+    cells that go all round), then the core is the points matched at their (height, radius) in every quarter
+    turn (a handle's root beside a wall is not)."""
     size = float(np.ptp(points, axis=0).max())
     if not size > 0:
         return None
+
+    def centre(mask: np.ndarray, axis: np.ndarray) -> np.ndarray:
+        return _meeting_point(points[mask], None if normals is None else normals[mask], axis)
+
+    everything = np.ones(len(points), dtype=bool)
     best: np.ndarray | None = None
-    for start in cylinder_axes(points, normals):
-        axis = start
-        mask = _covered(points, points.mean(axis=0), axis, size / CELLS)
+    for axis in cylinder_axes(points, normals):
+        mask = _covered(points, centre(everything, axis), axis, size / CELLS)
         for _ in range(CENTRE_ROUNDS):
             if mask.sum() < MIN_CORE * len(points):
                 break
-            # the core's centroid, about the same axis or the core's principal direction nearest it
-            core = points[mask]
-            tries = [(_covered(points, core.mean(axis=0), a, size / CELLS), a) for a in (axis, _nearest(core, axis))]
+            # about the same axis or the core's principal direction nearest it, through the core's centre
+            tries = [(_covered(points, centre(mask, a), a, size / CELLS), a)
+                     for a in (axis, _nearest(points[mask], axis))]
             better, a = max(tries, key=lambda t: int(t[0].sum()))
             if better.sum() <= mask.sum():
                 break
@@ -70,9 +77,9 @@ def revolved_core(points: np.ndarray, normals: np.ndarray | None, spacing: float
         if mask.sum() < CORE_SHARE * len(points):
             continue
         cells = mask
-        for _ in range(CENTRE_ROUNDS):  # each round's core centres the next (the cells' is pulled aside)
-            mask = cells & _matched(points, points[mask].mean(axis=0), axis, MATCH * spacing)
-            if not mask.any():
+        for _ in range(CENTRE_ROUNDS):  # each round's core centres the next
+            mask = cells & _matched(points, centre(mask, axis), axis, MATCH * spacing)
+            if mask.sum() < MIN_CORE * len(points):
                 break
         if mask.sum() >= CORE_SHARE * len(points) and (best is None or mask.sum() > len(best)):
             best = np.flatnonzero(mask)
@@ -108,6 +115,31 @@ def _sectors(radial: np.ndarray, axis: np.ndarray, r: np.ndarray, count: int) ->
     u = radial[int(np.argmax(r))] / max(float(r.max()), 1e-12)
     v = np.cross(axis, u)
     return np.floor((np.arctan2(radial @ v, radial @ u) + np.pi) / (2 * np.pi) * count).astype(int) % count
+
+
+def _meeting_point(points: np.ndarray, normals: np.ndarray | None, axis: np.ndarray) -> np.ndarray:
+    """Where the normal lines of the side walls meet, across ``axis`` (trimmed least squares: a handle's
+    normals meet elsewhere); the centroid without usable normals."""
+    centre = points.mean(axis=0)
+    if normals is None:
+        return centre
+    flat = normals - np.outer(normals @ axis, axis)
+    length = np.linalg.norm(flat, axis=1)
+    side = length > SIDE_NORMAL
+    if side.sum() < 3:
+        return centre
+    d, p = flat[side] / length[side, None], points[side]
+    keep = np.ones(len(p), dtype=bool)
+    for _ in range(TRIM_ROUNDS):
+        # the point nearest all lines p + t d (and on the plane through the centroid across the axis)
+        proj = np.eye(3)[None] - d[keep, :, None] * d[keep, None, :]
+        A = proj.sum(axis=0) + np.outer(axis, axis)
+        b = np.einsum("nij,nj->i", proj, p[keep]) + axis * (axis @ centre)
+        centre = np.linalg.solve(A, b)
+        off = p - centre
+        miss = np.linalg.norm(off - np.einsum("ni,ni->n", off, d)[:, None] * d - np.outer(off @ axis, axis), axis=1)
+        keep = miss <= np.quantile(miss, TRIM_KEEP)
+    return centre
 
 
 def _nearest(core: np.ndarray, axis: np.ndarray) -> np.ndarray:

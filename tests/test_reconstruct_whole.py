@@ -1,0 +1,87 @@
+"""Whole-object candidates: a vessel is one solid of revolution, a handle stays out of its revolved core."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from inference.pointcloud import sample_surface
+from inference.reconstruct import reconstruct
+from inference.reconstruct.inputs import prepare
+from inference.reconstruct.pools import make_pool
+from inference.reconstruct.scoring import merged_mesh
+from inference.reconstruct.whole import revolved_core
+from shape_api.program import HEADER
+
+VASE = """\
+create_curve(name='profile', control_points=[[0.0, 0.0, 0.0], [0.16, 0.0, 0.0], [0.3, 0.3, 0.0], [0.1, 0.7, 0.0], \
+[0.14, 0.95, 0.0]], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 1, 1])
+bezier_rotation(name='vase', profile_name='profile', location=[0.0, -0.48, 0.0], rotation=[0.707, -0.707, 0.0, 0.0], \
+thickness=0.02)
+"""
+BODY = """\
+create_curve(name='curve_1', control_points=[[0.0, 0.0, 0.0], [0.313, 0.0, 0.0], [0.313, 0.266, 0.0], \
+[0.313, 0.532, 0.0]], handle_type=[1, 1, 1, 1, 0, 0, 0, 0])
+bezier_rotation(name='body', profile_name='curve_1', location=[-0.137, -0.241, 0.0], rotation=[0.707, -0.707, 0.0, \
+0.0], thickness=0.0492)
+"""
+HANDLE = """\
+create_circle(name='circle_2', radius=0.0694, center='MEDIAN')
+create_curve(name='handle', profile_name='circle_2', control_points=[[0.16, 0.202, 0.0], [0.451, 0.202, 0.0], \
+[0.451, -0.132, 0.0], [0.16, -0.132, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], thickness=0.0, fill_caps='both')
+"""
+BOXES = """\
+create_primitive(name='base', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.15, 0.25, 0.15])
+create_primitive(name='top', primitive_type='cube', location=[0.0, 0.27, 0.0], scale=[0.5, 0.02, 0.35])
+"""
+
+
+@pytest.fixture(scope="module")
+def pool():
+    pool = make_pool(2)
+    yield pool
+    pool.close()
+
+
+def _cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    result = pool.map([HEADER + code])[0]
+    assert result.ok, result.error
+    mesh = merged_mesh(result.parts)
+    points, normals = sample_surface(mesh.vertices, mesh.faces, n, seed=seed)
+    return points.astype(np.float64), normals.astype(np.float64)
+
+
+def _spacing(points: np.ndarray) -> float:
+    from scipy.spatial import cKDTree
+
+    return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
+
+
+def test_vase_in_millimetres_tilted_comes_back_as_one_revolution(pool):
+    points, normals = _cloud(pool, VASE, 16384)
+    angle = np.radians(35)  # tilted off the up axis and in millimetres: the core's axis comes from the points
+    R = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(angle), -np.sin(angle)], [0.0, np.sin(angle), np.cos(angle)]])
+    result = reconstruct(1000.0 * points @ R.T, normals @ R.T, budget_s=6.0, pool=pool)
+    assert len(result.parts) == 1
+    assert result.parts[0].family == "revolution"
+    assert result.iou >= 0.6
+
+
+def test_handle_stays_out_of_the_revolved_core(pool):
+    body, body_n = _cloud(pool, BODY, 12000)
+    handle, handle_n = _cloud(pool, HANDLE, 12000, seed=1)
+    inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.313 + 0.0492  # handle ends hidden in the wall
+    handle, handle_n = handle[~inside], handle_n[~inside]
+    points, normals = np.vstack([body, handle[:3000]]), np.vstack([body_n, handle_n[:3000]])
+    work = prepare(points, normals)
+    core = revolved_core(work.points, work.normals, _spacing(work.points))
+    assert core is not None
+    from_body = np.isin(work.source[core], np.arange(len(body)))
+    assert np.count_nonzero(from_body) >= 0.9 * np.count_nonzero(work.source < len(body))
+    assert np.count_nonzero(~from_body) <= 0.1 * np.count_nonzero(work.source >= len(body))
+
+
+def test_boxes_have_no_revolved_core(pool):
+    points, normals = _cloud(pool, BOXES, 8192)
+    work = prepare(points, normals)
+    assert revolved_core(work.points, work.normals, _spacing(work.points)) is None
