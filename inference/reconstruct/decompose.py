@@ -9,8 +9,8 @@ union adds the least cost is merged first, as long as the increase stays under a
 from __future__ import annotations
 
 import heapq
-import threading
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from scipy.cluster.vq import kmeans2
@@ -34,6 +34,12 @@ GROUP_ROUNDS = 6
 FAR = 3.0  # spacings from a primitive's surface beyond which a point is unexplained
 
 
+class Stop(Protocol):
+    """What stops a decomposition early (a threading.Event, or anything with ``is_set``)."""
+
+    def is_set(self) -> bool: ...
+
+
 @dataclass
 class Piece:
     index: np.ndarray  # into the segmentation points
@@ -43,7 +49,7 @@ class Piece:
 
 class Decomposer:
     def __init__(self, points: np.ndarray, normals: np.ndarray, seed: int,
-                 cancel: threading.Event | None = None) -> None:
+                 cancel: Stop | None = None) -> None:
         self.points, self.normals = points, normals
         self.seed = seed
         self.rng = np.random.default_rng(seed)
@@ -198,7 +204,7 @@ class Decomposer:
 
 
 def decompose(points: np.ndarray, normals: np.ndarray, seed: int = 0, hint: np.ndarray | None = None,
-              cancel: threading.Event | None = None) -> np.ndarray:
+              cancel: Stop | None = None) -> np.ndarray:
     """A part id (0..K-1) for each point. ``hint`` (part ids, e.g. mesh components or a segmentation
     network's) replaces the over-segmentation: its parts are only merged where one primitive explains a pair."""
     rng = np.random.default_rng(seed)

@@ -7,6 +7,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -134,8 +135,9 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         learned = learned_hint(work.points, work.normals, job.warnings)
         if learned is not None:
             job.category = learned.category
-        ids = None if hint is not None else _around_whole(job)
-        if ids is None:
+        if hint is None:
+            ids = _whole_or_geometric(job)
+        else:
             ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.cancel)
         if learned is not None:
             for k in np.unique(ids):
@@ -146,14 +148,42 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
     return ids, labels_of
 
 
-def _around_whole(job: _Job) -> np.ndarray | None:
+class _Either:
+    """Set when any of its events is (the geometric decomposition stops for the caller's cancel or for a
+    whole-object candidate that was kept)."""
+
+    def __init__(self, *events: threading.Event | None) -> None:
+        self.events = [e for e in events if e is not None]
+
+    def is_set(self) -> bool:
+        return any(e.is_set() for e in self.events)
+
+
+def _whole_or_geometric(job: _Job) -> np.ndarray:
+    """Part ids from a kept whole-object revolution, else from the geometric decomposition, which runs on a
+    thread meanwhile (while the revolution's programs run and the workers boot) and stops once the whole is
+    kept."""
+    work = job.work
+    stop = threading.Event()
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
+        geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, cancel=_Either(stop, job.cancel))
+        try:
+            ids = _around_whole(job, stop)
+        except BaseException:
+            stop.set()
+            raise
+        return geometric.result() if ids is None else ids
+
+
+def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     """Part ids when one executed revolution explains most of the object (part 0; what it leaves, such as a
-    handle, decomposed into the next parts), else None."""
+    handle, decomposed into the next parts), else None. ``stop`` is set once the revolution is kept."""
     work = job.work
     spacing = _spacing(work.points)
     whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
     if whole is None:
         return None
+    stop.set()
     ids = np.zeros(len(work.points), dtype=int)
     job.verified.add(0)
     rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
