@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from inference.pointcloud import sample_surface
 from inference.reconstruct import reconstruct
@@ -52,8 +53,6 @@ def _cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarr
 
 
 def _spacing(points: np.ndarray) -> float:
-    from scipy.spatial import cKDTree
-
     return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
 
 
