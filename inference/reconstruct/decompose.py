@@ -9,8 +9,8 @@ union adds the least cost is merged first, as long as the increase stays under a
 from __future__ import annotations
 
 import heapq
-import threading
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from scipy.cluster.vq import kmeans2
@@ -34,6 +34,12 @@ GROUP_ROUNDS = 6
 FAR = 3.0  # spacings from a primitive's surface beyond which a point is unexplained
 
 
+class Stop(Protocol):
+    """What stops a decomposition early (a threading.Event, or anything with ``is_set``)."""
+
+    def is_set(self) -> bool: ...
+
+
 @dataclass
 class Piece:
     index: np.ndarray  # into the segmentation points
@@ -43,7 +49,7 @@ class Piece:
 
 class Decomposer:
     def __init__(self, points: np.ndarray, normals: np.ndarray, seed: int,
-                 cancel: threading.Event | None = None) -> None:
+                 cancel: Stop | None = None) -> None:
         self.points, self.normals = points, normals
         self.seed = seed
         self.rng = np.random.default_rng(seed)
@@ -112,8 +118,11 @@ class Decomposer:
             if delta < self.price and far < alive[i].far + alive[j].far + MIN_PART:
                 heapq.heappush(heap, (delta, min(i, j), max(i, j)))
 
-        for i, j in self._adjacent_pairs(owner):
-            push(i, j)
+        neighbours = self._neighbours(owner, len(pieces))
+        for i in range(len(pieces)):
+            for j in sorted(neighbours[i]):
+                if j > i:
+                    push(i, j)
         next_id = len(pieces)
         while heap and not self._cancelled():
             _, i, j = heapq.heappop(heap)
@@ -122,11 +131,23 @@ class Decomposer:
             union = np.concatenate([alive.pop(i).index, alive.pop(j).index])
             alive[next_id] = self.piece(union)
             owner[union] = next_id
-            for a, b in self._adjacent_pairs(owner):
-                if next_id in (a, b):
-                    push(a, b)
+            # the union's neighbours are its halves' (adjacency is point-wise, so no recount is needed)
+            joined = (neighbours.pop(i) | neighbours.pop(j)) - {i, j}
+            neighbours[next_id] = joined
+            for k in sorted(joined):
+                neighbours[k] -= {i, j}
+                neighbours[k].add(next_id)
+                push(k, next_id)
             next_id += 1
         return list(alive.values())
+
+    def _neighbours(self, owner: np.ndarray, count: int) -> dict[int, set[int]]:
+        """Piece id -> the ids of the pieces adjacent to it."""
+        out: dict[int, set[int]] = {k: set() for k in range(count)}
+        for i, j in self._adjacent_pairs(owner):
+            out[i].add(j)
+            out[j].add(i)
+        return out
 
     def merge_groups(self, pieces: list[Piece]) -> tuple[list[Piece], bool]:
         """Join a piece with all of its neighbours at once when one primitive explains the group: the pairwise
@@ -134,10 +155,7 @@ class Decomposer:
         owner = np.full(len(self.points), -1)
         for k, p in enumerate(pieces):
             owner[p.index] = k
-        neighbours: dict[int, set[int]] = {k: set() for k in range(len(pieces))}
-        for i, j in self._adjacent_pairs(owner):
-            neighbours[i].add(j)
-            neighbours[j].add(i)
+        neighbours = self._neighbours(owner, len(pieces))
         order = sorted(range(len(pieces)), key=lambda k: -len(pieces[k].index))
         for k in order:
             group = sorted({k} | neighbours[k])
@@ -186,7 +204,7 @@ class Decomposer:
 
 
 def decompose(points: np.ndarray, normals: np.ndarray, seed: int = 0, hint: np.ndarray | None = None,
-              cancel: threading.Event | None = None) -> np.ndarray:
+              cancel: Stop | None = None) -> np.ndarray:
     """A part id (0..K-1) for each point. ``hint`` (part ids, e.g. mesh components or a segmentation
     network's) replaces the over-segmentation: its parts are only merged where one primitive explains a pair."""
     rng = np.random.default_rng(seed)
