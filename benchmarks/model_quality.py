@@ -1,8 +1,11 @@
 """Model-only part reconstruction quality per family: executable rate, IoU and CD of the greedy program and of
 the best of N (greedy + N-1 samples, picked by executed CD), on a test split.
 
+Decoding is constrained to the program language (``model.generate``'s default); ``--unconstrained`` measures the
+plain decoder instead.
+
 Usage: OMP_NUM_THREADS=1 python benchmarks/model_quality.py --data DIR[,DIR] [--model part-cpu] [--per-family 4]
-       [-n 8] [--json OUT.json]
+       [-n 8] [--unconstrained] [--json OUT.json]
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ def main() -> None:
     parser.add_argument("--split", default="test")
     parser.add_argument("--per-family", type=int, default=4)
     parser.add_argument("-n", type=int, default=8)
+    parser.add_argument("--unconstrained", action="store_true", help="plain decoding (no program grammar)")
     parser.add_argument("--json", default=None)
     args = parser.parse_args()
     model = load_model(args.model)
@@ -39,13 +43,13 @@ def main() -> None:
         for family, index in picked.items():
             for i in index:
                 r = evaluate(model, executor, samples.points[i].astype(np.float32),
-                             samples.normals[i].astype(np.float32), n=args.n)
+                             samples.normals[i].astype(np.float32), n=args.n, constrained=not args.unconstrained)
                 rows.append({"id": samples.ids[i], "family": family, "greedy_ok": r["greedy"].ok,
                              "greedy_iou": r["greedy"].iou, "greedy_cd": r["greedy"].cd, "best_ok": r["best"].ok,
                              "best_iou": r["best"].iou, "best_cd": r["best"].cd, "greedy_s": r["greedy_s"],
-                             "best_of_s": r["best_of_s"]})
+                             "best_of_s": r["best_of_s"], "greedy_error": r["greedy"].error})
                 print(f"{samples.ids[i]}: greedy ok={r['greedy'].ok} iou={r['greedy'].iou:.3f} | best-of-{args.n} "
-                      f"iou={r['best'].iou:.3f} | {r['greedy_s']:.2f} s", flush=True)
+                      f"iou={r['best'].iou:.3f} | {r['greedy_s']:.2f} s {r['greedy'].error[-120:]}", flush=True)
     print(f"\n| family | parts | exec (greedy) | IoU greedy | IoU best-of-{args.n} | exec (best-of-{args.n}) |"
           f" CD greedy (executed) |\n|---|---|---|---|---|---|---|")
     for family in [*picked, "all"]:

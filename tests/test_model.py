@@ -91,7 +91,7 @@ def test_shapes_through_every_module(tok):
     loss = net(points, None, codes, torch.tensor([7, 3, 1]))
     assert loss.shape == () and torch.isfinite(loss)
     rows = net.decode(prefix, torch.tensor([True, False, False]), 1.0, 0.9, max_tokens=5)
-    assert len(rows) == 3 and all(len(r) <= 5 for r in rows)
+    assert len(rows) == 3 and all(len(r.ids) <= 5 for r in rows)
 
 
 def test_mean_scatter_averages_points_per_cell():
@@ -144,8 +144,8 @@ def test_save_load_gives_identical_outputs(tok, tmp_path):
         assert torch.equal(net(p, n, codes, torch.tensor([codes.shape[1]])),
                            loaded(p, n, codes, torch.tensor([codes.shape[1]])))
     model = load_model(tmp_path / "m")
-    assert model.generate(points, normals, n=1, temperature=0.0, max_tokens=12) == \
-        load_model(tmp_path / "m").generate(points, normals, n=1, temperature=0.0, max_tokens=12)
+    assert model.generate(points, normals, n=1, temperature=0.0, max_tokens=12, constrained=False) == \
+        load_model(tmp_path / "m").generate(points, normals, n=1, temperature=0.0, max_tokens=12, constrained=False)
 
 
 def test_tiny_training_lowers_loss_and_validates(data, tmp_path):

@@ -26,16 +26,21 @@ class PartModel:
         # Whether the reconstruction engine's hybrid method should ask this model for candidates: a model
         # whose card shows it never beats the analytic fits says "hybrid": false (it then costs time only).
         self.in_hybrid = bool(json.loads((folder / "config.json").read_text()).get("hybrid", True))
+        self._grammar = None  # built on the first constrained generate()
 
     def generate(self, points: np.ndarray, normals: np.ndarray | None = None, n: int = 4,
                  temperature: float = 0.7, top_p: float = 0.95, max_tokens: int | None = None,
-                 seed: int = 0) -> list[str]:
+                 seed: int = 0, constrained: bool = True) -> list[str]:
         """``n`` programs (each with the standard header) for one cloud: the first is the greedy decode, the
         others are sampled at ``temperature`` / ``top_p`` (all greedy, so one program, when temperature is 0).
-        Decoding stops at ``max_tokens`` (default: the config's ``train.val_max_tokens``) per program."""
+        Decoding stops at ``max_tokens`` (default: the config's ``train.val_max_tokens``) per program. The cloud
+        is encoded once and the ``n`` rows decode in one batch. ``constrained`` keeps every program in the
+        language of the training programs (``inference.model.grammar``: known API calls and parameters, objects
+        named before use; a program cut by the token limit ends at its last finished line)."""
         import torch
 
         from inference.model.data import HEADER
+        from inference.model.decoding import TokenGrammar
 
         points = _cloud("points", points)
         normals = None if normals is None else _cloud("normals", normals, len(points))
@@ -50,12 +55,15 @@ class PartModel:
         p = torch.as_tensor(points[pick], dtype=torch.float32, device=self.device)[None]
         q = None if normals is None else torch.as_tensor(normals[pick], dtype=torch.float32, device=self.device)[None]
         limit = max_tokens if max_tokens is not None else self.config.train.val_max_tokens
-        with torch.no_grad():
-            prefix = self.network.prefix(p, q).expand(rows, -1, -1)
+        if constrained and self._grammar is None:
+            self._grammar = TokenGrammar(self.tokenizer)
+        with torch.inference_mode():
+            prefix = self.network.prefix(p, q)
             greedy = torch.arange(rows, device=self.device) == 0
             gen = torch.Generator(device=self.device).manual_seed(seed)
-            ids = self.network.decode(prefix, greedy, temperature, top_p, limit, gen)
-        return [HEADER + self.tokenizer.decode(row) for row in ids]
+            rows_out = self.network.decode(prefix, greedy, temperature, top_p, limit, gen,
+                                           self._grammar if constrained else None)
+        return [HEADER + self.tokenizer.decode(row.ids) for row in rows_out]
 
 
 def _cloud(what: str, array: np.ndarray, n: int | None = None) -> np.ndarray:

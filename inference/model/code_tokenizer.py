@@ -28,6 +28,7 @@ class CodeTokenizer:
         if missing:
             raise ModelError(f"tokenizer has no token {missing[0]!r}")
         self.pad_id, self.bos_id, self.eos_id = ids["pad"], ids["bos"], ids["eos"]
+        self._pieces: list[str] | None = None
 
     @property
     def vocab_size(self) -> int:
@@ -73,3 +74,10 @@ class CodeTokenizer:
 
     def decode(self, ids: Iterable[int]) -> str:
         return self.tokenizer.decode(list(ids), skip_special_tokens=True)
+
+    def pieces(self) -> list[str]:
+        """Each token's text on its own (special tokens: empty), decoded once per tokenizer."""
+        if self._pieces is None:
+            self._pieces = self.tokenizer.decode_batch([[i] for i in range(self.vocab_size)],
+                                                       skip_special_tokens=True)
+        return self._pieces

@@ -1,6 +1,6 @@
 """The MeshCoder network: triplane shape tokens as an input-embedding prefix of a Llama-architecture decoder
 (HF ``transformers``, built from the config or loaded from a local base folder, optionally with LoRA via
-``peft``), a short text prompt after them, and the loss on the code tokens only; KV-cached decoding.
+``peft``), a short text prompt after them, and the loss on the code tokens only; KV-cached decoding (``decoding.py``).
 """
 
 from __future__ import annotations
@@ -11,7 +11,9 @@ from transformers import LlamaConfig, LlamaForCausalLM
 
 from inference.model.code_tokenizer import CodeTokenizer
 from inference.model.config import Config
+from inference.model.decoding import Decoded, TokenGrammar, decode_rows
 from inference.model.shape_tokenizer import TriplaneTokenizer
+from inference.model.steppers import make_stepper
 
 IGNORE = -100
 
@@ -85,39 +87,17 @@ class MeshCoder(nn.Module):
         labels = torch.cat([codes.new_full((b, prefix.shape[1]), IGNORE), codes.masked_fill(~valid, IGNORE)], 1)
         return self.lm(inputs_embeds=x, attention_mask=mask, labels=labels, use_cache=False).loss
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def decode(self, prefix: torch.Tensor, greedy: torch.Tensor, temperature: float, top_p: float,
-               max_tokens: int, generator: torch.Generator | None = None) -> list[list[int]]:
-        """Token ids for each prefix row (without eos), at most ``max_tokens`` each; rows where ``greedy`` is
-        True take the arg-max, the others sample at ``temperature`` with nucleus ``top_p``."""
-        rows = prefix.shape[0]
-        limit = min(max_tokens, self.lm_config().max_position_embeddings - prefix.shape[1])
-        out = self.lm(inputs_embeds=prefix, use_cache=True, logits_to_keep=1)
-        cache, logits = out.cache, out.logits[:, -1].float()
-        tokens = torch.full((rows, max(limit, 0)), self.pad_id, dtype=torch.long, device=prefix.device)
-        done = torch.zeros(rows, dtype=torch.bool, device=prefix.device)
-        lengths = torch.full((rows,), max(limit, 0), dtype=torch.long)
-        for step in range(limit):
-            nxt = logits.argmax(-1)
-            if temperature > 0 and not bool(greedy.all()):
-                nxt = torch.where(greedy, nxt, _sample(logits, temperature, top_p, generator))
-            nxt = nxt.masked_fill(done, self.pad_id)
-            tokens[:, step] = nxt
-            ended = (nxt == self.eos_id) & ~done
-            lengths[ended.cpu()] = step
-            done |= ended
-            if bool(done.all()) or step == limit - 1:
-                break
-            out = self.lm(input_ids=nxt[:, None], cache=cache, use_cache=True)
-            cache, logits = out.cache, out.logits[:, -1].float()
-        return [tokens[i, :lengths[i]].tolist() for i in range(rows)]
-
-
-def _sample(logits: torch.Tensor, temperature: float, top_p: float, generator: torch.Generator | None) -> torch.Tensor:
-    probs = torch.softmax(logits / temperature, dim=-1)
-    if top_p < 1.0:
-        sorted_p, order = probs.sort(dim=-1, descending=True)
-        keep = sorted_p.cumsum(-1) - sorted_p < top_p  # the smallest prefix reaching top_p (always >= 1 token)
-        sorted_p = sorted_p * keep
-        probs = torch.zeros_like(probs).scatter_(-1, order, sorted_p)
-    return torch.multinomial(probs, 1, generator=generator).squeeze(-1)
+               max_tokens: int, generator: torch.Generator | None = None, grammar: TokenGrammar | None = None,
+               backend: str = "auto") -> list[Decoded]:
+        """Decode each row after ``prefix`` (one row for all, or one per row), at most ``max_tokens`` tokens
+        (and the context) each, KV-cached; rows where ``greedy`` is True take the arg-max, the others sample at
+        ``temperature`` with nucleus ``top_p``; with ``grammar`` inside the program language
+        (:mod:`inference.model.decoding`). ``backend``: see :func:`inference.model.steppers.make_stepper`."""
+        limit = max(0, min(max_tokens, self.lm_config().max_position_embeddings - prefix.shape[1]))
+        if limit == 0:
+            return [Decoded([], False) for _ in range(greedy.shape[0])]
+        stepper = make_stepper(self.lm, greedy.shape[0], prefix.shape[1] + limit, backend)
+        return decode_rows(stepper, prefix, greedy, temperature, top_p, limit, self.eos_id, self.pad_id, generator,
+                           grammar)

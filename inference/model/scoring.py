@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,23 +36,38 @@ def score_program(executor, code: str, points: np.ndarray, n_points: int = 2048)
 
 
 def best_of(executor, codes: list[str], points: np.ndarray) -> tuple[int, list[Score]]:
-    """Index of the candidate with the lowest CD (failures last), and every candidate's score."""
-    scores = [score_program(executor, c, points) for c in codes]
+    """Index of the candidate with the lowest CD (failures last), and every candidate's score. A candidate
+    that does not parse fails without running, and a repeated one is run once."""
+    unique: dict[str, Score] = {}
+    for code in codes:
+        if code not in unique:
+            unique[code] = _unparsable(code) or score_program(executor, code, points)
+    scores = [unique[c] for c in codes]
     return min(range(len(codes)), key=lambda i: (not scores[i].ok, scores[i].cd)), scores
 
 
+def _unparsable(code: str) -> Score | None:
+    try:
+        ast.parse(code)
+    except SyntaxError as exc:
+        return Score(False, FAILED_CD, 0.0, f"SyntaxError: {exc.msg} (line {exc.lineno})")
+    return None
+
+
 def evaluate(model, executor, points: np.ndarray, normals: np.ndarray | None, n: int = 8,
-             temperature: float = 0.7, seed: int = 0) -> dict:
+             temperature: float = 0.7, seed: int = 0, constrained: bool = True) -> dict:
     """Model-only quality on one cloud: the greedy program's score, the best of ``n`` candidates (greedy +
     n-1 samples) by executed CD, and the decoding seconds of each."""
     import time
 
     start = time.perf_counter()
-    greedy_code = model.generate(points, normals, n=1, temperature=0.0, seed=seed)[0]
+    greedy_code = model.generate(points, normals, n=1, temperature=0.0, seed=seed, constrained=constrained)[0]
     greedy_s = time.perf_counter() - start
     start = time.perf_counter()
-    codes = model.generate(points, normals, n=n, temperature=temperature, seed=seed) if n > 1 else [greedy_code]
+    codes = model.generate(points, normals, n=n, temperature=temperature, seed=seed, constrained=constrained) \
+        if n > 1 else [greedy_code]
     sample_s = time.perf_counter() - start
     best, scores = best_of(executor, codes, points)
-    return {"greedy": score_program(executor, greedy_code, points), "best": scores[best], "greedy_s": greedy_s,
+    greedy = scores[0] if codes[0] == greedy_code else score_program(executor, greedy_code, points)
+    return {"greedy": greedy, "best": scores[best], "greedy_s": greedy_s,
             "best_of_s": sample_s, "greedy_code": greedy_code}

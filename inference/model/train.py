@@ -77,7 +77,7 @@ def generate_greedy(net: MeshCoder, tok: CodeTokenizer, points: np.ndarray, norm
                                                          device=device)
         prefix = net.prefix(p, n)
         greedy = torch.ones(len(p), dtype=torch.bool, device=device)
-        out += [HEADER + tok.decode(ids) for ids in net.decode(prefix, greedy, 0.0, 1.0, max_tokens)]
+        out += [HEADER + tok.decode(row.ids) for row in net.decode(prefix, greedy, 0.0, 1.0, max_tokens)]
     return out
 
 

@@ -1,0 +1,261 @@
+"""The language the constrained decoder keeps a program body in, checked character by character.
+
+A body is lines of the form the training programs have (every one of them parses this way)::
+
+    func(arg=value, arg=value, ...)
+
+``func`` is a shape-API function (``shape_api.api.API``, ``delete_all`` excepted: the header calls it), each
+``arg`` a parameter of it given once, every required parameter given; a value is a number, a single-quoted
+string, ``True`` / ``False`` / ``None`` or a list of values (``, `` between items). A parameter that names an
+existing scene object (``shape_api.api.SCENE_FUNCTIONS``; a creator's own ``name`` excepted) takes only the
+names created by earlier lines (``None`` only where that is the default), so a first line calls a function that
+needs no earlier object; a parameter the shape API checks as a vector of k numbers (``vector(func, "p", p, k)``
+in its module) takes a flat list of k numbers. :class:`LineState` accepts a prefix exactly when it can still be completed;
+each finished line is also compiled with ``ast``.
+"""
+
+from __future__ import annotations
+
+import ast
+import copy
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from shape_api.api import API, BPY_LIB_DIR, CREATORS, RESET_FUNCTION, SCENE_FUNCTIONS
+
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_NUMBER = re.compile(r"-?(0|[1-9][0-9]*)(\.[0-9]*)?([eE][+-]?[0-9]+)?")
+_NUMBER_PREFIX = re.compile(r"-?((0|[1-9][0-9]*)(\.[0-9]*)?([eE][+-]?[0-9]*)?)?")
+_WORDS = ("True", "False", "None")
+
+
+@dataclass(frozen=True)
+class _Function:
+    params: frozenset[str]
+    required: frozenset[str]
+    references: frozenset[str]  # parameters that name objects made by earlier lines
+    nullable: frozenset[str]  # references whose default is None (None may be given)
+    vectors: dict[str, int]  # parameters that take a list of exactly this many numbers
+
+
+def _vector_sizes(path: Path) -> dict[str, int]:
+    """Parameters a bpy_lib module checks only with ``vector(func, "p", p, size)``, every such check of ``p``
+    naming the same literal size (any other check of ``"p"``, such as a quaternion's, leaves ``p`` free)."""
+    sizes: dict[str, set[object]] = {}
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if not (isinstance(node, ast.Call) and len(node.args) >= 3 and isinstance(node.args[1], ast.Constant)
+                and isinstance(node.args[1].value, str)):
+            continue
+        name, value = node.args[1].value, node.args[2]
+        size = node.args[3] if len(node.args) >= 4 else None
+        plain = isinstance(node.func, ast.Name) and node.func.id == "vector" and isinstance(value, ast.Name) \
+            and value.id == name and isinstance(size, ast.Constant)
+        sizes.setdefault(name, set()).add(size.value if plain else None)
+    return {p: next(iter(v)) for p, v in sizes.items() if len(v) == 1 and isinstance(next(iter(v)), int)}
+
+
+def _functions() -> dict[str, _Function]:
+    table = {}
+    module_vectors: dict[str, dict[str, int]] = {}
+    for name, sig in API.items():
+        if name == RESET_FUNCTION:
+            continue
+        params = frozenset(p.name for p in sig.params)
+        required = frozenset(p.name for p in sig.params if p.default is None)
+        refs = SCENE_FUNCTIONS[name].names - ({"name"} if name in CREATORS else set()) \
+            if name in SCENE_FUNCTIONS else frozenset()
+        nullable = frozenset(p.name for p in sig.params if p.name in refs and p.default == "None")
+        if sig.module not in module_vectors:
+            module_vectors[sig.module] = _vector_sizes(BPY_LIB_DIR / f"{sig.module}.py")
+        vectors = {p: k for p, k in module_vectors[sig.module].items() if p in params}
+        table[name] = _Function(params, required, frozenset(refs), nullable, vectors)
+    return table
+
+
+FUNCTIONS: dict[str, _Function] = _functions()
+# What a first line may call: the functions that need no earlier object.
+STARTERS = frozenset(f for f, spec in FUNCTIONS.items() if not spec.required & spec.references)
+
+
+def _prefix_of_any(text: str, options) -> bool:
+    return any(o.startswith(text) for o in options)
+
+
+class LineState:
+    """Where a body stands: the objects its finished lines created, and the state inside the open line.
+    :meth:`feed` advances it over some text and says whether the result is still a viable prefix (a failed
+    feed leaves the state unusable: feed a :meth:`copy`)."""
+
+    __slots__ = ("objects", "lines", "mode", "buf", "func", "bound", "param", "depth", "items", "line", "error")
+
+    def __init__(self) -> None:
+        self.objects: frozenset[str] = frozenset()
+        self.lines = 0  # finished lines
+        self.mode = "start"
+        self.buf = ""  # the identifier / number / string being read
+        self.func: _Function | None = None
+        self.bound: frozenset[str] = frozenset()
+        self.param = ""  # the parameter whose value is being read
+        self.depth = 0  # list nesting inside the value
+        self.items = 0  # commas so far in a vector value
+        self.line = ""  # the open line's text
+        self.error = ""
+
+    def copy(self) -> LineState:
+        return copy.copy(self)
+
+    @property
+    def at_line_start(self) -> bool:
+        return self.mode == "start"
+
+    def feed(self, text: str) -> bool:
+        for ch in text:
+            if not self._char(ch):
+                if not self.error:
+                    self.error = f"{self.line!r}: no program line continues like this"
+                return False
+        return True
+
+    def _fail(self, why: str) -> bool:
+        self.error = why
+        return False
+
+    def _char(self, ch: str) -> bool:
+        mode = self.mode
+        if ch == "\n":
+            return self._end_line()
+        self.line += ch
+        if mode == "start" or mode == "func":
+            callable_now = FUNCTIONS if self.objects else STARTERS
+            if ch == "(" and mode == "func":
+                if self.buf not in callable_now:
+                    return self._fail(f"{self.buf}() is not a shape-API function callable here")
+                self.func, self.bound, self.mode = FUNCTIONS[self.buf], frozenset(), "args"
+                return True
+            self.buf = self.buf + ch if mode == "func" else ch
+            self.mode = "func"
+            return bool(_IDENT.fullmatch(self.buf)) and _prefix_of_any(self.buf, callable_now)
+        if mode in ("args", "next_arg", "kw"):
+            if ch == ")" and mode == "args":
+                return self._close()
+            self.buf = self.buf + ch if mode == "kw" else ch
+            if mode != "kw" and not _IDENT.fullmatch(ch):
+                return False
+            if ch == "=" and mode == "kw":
+                name = self.buf[:-1]
+                if name not in self.func.params or name in self.bound:
+                    return self._fail(f"{name!r} is no free parameter here")
+                self.param, self.bound, self.depth, self.items, self.mode = name, self.bound | {name}, 0, 0, "value"
+                return True
+            self.mode = "kw"
+            return bool(_IDENT.fullmatch(self.buf)) and _prefix_of_any(self.buf, self.func.params - self.bound)
+        if mode == "value" or mode == "list_first":
+            if ch == "]" and mode == "list_first":
+                if self._vector():
+                    return False
+                self.depth -= 1
+                self.mode = "after"
+                return True
+            return self._start_value(ch)
+        if mode == "string":
+            if ch == "'":
+                if self._reference() and self.buf not in self.objects:
+                    return self._fail(f"no object {self.buf!r} yet")
+                self.mode = "after"
+                return True
+            if ch == "\\":
+                return False
+            self.buf += ch
+            return not self._reference() or _prefix_of_any(self.buf, self.objects)
+        if mode == "number" or mode == "word":
+            grown = self.buf + ch
+            if (_NUMBER_PREFIX.fullmatch(grown) if mode == "number" else _prefix_of_any(grown, _WORDS)):
+                self.buf = grown
+                return True
+            if not (_NUMBER.fullmatch(self.buf) if mode == "number" else self.buf in _WORDS):
+                return False
+            self.mode = "after"
+            return self._char_after(ch)
+        if mode == "after":
+            return self._char_after(ch)
+        if mode == "comma":
+            self.mode = "value" if self.depth else "next_arg"
+            return ch == " "
+        return False  # "closed": only the line end may follow the call
+
+    def _reference(self) -> bool:
+        return self.param in self.func.references
+
+    def _vector(self) -> int:
+        return self.func.vectors.get(self.param, 0)
+
+    def _start_value(self, ch: str) -> bool:
+        self.buf = ch
+        if self._vector() and (ch == "[") != (self.depth == 0):
+            return False  # a vector: one flat list of numbers
+        if self._vector() and ch != "[" and not (ch == "-" or ch.isdigit()):
+            return False
+        if ch == "[":
+            self.depth += 1
+            self.mode = "list_first"
+            return True
+        if ch == "'":
+            self.buf, self.mode = "", "string"
+            return not self._reference() or bool(self.objects)
+        if self._reference():
+            self.mode = "word"
+            return ch == "N" and self.depth == 0 and self.param in self.func.nullable
+        if ch == "-" or ch.isdigit():
+            self.mode = "number"
+            return True
+        self.mode = "word"
+        return _prefix_of_any(ch, _WORDS)
+
+    def _char_after(self, ch: str) -> bool:
+        size = self._vector()
+        if ch == ",":
+            self.mode = "comma"
+            if size and self.depth:
+                self.items += 1
+                return self.items < size
+            return True
+        if ch == "]" and self.depth:
+            self.depth -= 1
+            return not size or self.items == size - 1
+        if ch == ")" and not self.depth:
+            return self._close()
+        return False
+
+    def _close(self) -> bool:
+        missing = self.func.required - self.bound
+        if missing:
+            return self._fail(f"missing argument {sorted(missing)[0]!r}")
+        self.mode = "closed"
+        return True
+
+    def _end_line(self) -> bool:
+        if self.mode != "closed":
+            return self._fail(f"{self.line!r}: the line ends before its call does")
+        try:
+            tree = ast.parse(self.line)
+        except SyntaxError as exc:  # the character rules should make this unreachable; ast has the last word
+            return self._fail(f"{self.line!r}: {exc.msg}")
+        call = tree.body[0].value
+        func = call.func.id
+        if func in CREATORS:
+            given = {k.arg: ast.literal_eval(k.value) for k in call.keywords}
+            self.objects = self.objects | {given.get("name", SCENE_FUNCTIONS[func].defaults.get("name"))}
+        self.lines += 1
+        self.mode, self.buf, self.line, self.func = "start", "", "", None
+        return True
+
+
+def check_body(body: str) -> str | None:
+    """None when ``body`` (a program without its header) is in the language, else why not."""
+    state = LineState()
+    if not state.feed(body):
+        return state.error
+    if not state.at_line_start:
+        return "the body ends inside a line"
+    return None if state.lines else "the body has no lines"
