@@ -18,6 +18,7 @@ import torch
 from inference.model.code_tokenizer import CodeTokenizer
 from inference.model.grammar import LineState
 
+
 @dataclass
 class Decoded:
     ids: list[int]  # without eos

@@ -10,8 +10,8 @@ string, ``True`` / ``False`` / ``None`` or a list of values (``, `` between item
 existing scene object (``shape_api.api.SCENE_FUNCTIONS``; a creator's own ``name`` excepted) takes only the
 names created by earlier lines (``None`` only where that is the default), so a first line calls a function that
 needs no earlier object; a parameter the shape API checks as a vector of k numbers (``vector(func, "p", p, k)``
-in its module) takes a flat list of k numbers. :class:`LineState` accepts a prefix exactly when it can still be completed;
-each finished line is also compiled with ``ast``.
+in its module) takes a flat list of k numbers. :class:`LineState` accepts a prefix exactly when it can still be
+completed; each finished line is also compiled with ``ast``.
 """
 
 from __future__ import annotations
