@@ -1,17 +1,20 @@
-"""Model speed: training samples/s of a config on a dataset, and greedy generation seconds per part.
+"""Model speed: training samples/s of a config on a dataset, and generation seconds per part.
 
 Training: a fresh run of CONFIG on DATA for --steps steps (the first --warmup steps are not timed).
 Generation: the model (bundled name or run folder; default the bundled part-cpu) decodes --parts clouds of
-DATA's test split greedily with the KV cache; reported per part with the tokens generated.
+DATA's test split with the KV cache, greedily and as best-of-N candidates (decoding only), in three ways taking
+turns on each part: the HF forward without the grammar (the baseline), the fast stepper without it, and the
+fast stepper with the program grammar (what ``model.generate`` does).
 
 Usage: OMP_NUM_THREADS=1 python benchmarks/model_speed.py --data DIR [--config part-cpu] [--steps 12]
-       [--model part-cpu] [--parts 8]
+       [--model part-cpu] [--parts 8] [-n 8]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -31,40 +34,62 @@ def training_speed(config: str, data: list[str], steps: int, warmup: int) -> tup
     return last["samples_per_s"], last["tokens_per_s"]
 
 
-def generation_speed(model_name: str, data: list[str], parts: int) -> tuple[float, float]:
-    """(seconds per part, tokens per part) for greedy decoding."""
+# (label, decoding backend, constrained): the first is the decoding before the fast stepper and the grammar
+VARIANTS = (("baseline: HF forward, plain", "hf", False), ("fast stepper, plain", "layers", False),
+            ("fast stepper, constrained", "layers", True))
+
+
+def generation_speed(model_name: str, data: list[str], parts: int, n: int) -> dict[str, dict[str, float]]:
+    """Per variant: seconds per part greedy and for ``n`` candidates (greedy + n-1 samples at 0.7), and the
+    greedy tokens per part. The variants take turns on each part, so they share the machine's load."""
     from inference.model import load_model
-    from inference.model.data import load_samples
+    from inference.model.data import body, load_samples
     from inference.model.train import validation_set
 
     model = load_model(model_name)
     samples = validation_set(load_samples(data, model.config.kind, "test"), parts)
-    seconds, tokens = 0.0, 0
+    totals = {label: {"greedy_s": 0.0, "best_of_s": 0.0, "tokens": 0.0} for label, _, _ in VARIANTS}
+    model.generate(samples.points[0].astype("float32"), n=n, max_tokens=8)  # warm-up (and the grammar's tables)
     for i in range(len(samples)):
-        start = time.perf_counter()
-        code = model.generate(samples.points[i].astype("float32"), samples.normals[i].astype("float32"), n=1,
-                              temperature=0.0)[0]
-        seconds += time.perf_counter() - start
-        tokens += len(model.tokenizer.encode(code))
-    return seconds / len(samples), tokens / len(samples)
+        points, normals = samples.points[i].astype("float32"), samples.normals[i].astype("float32")
+        for label, backend, constrained in VARIANTS:
+            start = time.perf_counter()
+            code = model.generate(points, normals, n=1, temperature=0.0, constrained=constrained, backend=backend)[0]
+            middle = time.perf_counter()
+            model.generate(points, normals, n=n, temperature=0.7, constrained=constrained, backend=backend)
+            end = time.perf_counter()
+            t = totals[label]
+            t["greedy_s"] += middle - start
+            t["best_of_s"] += end - middle
+            t["tokens"] += len(model.tokenizer.encode(body(code)))
+    return {label: {k: v / len(samples) for k, v in t.items()} for label, t in totals.items()}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", required=True, help="dataset folder(s), comma-separated")
     parser.add_argument("--config", default="part-cpu")
-    parser.add_argument("--steps", type=int, default=12)
+    parser.add_argument("--steps", type=int, default=12, help="training steps (0: no training figure)")
     parser.add_argument("--warmup", type=int, default=2)
     parser.add_argument("--model", default="part-cpu", help="bundled model name or run folder")
     parser.add_argument("--parts", type=int, default=8)
+    parser.add_argument("-n", type=int, default=8, help="candidates of the best-of-N figure")
     args = parser.parse_args()
     data = args.data.split(",")
     print(f"torch {torch.__version__}, {torch.get_num_threads()} thread(s), "
-          f"device {'cuda' if torch.cuda.is_available() else 'cpu'}")
-    sps, tps = training_speed(args.config, data, args.steps, args.warmup)
-    print(f"training {args.config}: {sps:.2f} samples/s, {tps:.0f} tokens/s")
-    sec, tok = generation_speed(args.model, data, args.parts)
-    print(f"greedy generation ({args.model}): {sec:.3f} s/part, {tok:.0f} tokens/part, {tok / sec:.0f} tokens/s")
+          f"device {'cuda' if torch.cuda.is_available() else 'cpu'}, load average {os.getloadavg()[0]:.1f}")
+    if args.steps:
+        sps, tps = training_speed(args.config, data, args.steps, args.warmup)
+        print(f"training {args.config}: {sps:.2f} samples/s, {tps:.0f} tokens/s")
+    figures = generation_speed(args.model, data, args.parts, args.n)
+    print(f"generation ({args.model}, {args.parts} test parts, KV cache):\n"
+          f"| decoding | greedy s/part | greedy tokens/part | greedy tokens/s | best-of-{args.n} s/part |\n"
+          f"|---|---|---|---|---|")
+    base = figures[VARIANTS[0][0]]
+    for label, f in figures.items():
+        print(f"| {label} | {f['greedy_s']:.3f} ({base['greedy_s'] / f['greedy_s']:.1f}x) | {f['tokens']:.0f} | "
+              f"{f['tokens'] / f['greedy_s']:.0f} | {f['best_of_s']:.3f} ({base['best_of_s'] / f['best_of_s']:.1f}x) |")
+    print(f"load average after: {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

@@ -30,13 +30,14 @@ class PartModel:
 
     def generate(self, points: np.ndarray, normals: np.ndarray | None = None, n: int = 4,
                  temperature: float = 0.7, top_p: float = 0.95, max_tokens: int | None = None,
-                 seed: int = 0, constrained: bool = True) -> list[str]:
+                 seed: int = 0, constrained: bool = True, backend: str = "auto") -> list[str]:
         """``n`` programs (each with the standard header) for one cloud: the first is the greedy decode, the
         others are sampled at ``temperature`` / ``top_p`` (all greedy, so one program, when temperature is 0).
         Decoding stops at ``max_tokens`` (default: the config's ``train.val_max_tokens``) per program. The cloud
         is encoded once and the ``n`` rows decode in one batch. ``constrained`` keeps every program in the
         language of the training programs (``inference.model.grammar``: known API calls and parameters, objects
-        named before use; a program cut by the token limit ends at its last finished line)."""
+        named before use; a program cut by the token limit ends at its last finished line). ``backend`` picks
+        the decoding step (``inference.model.steppers.make_stepper``: "hf" is the plain HF forward)."""
         import torch
 
         from inference.model.data import HEADER
@@ -62,7 +63,7 @@ class PartModel:
             greedy = torch.arange(rows, device=self.device) == 0
             gen = torch.Generator(device=self.device).manual_seed(seed)
             rows_out = self.network.decode(prefix, greedy, temperature, top_p, limit, gen,
-                                           self._grammar if constrained else None)
+                                           self._grammar if constrained else None, backend)
         return [HEADER + self.tokenizer.decode(row.ids) for row in rows_out]
 
 

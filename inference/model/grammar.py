@@ -10,7 +10,8 @@ string, ``True`` / ``False`` / ``None`` or a list of values (``, `` between item
 existing scene object (``shape_api.api.SCENE_FUNCTIONS``; a creator's own ``name`` excepted) takes only the
 names created by earlier lines (``None`` only where that is the default), so a first line calls a function that
 needs no earlier object; a parameter the shape API checks as a vector of k numbers (``vector(func, "p", p, k)``
-in its module) takes a flat list of k numbers. :class:`LineState` accepts a prefix exactly when it can still be
+in its module) takes a flat list of k numbers, and one the module checks against a set of strings (``choice(...)``,
+``if p not in ALLOWED``) one of those strings. :class:`LineState` accepts a prefix exactly when it can still be
 completed; each finished line is also compiled with ``ast``.
 """
 
@@ -37,6 +38,7 @@ class _Function:
     references: frozenset[str]  # parameters that name objects made by earlier lines
     nullable: frozenset[str]  # references whose default is None (None may be given)
     vectors: dict[str, int]  # parameters that take a list of exactly this many numbers
+    choices: dict[str, frozenset[str]]  # parameters that take one of these strings
 
 
 def _vector_sizes(path: Path) -> dict[str, int]:
@@ -55,9 +57,49 @@ def _vector_sizes(path: Path) -> dict[str, int]:
     return {p: next(iter(v)) for p, v in sizes.items() if len(v) == 1 and isinstance(next(iter(v)), int)}
 
 
+def _choices(path: Path) -> dict[tuple[str | None, str], frozenset[str]]:
+    """The strings a bpy_lib module allows a parameter, from ``choice(f, "p", p, ALLOWED)`` and
+    ``if p not in ALLOWED: raise ...``, keyed by (function, parameter): the function is None where the check
+    serves every function of the module (then the sets of all its checks are joined)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    constants = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
+            try:
+                value = ast.literal_eval(node.value)
+            except ValueError:
+                continue
+            if isinstance(value, tuple | list | set | frozenset) and value and all(isinstance(v, str) for v in value):
+                constants[node.targets[0].id] = frozenset(value)
+
+    def allowed(node: ast.expr) -> frozenset[str] | None:
+        if isinstance(node, ast.Name):
+            return constants.get(node.id)
+        try:
+            value = ast.literal_eval(node)
+        except ValueError:
+            return None
+        return frozenset(value) if isinstance(value, tuple | list) and all(isinstance(v, str) for v in value) else None
+
+    found: dict[tuple[str | None, str], frozenset[str]] = {}
+    for node in ast.walk(tree):
+        key, values = None, None
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "choice" \
+                and len(node.args) == 4 and isinstance(node.args[1], ast.Constant):
+            owner = node.args[0].value if isinstance(node.args[0], ast.Constant) else None
+            key, values = (owner, node.args[1].value), allowed(node.args[3])
+        elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Name) and len(node.ops) == 1 \
+                and isinstance(node.ops[0], ast.NotIn):
+            key, values = (None, node.left.id), allowed(node.comparators[0])
+        if key is not None and values is not None:
+            found[key] = found.get(key, frozenset()) | values
+    return found
+
+
 def _functions() -> dict[str, _Function]:
     table = {}
     module_vectors: dict[str, dict[str, int]] = {}
+    module_choices: dict[str, dict[tuple[str | None, str], frozenset[str]]] = {}
     for name, sig in API.items():
         if name == RESET_FUNCTION:
             continue
@@ -69,7 +111,12 @@ def _functions() -> dict[str, _Function]:
         if sig.module not in module_vectors:
             module_vectors[sig.module] = _vector_sizes(BPY_LIB_DIR / f"{sig.module}.py")
         vectors = {p: k for p, k in module_vectors[sig.module].items() if p in params}
-        table[name] = _Function(params, required, frozenset(refs), nullable, vectors)
+        if sig.module not in module_choices:
+            module_choices[sig.module] = _choices(BPY_LIB_DIR / f"{sig.module}.py")
+        choices = module_choices[sig.module]
+        enums = {p: choices.get((name, p), choices.get((None, p))) for p in params - refs}
+        table[name] = _Function(params, required, frozenset(refs), nullable, vectors,
+                                {p: v for p, v in enums.items() if v})
     return table
 
 
@@ -159,15 +206,16 @@ class LineState:
                 return True
             return self._start_value(ch)
         if mode == "string":
+            allowed = self._strings()
             if ch == "'":
-                if self._reference() and self.buf not in self.objects:
-                    return self._fail(f"no object {self.buf!r} yet")
+                if allowed is not None and self.buf not in allowed:
+                    return self._fail(f"{self.buf!r} is not one of the names or values {self.param!r} takes here")
                 self.mode = "after"
                 return True
             if ch == "\\":
                 return False
             self.buf += ch
-            return not self._reference() or _prefix_of_any(self.buf, self.objects)
+            return allowed is None or _prefix_of_any(self.buf, allowed)
         if mode == "number" or mode == "word":
             grown = self.buf + ch
             if (_NUMBER_PREFIX.fullmatch(grown) if mode == "number" else _prefix_of_any(grown, _WORDS)):
@@ -187,6 +235,10 @@ class LineState:
     def _reference(self) -> bool:
         return self.param in self.func.references
 
+    def _strings(self) -> frozenset[str] | None:
+        """The strings the current parameter takes (None: any)."""
+        return self.objects if self._reference() else self.func.choices.get(self.param)
+
     def _vector(self) -> int:
         return self.func.vectors.get(self.param, 0)
 
@@ -202,7 +254,9 @@ class LineState:
             return True
         if ch == "'":
             self.buf, self.mode = "", "string"
-            return not self._reference() or bool(self.objects)
+            return self._strings() is None or bool(self._strings())
+        if self.param in self.func.choices:
+            return False  # one of its strings
         if self._reference():
             self.mode = "word"
             return ch == "N" and self.depth == 0 and self.param in self.func.nullable
