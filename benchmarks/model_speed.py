@@ -40,27 +40,31 @@ VARIANTS = (("baseline: HF forward, plain", "hf", False), ("fast stepper, plain"
 
 
 def generation_speed(model_name: str, data: list[str], parts: int, n: int) -> dict[str, dict[str, float]]:
-    """Per variant: seconds per part greedy and for ``n`` candidates (greedy + n-1 samples at 0.7), and the
-    greedy tokens per part. The variants take turns on each part, so they share the machine's load."""
+    """Per variant: wall seconds per part greedy and for ``n`` candidates (greedy + n-1 samples at 0.7), the
+    process CPU seconds of each (on one thread: the wall time of an idle core), and the greedy tokens per part.
+    The variants take turns on each part, so they share the machine's load."""
     from inference.model import load_model
     from inference.model.data import body, load_samples
     from inference.model.train import validation_set
 
     model = load_model(model_name)
     samples = validation_set(load_samples(data, model.config.kind, "test"), parts)
-    totals = {label: {"greedy_s": 0.0, "best_of_s": 0.0, "tokens": 0.0} for label, _, _ in VARIANTS}
+    totals = {label: dict.fromkeys(("greedy_s", "greedy_cpu", "best_of_s", "best_of_cpu", "tokens"), 0.0)
+              for label, _, _ in VARIANTS}
     model.generate(samples.points[0].astype("float32"), n=n, max_tokens=8)  # warm-up (and the grammar's tables)
     for i in range(len(samples)):
         points, normals = samples.points[i].astype("float32"), samples.normals[i].astype("float32")
         for label, backend, constrained in VARIANTS:
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             code = model.generate(points, normals, n=1, temperature=0.0, constrained=constrained, backend=backend)[0]
-            middle = time.perf_counter()
+            middle, middle_cpu = time.perf_counter(), time.process_time()
             model.generate(points, normals, n=n, temperature=0.7, constrained=constrained, backend=backend)
-            end = time.perf_counter()
+            end, end_cpu = time.perf_counter(), time.process_time()
             t = totals[label]
             t["greedy_s"] += middle - start
+            t["greedy_cpu"] += middle_cpu - start_cpu
             t["best_of_s"] += end - middle
+            t["best_of_cpu"] += end_cpu - middle_cpu
             t["tokens"] += len(model.tokenizer.encode(body(code)))
     return {label: {k: v / len(samples) for k, v in t.items()} for label, t in totals.items()}
 
@@ -82,13 +86,17 @@ def main() -> None:
         sps, tps = training_speed(args.config, data, args.steps, args.warmup)
         print(f"training {args.config}: {sps:.2f} samples/s, {tps:.0f} tokens/s")
     figures = generation_speed(args.model, data, args.parts, args.n)
-    print(f"generation ({args.model}, {args.parts} test parts, KV cache):\n"
-          f"| decoding | greedy s/part | greedy tokens/part | greedy tokens/s | best-of-{args.n} s/part |\n"
-          f"|---|---|---|---|---|")
+    print(f"generation ({args.model}, {args.parts} test parts, KV cache; wall s, then CPU s = one idle core):\n"
+          f"| decoding | greedy s/part | greedy CPU s/part | greedy tokens/part | best-of-{args.n} s/part | "
+          f"best-of-{args.n} CPU s/part |\n|---|---|---|---|---|---|")
     base = figures[VARIANTS[0][0]]
+
+    def cell(f: dict[str, float], key: str) -> str:
+        return f"{f[key]:.3f} ({base[key] / f[key]:.1f}x)"
+
     for label, f in figures.items():
-        print(f"| {label} | {f['greedy_s']:.3f} ({base['greedy_s'] / f['greedy_s']:.1f}x) | {f['tokens']:.0f} | "
-              f"{f['tokens'] / f['greedy_s']:.0f} | {f['best_of_s']:.3f} ({base['best_of_s'] / f['best_of_s']:.1f}x) |")
+        print(f"| {label} | {cell(f, 'greedy_s')} | {cell(f, 'greedy_cpu')} | {f['tokens']:.0f} | "
+              f"{cell(f, 'best_of_s')} | {cell(f, 'best_of_cpu')} |")
     print(f"load average after: {os.getloadavg()[0]:.1f}")
 
 
