@@ -73,6 +73,7 @@ def test_grammar_accepts_every_training_program(codes):
     ("create_primitive(name='a', scale=[1, 2, 3, 4])\n", "no program line"),
     ("create_primitive(name='a', primitive_type='cubes')\n", "no program line"),  # one of PRIMITIVES
     ("create_primitive(name='a', rotation_mode=[0, 1])\n", "no program line"),
+    ("create_primitive(name='a', rotation_mode=[])\n", "no program line"),
     ("create_curve(name='a', closed=Tru)\n", "no program line"),
     ("create_curve(name='a', control_points=[[0, 1]]\n", "ends before its call"),
     ("create_curve(name='a', resolution=01)\n", "no program line"),

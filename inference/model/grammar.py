@@ -244,6 +244,8 @@ class LineState:
 
     def _start_value(self, ch: str) -> bool:
         self.buf = ch
+        if self.param in self.func.choices and ch != "'":
+            return False  # one of its strings
         if self._vector() and (ch == "[") != (self.depth == 0):
             return False  # a vector: one flat list of numbers
         if self._vector() and ch != "[" and not (ch == "-" or ch.isdigit()):
@@ -255,8 +257,6 @@ class LineState:
         if ch == "'":
             self.buf, self.mode = "", "string"
             return self._strings() is None or bool(self._strings())
-        if self.param in self.func.choices:
-            return False  # one of its strings
         if self._reference():
             self.mode = "word"
             return ch == "N" and self.depth == 0 and self.param in self.func.nullable
