@@ -210,3 +210,16 @@ def test_generate_is_constrained_by_default(tok, tmp_path):
         assert body(code) == "" or check_body(body(code)) is None
     plain = model.generate(points, n=1, temperature=0.0, max_tokens=120, constrained=False)[0]
     assert len(tok.encode(body(plain))) <= 120
+
+
+@pytest.mark.worker
+def test_best_of_fails_unparsable_candidates_without_running_them():
+    from inference.model.scoring import best_of
+    from shape_api.executor import Executor
+
+    good, bad = HEADER + BOX, HEADER + "create_primitive(name='a'\n"
+    points = np.random.default_rng(0).uniform(-0.5, 0.5, (500, 3)) + [0.1, -0.25, 0.0]
+    with Executor(timeout=60) as executor:
+        best, scores = best_of(executor, [bad, good, good], points)
+    assert best == 1 and scores[1].ok and scores[1] is scores[2]  # the repeat ran once
+    assert not scores[0].ok and scores[0].error.startswith("SyntaxError")
