@@ -74,6 +74,11 @@ def test_grammar_accepts_every_training_program(codes):
     ("create_primitive(name='a', primitive_type='cubes')\n", "no program line"),  # one of PRIMITIVES
     ("create_primitive(name='a', rotation_mode=[0, 1])\n", "no program line"),
     ("create_primitive(name='a', rotation_mode=[])\n", "no program line"),
+    ("create_primitive(name='a', rotation=[1, 0, 0])\n", "no program line"),  # QUATERNION (the default): 4
+    ("create_primitive(name='a', rotation=[1, 0, 0, 0], rotation_mode='XYZ')\n", "needs 3 rotation numbers"),
+    ("create_curve(name='a', control_points=[[0, 0, 0], [1, 1, 1]], handle_type=[0, 0, 0])\n", "do not fit 2"),
+    ("create_curve(name='a', control_points=[[0, 0, 0], [1, 1, 1]], handle_type=[0, 0, 0, 0, 0])\n", "no program"),
+    ("create_curve(name='a', control_points=[[0, 0, 0], [1, 1, 1]], handle_type=[4, 0, 0, 0])\n", "no program"),
     ("create_curve(name='a', closed=Tru)\n", "no program line"),
     ("create_curve(name='a', control_points=[[0, 1]]\n", "ends before its call"),
     ("create_curve(name='a', resolution=01)\n", "no program line"),
@@ -92,6 +97,11 @@ def test_grammar_follows_the_objects_lines_create():
     assert check_body("create_curve(name='a', profile_name=None)\n") is None  # None is its default
     assert "'fil'" in check_body("fill_grid(name='a')\n")  # needs an object: no first line starts so
     assert "no program line" in check_body("create_curve(name='a')\nfill_grid(name=None)\n")
+    for ok in ("create_primitive(name='a', rotation_mode='XYZ', rotation=[1, 0, 0])\n",
+               "create_curve(name='a', control_points=[[0, 0, 0], [1, 1, 1], [2, 2, 2], [3, 3, 3]], "
+               "handle_type=[3, 0, 0, 3])\n",  # 2 knots, each with a FREE handle: 4 points
+               "create_curve(name='a', control_points=[[0, 0, 0], [1, 1, 1]], handle_type=[])\n"):
+        assert check_body(ok) is None, ok
 
 
 def test_layer_stepper_decodes_the_same_tokens_as_hf(tok):

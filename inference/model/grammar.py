@@ -11,7 +11,9 @@ existing scene object (``shape_api.api.SCENE_FUNCTIONS``; a creator's own ``name
 names created by earlier lines (``None`` only where that is the default), so a first line calls a function that
 needs no earlier object; a parameter the shape API checks as a vector of k numbers (``vector(func, "p", p, k)``
 in its module) takes a flat list of k numbers, and one the module checks against a set of strings (``choice(...)``,
-``if p not in ALLOWED``) one of those strings. :class:`LineState` accepts a prefix exactly when it can still be
+``if p not in ALLOWED``) one of those strings; a rotation has as many numbers as its ``rotation_mode`` needs, and a
+spline's ``handle_type`` two codes 0-3 per knot, as ``splines.parse_knots`` counts them against its control
+points. :class:`LineState` accepts a prefix exactly when it can still be
 completed; each finished line is also compiled with ``ast``.
 """
 
@@ -39,6 +41,13 @@ class _Function:
     nullable: frozenset[str]  # references whose default is None (None may be given)
     vectors: dict[str, int]  # parameters that take a list of exactly this many numbers
     choices: dict[str, frozenset[str]]  # parameters that take one of these strings
+    spline: bool  # control_points / handle_type read as knots (``splines.parse_knots``)
+    rotation_mode: str | None  # the default rotation_mode, when the rotation's length follows the mode
+
+
+# ``geometry_math.rotation_matrix``: how many numbers a rotation is in each rotation_mode.
+ROTATION_SIZES = {"QUATERNION": 4, "XYZ": 3, "MATRIX": 9}
+_SPLINE = re.compile(r"\bparse_knots\(func, control_points, handle_type\b")
 
 
 def _vector_sizes(path: Path) -> dict[str, int]:
@@ -115,8 +124,13 @@ def _functions() -> dict[str, _Function]:
             module_choices[sig.module] = _choices(BPY_LIB_DIR / f"{sig.module}.py")
         choices = module_choices[sig.module]
         enums = {p: choices.get((name, p), choices.get((None, p))) for p in params - refs}
-        table[name] = _Function(params, required, frozenset(refs), nullable, vectors,
-                                {p: v for p, v in enums.items() if v})
+        enums = {p: v for p, v in enums.items() if v}
+        spline = {"control_points", "handle_type"} <= params and \
+            bool(_SPLINE.search((BPY_LIB_DIR / f"{sig.module}.py").read_text(encoding="utf-8")))
+        mode = sig.param("rotation_mode")
+        follows = "rotation" in params and mode is not None and enums.get("rotation_mode") == set(ROTATION_SIZES)
+        table[name] = _Function(params, required, frozenset(refs), nullable, vectors, enums, spline,
+                                mode.value() if follows else None)
     return table
 
 
@@ -134,7 +148,8 @@ class LineState:
     :meth:`feed` advances it over some text and says whether the result is still a viable prefix (a failed
     feed leaves the state unusable: feed a :meth:`copy`)."""
 
-    __slots__ = ("objects", "lines", "mode", "buf", "func", "bound", "param", "depth", "items", "line", "error")
+    __slots__ = ("objects", "lines", "mode", "buf", "func", "bound", "param", "depth", "items", "nest", "threes",
+                 "facts", "line", "error")
 
     def __init__(self) -> None:
         self.objects: frozenset[str] = frozenset()
@@ -145,7 +160,10 @@ class LineState:
         self.bound: frozenset[str] = frozenset()
         self.param = ""  # the parameter whose value is being read
         self.depth = 0  # list nesting inside the value
-        self.items = 0  # commas so far in a vector value
+        self.items = 0  # commas so far at the value's first list level (-1: an empty list)
+        self.nest = 0  # deepest list nesting of the value
+        self.threes = 0  # FREE (3) handle codes so far
+        self.facts: dict[str, object] = {}  # what earlier arguments of the line fix (points, codes, mode)
         self.line = ""  # the open line's text
         self.error = ""
 
@@ -193,7 +211,8 @@ class LineState:
                 name = self.buf[:-1]
                 if name not in self.func.params or name in self.bound:
                     return self._fail(f"{name!r} is no free parameter here")
-                self.param, self.bound, self.depth, self.items, self.mode = name, self.bound | {name}, 0, 0, "value"
+                self.param, self.bound, self.mode = name, self.bound | {name}, "value"
+                self.depth = self.items = self.nest = self.threes = 0
                 return True
             self.mode = "kw"
             return bool(_IDENT.fullmatch(self.buf)) and _prefix_of_any(self.buf, self.func.params - self.bound)
@@ -201,6 +220,8 @@ class LineState:
             if ch == "]" and mode == "list_first":
                 if self._vector():
                     return False
+                if self.depth == 1:
+                    self.items = -1
                 self.depth -= 1
                 self.mode = "after"
                 return True
@@ -218,6 +239,8 @@ class LineState:
             return allowed is None or _prefix_of_any(self.buf, allowed)
         if mode == "number" or mode == "word":
             grown = self.buf + ch
+            if self._codes() and mode == "number" and ch.isdigit():
+                return False  # one digit
             if (_NUMBER_PREFIX.fullmatch(grown) if mode == "number" else _prefix_of_any(grown, _WORDS)):
                 self.buf = grown
                 return True
@@ -240,7 +263,12 @@ class LineState:
         return self.objects if self._reference() else self.func.choices.get(self.param)
 
     def _vector(self) -> int:
+        if self.param == "rotation" and self.func.rotation_mode:
+            return ROTATION_SIZES[self.facts.get("rotation_mode", self.func.rotation_mode)]
         return self.func.vectors.get(self.param, 0)
+
+    def _codes(self) -> bool:
+        return self.func.spline and self.param == "handle_type"
 
     def _start_value(self, ch: str) -> bool:
         self.buf = ch
@@ -252,8 +280,12 @@ class LineState:
             return False
         if ch == "[":
             self.depth += 1
+            self.nest = max(self.nest, self.depth)
             self.mode = "list_first"
-            return True
+            return not self._codes() or self.depth == 1
+        if self._codes():
+            self.mode = "number"
+            return ch in "0123" and self.depth == 1  # a handle code
         if ch == "'":
             self.buf, self.mode = "", "string"
             return self._strings() is None or bool(self._strings())
@@ -268,18 +300,41 @@ class LineState:
 
     def _char_after(self, ch: str) -> bool:
         size = self._vector()
+        if self.depth == 1 and ch in ",]" and self._codes():
+            self.threes += self.buf == "3"
+            if ch == "," and "points" in self.facts and self.items + 1 >= 2 * self.facts["points"]:
+                return False  # more codes than two per point
         if ch == ",":
             self.mode = "comma"
-            if size and self.depth:
+            if self.depth == 1:
                 self.items += 1
-                return self.items < size
-            return True
+                return not size or self.items < size
+            return bool(self.depth) or self._value_done()
         if ch == "]" and self.depth:
             self.depth -= 1
             return not size or self.items == size - 1
         if ch == ")" and not self.depth:
-            return self._close()
+            return self._value_done() and self._close()
         return False
+
+    def _value_done(self) -> bool:
+        """Record what a finished argument fixes for the line's others; False when it contradicts them."""
+        facts, count = self.facts, self.items + 1
+        if self.func.spline and self.param == "control_points" and self.nest == 2:
+            facts["points"] = count
+        elif self._codes() and count:
+            facts["codes"] = (count, self.threes)
+        elif self.param == "rotation_mode" and self.func.rotation_mode:
+            facts["rotation_mode"] = self.buf
+            if "rotation" in facts and facts["rotation"] != ROTATION_SIZES[self.buf]:
+                return self._fail(f"rotation_mode {self.buf!r} needs {ROTATION_SIZES[self.buf]} rotation numbers")
+        elif self.param == "rotation" and self.func.rotation_mode:
+            facts["rotation"] = count
+        if "points" in facts and "codes" in facts:
+            codes, threes = facts["codes"]
+            if codes % 2 or codes // 2 + threes != facts["points"]:
+                return self._fail(f"{codes} handle codes ({threes} FREE) do not fit {facts['points']} control points")
+        return True
 
     def _close(self) -> bool:
         missing = self.func.required - self.bound
@@ -301,7 +356,7 @@ class LineState:
             given = {k.arg: ast.literal_eval(k.value) for k in call.keywords}
             self.objects = self.objects | {given.get("name", SCENE_FUNCTIONS[func].defaults.get("name"))}
         self.lines += 1
-        self.mode, self.buf, self.line, self.func = "start", "", "", None
+        self.mode, self.buf, self.line, self.func, self.facts = "start", "", "", None, {}
         return True
 
 
