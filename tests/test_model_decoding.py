@@ -107,6 +107,9 @@ def test_grammar_follows_the_objects_lines_create():
 def test_layer_stepper_decodes_the_same_tokens_as_hf(tok):
     net = network(tok, seed=1)
     assert isinstance(make_stepper(net.lm, 1, 8), LayerStepper)
+    assert isinstance(make_stepper(net.lm, 1, 8, "hf"), HFStepper)
+    with pytest.raises(ValueError, match="backend"):
+        make_stepper(net.lm, 1, 8, "fast")
     for seed in range(3):
         prefix = prefix_of(net, seed=seed)
         greedy = torch.tensor([True])
@@ -124,6 +127,16 @@ def test_layer_stepper_decodes_the_same_tokens_as_hf(tok):
         for t in range(10):
             tokens = torch.tensor([3 + t, 40 + t, 7])
             assert torch.allclose(a.step(tokens), b.step(tokens), atol=1e-5)
+
+
+def test_lora_models_decode_through_the_hf_forward(tok):
+    from peft import LoraConfig, get_peft_model
+
+    lm = get_peft_model(build_lm(load_config("tiny"), tok), LoraConfig(r=2, target_modules=["q_proj"],
+                                                                       task_type="CAUSAL_LM"))
+    assert isinstance(make_stepper(lm, 1, 8), HFStepper)
+    with pytest.raises(ValueError, match="plain Llama"):
+        make_stepper(lm, 1, 8, "layers")
 
 
 def test_one_prefix_for_all_rows_equals_one_per_row(tok):

@@ -121,6 +121,9 @@ def make_stepper(lm: nn.Module, rows: int, capacity: int, backend: str = "auto")
     """``backend``: "layers" (:class:`LayerStepper`), "hf" (:class:`HFStepper`) or "auto" (layers when it fits)."""
     if backend not in BACKENDS:
         raise ValueError(f"decoding backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
-    if backend == "layers" or (backend == "auto" and _plain_llama(lm)):
+    plain = _plain_llama(lm)
+    if backend == "layers" and not plain:
+        raise ValueError("the 'layers' decoding backend runs plain Llama decoders only (no LoRA, other models: 'hf')")
+    if plain and backend != "hf":
         return LayerStepper(lm, rows, capacity)
     return HFStepper(lm, rows, capacity)
