@@ -1,91 +1,154 @@
-"""Booleans -> a base primitive minus holes and indents: the base fitted to all points, its interior voxels
-carved where the points' normals say "outside" (missing volume), each connected missing region fitted with a
-cylinder, box or ellipsoid (stretched along its long axis so through-holes cut clean) and subtracted."""
+"""Booleans -> a base primitive combined with fitted operands: the base is the robust signed-distance fit that
+most points lie on; the points off its surface fall into connected groups, each fitted with a primitive of
+its own (a partial surface suffices: a hole's wall, an indent's cap, a merged block's outer faces). A group
+outside the base is a UNION; a group inside it is a DIFFERENCE when the points' normals face into the
+operand and an INTERSECT when they face out of it. An operand face that no point lies on is outside the
+result, so a cut's unseen faces are pushed out past the base (through-holes cut clean)."""
 
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import PrimitiveFit, guarded, primitive_fits
+from inference.reconstruct.families.fitting import PrimitiveFit, guarded
+from inference.reconstruct.families.sdf_fit import KINDS, TOL, best_fits, distance, surface_samples, unit_sdf
 
 FAMILY = "boolean"
 MAX_POINTS = 3000
-GRID = 24
-BASES = ("cube", "cylinder", "uv_sphere")
-OPERANDS = ("cylinder", "cube", "uv_sphere")
-MIN_REGION = 0.004     # missing regions smaller than this share of the base's voxels are noise
-MAX_REGION = 0.35      # ... and larger than this share are a wrong base, not a hole
+FIT_POINTS = 700
+BASES = 2              # base primitives tried
+OFF = 2.5 * TOL        # farther than this from the base's surface, a point belongs to an operand
+LINK = 3.0             # points closer than this many point spacings are in one group
+BASE_SHARE = 0.45      # a base must have at least this share of the points on its surface ...
+SECOND_BASE = 0.8      # ... and the second base this fraction of the first's share
+COVER_SAMPLES = 600    # operand surface samples for the coverage test
+MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
+MIN_GROUP = 0.015      # groups smaller than this share of the points are noise
+MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
-MIN_IOU = 0.3          # an operand must explain its region at least this well on the grid
+PUSH = 1.0             # how far an unseen face of a cut moves out (part sizes)
+OPERANDS = ("cube", "cylinder", "uv_sphere", "cone")
+PRIMITIVE_FAMILY = {"cube": "box", "cylinder": "cylinder", "uv_sphere": "sphere", "cone": "cone", "torus": "torus"}
 
 
-def missing_regions(p: np.ndarray, n: np.ndarray, base: PrimitiveFit) -> tuple[np.ndarray, list[np.ndarray], float]:
-    """Voxel centres inside ``base``, a mask over them for each connected region the points put outside the
-    shape (largest first), and the cell size."""
-    lo, hi = p.min(axis=0), p.max(axis=0)
-    cell = float(np.max(hi - lo)) / GRID
-    dims = np.maximum(np.ceil((hi - lo) / cell).astype(int), 1)
-    axes = [lo[i] + cell * (np.arange(dims[i]) + 0.5) for i in range(3)]
-    centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    inside = base.inside(centres)
-    d, j = cKDTree(p).query(centres[inside])
-    outside = np.einsum("ij,ij->i", centres[inside] - p[j], n[j]) > 0
-    carved = np.zeros(len(centres), bool)
-    carved[np.flatnonzero(inside)[outside & (d > 0.75 * cell)]] = True
-    labels, count = ndimage.label(carved.reshape(tuple(dims)))
-    flat = labels.ravel()[inside]
-    sizes = np.bincount(flat, minlength=count + 1)
-    sizes[0] = 0
-    ok = (sizes >= max(4, MIN_REGION * inside.sum())) & (sizes <= MAX_REGION * inside.sum())
-    chosen = [int(k) for k in np.argsort(-sizes) if ok[k]][:MAX_OPERANDS]
-    return centres[inside], [flat == k for k in chosen], cell
+def groups(points: np.ndarray, minimum: int, link: float) -> list[np.ndarray]:
+    """Index arrays of the connected groups (links shorter than ``link``) with at least ``minimum`` points,
+    largest first."""
+    if len(points) < minimum:
+        return []
+    pairs = cKDTree(points).query_pairs(link, output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(points), len(points)))
+    count, labels = connected_components(graph, directed=False)
+    sizes = np.bincount(labels, minlength=count)
+    return [np.flatnonzero(labels == k) for k in np.argsort(-sizes) if sizes[k] >= minimum]
 
 
-def operand(grid: np.ndarray, region: np.ndarray, cell: float) -> PrimitiveFit | None:
-    """The primitive that best matches a missing region (a mask over the base's voxel centres ``grid``),
-    grown by half a cell and stretched past the base along its longest axis."""
-    pts = grid[region]
-    if len(pts) < 4:
-        return None
-    grown = np.concatenate([pts + cell * 0.5 * s for s in np.eye(3)] + [pts - cell * 0.5 * s for s in np.eye(3)])
-    best, best_iou = None, MIN_IOU
-    for fit in primitive_fits(grown):
-        if fit.kind not in OPERANDS:
-            continue
-        mine = fit.inside(grid)
-        iou = (mine & region).sum() / max((mine | region).sum(), 1)
-        if iou > best_iou:
-            best, best_iou = fit, iou
-    if best is None:
-        return None
-    long = int(np.argmax(best.scale))
-    scale = best.scale.copy()
-    scale[long] *= 1.5
-    return PrimitiveFit(best.kind, best.centre, scale, best.frame)
+def push_unseen_faces(op: PrimitiveFit, points: np.ndarray) -> PrimitiveFit:
+    """``op`` with every flat face that none of ``points`` lies on moved PUSH outwards (a box's six faces,
+    a cylinder's two caps); spheres and cones are returned as they are."""
+    axes = {"cube": (0, 1, 2), "cylinder": (2,)}.get(op.kind, ())
+    u = (points - op.centre) @ op.frame / op.scale
+    centre, scale = op.centre.copy(), op.scale.copy()
+    for k in axes:
+        for sign in (-1.0, 1.0):
+            on_face = np.abs(u[:, k] - sign) * op.scale[k] < 2 * TOL
+            if on_face.sum() < max(3, 0.02 * len(points)):
+                centre += sign * op.frame[:, k] * PUSH / 2
+                scale[k] += PUSH / 2
+    return PrimitiveFit(op.kind, centre, scale, op.frame)
+
+
+def operation(op: PrimitiveFit, points: np.ndarray, normals: np.ndarray, outside: bool) -> str:
+    if outside:
+        return "UNION"
+    u = (points - op.centre) @ op.frame / op.scale
+    _, grad = unit_sdf(op.kind, u)
+    facing = np.einsum("ij,ij->i", (grad / op.scale) @ op.frame.T, normals)
+    return "INTERSECT" if np.median(facing) > 0 else "DIFFERENCE"
+
+
+def coverage(op: PrimitiveFit, base: PrimitiveFit, outside: bool, tree: cKDTree, reach: float,
+             rng: np.random.Generator) -> float:
+    """The share of the operand's surface on the result's side of the base (outside it for a union, inside
+    otherwise) that has a point of the part within ``reach``: a wrong kind puts surface where none is."""
+    s = surface_samples(op, COVER_SAMPLES, rng)
+    d = distance(base, s)
+    s = s[d > 0] if outside else s[d < 0]
+    if len(s) == 0:
+        return 0.0
+    near, _ = tree.query(s, distance_upper_bound=reach)
+    return float(np.mean(np.isfinite(near)))
+
+
+def clipped(op: PrimitiveFit) -> PrimitiveFit:
+    return PrimitiveFit(op.kind, op.centre, np.minimum(op.scale, MAX_SCALE), op.frame)
+
+
+def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray,
+             rng: np.random.Generator) -> list[tuple[PrimitiveFit, PrimitiveFit, str]]:
+    """(operand as fitted, operand with unseen faces pushed out, operation) for each group of points off
+    the base's surface, unions first. Each group's operand is the kind whose share of the group on its
+    surface times its surface's coverage by the part's points is highest."""
+    d = distance(base, p)
+    tree = cKDTree(p)
+    spacing = float(np.median(tree.query(p[:: max(1, len(p) // 500)], 2)[0][:, 1]))
+    found: list[tuple[PrimitiveFit, PrimitiveFit, str]] = []
+    minimum, link = max(8, int(MIN_GROUP * len(p))), LINK * spacing
+    for outside in (True, False):
+        off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
+        queue = [off[g] for g in groups(p[off], minimum, link)]
+        while queue and len(found) < MAX_OPERANDS:
+            idx = queue.pop(0)
+            sub = idx if len(idx) <= FIT_POINTS else rng.choice(idx, FIT_POINTS, replace=False)
+            scored = []
+            for fit, share in best_fits(p[sub], OPERANDS, keep=len(OPERANDS), normals=n[sub], rng=rng):
+                if share < MIN_SHARE:
+                    continue
+                op = clipped(fit)
+                how = operation(op, p[sub], n[sub], outside)
+                used = op if how == "UNION" else push_unseen_faces(op, p[sub])
+                scored.append((share * coverage(used, base, outside, tree, 2 * spacing, rng), op, used, how))
+            if not scored:
+                continue
+            _, op, used, how = max(scored, key=lambda e: e[0])
+            found.append((op, used, how))
+            rest = idx[np.abs(distance(op, p[idx])) > OFF]  # a second operand in the same group
+            queue = sorted(queue + [rest[g] for g in groups(p[rest], minimum, link)], key=len, reverse=True)
+    return found
+
+
+def program(base: PrimitiveFit, ops: list[tuple[PrimitiveFit, str]]) -> str:
+    lines = [base.call("part")]
+    for i, (op, how) in enumerate(ops, 1):
+        name = f"part_{'add' if how == 'UNION' else 'cut'}{i}"
+        lines += [op.call(name), f"boolean_operation(name1='part', name2='{name}', operation='{how}')"]
+    return "\n".join(lines) + "\n"
 
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    """Boolean-difference proposals (box / cylinder / ellipsoid base minus fitted operands) or [] when no base
-    has missing volume."""
+    """For each of the best robust base fits: the base alone (a primitive proposal) and, when points lie
+    off it, the base combined with its fitted operands (pushed-out cuts, and as fitted)."""
     return guarded(_fit, points, normals, rng, MAX_POINTS)
 
 
 def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+    sub = np.arange(len(p)) if len(p) <= FIT_POINTS else rng.choice(len(p), FIT_POINTS, replace=False)
     out = []
-    for base in primitive_fits(p):
-        if base.kind not in BASES:
+    bases = best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng)
+    for base, share in bases:
+        if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue
-        grid, regions, cell = missing_regions(p, n, base)
-        ops = [o for o in (operand(grid, r, cell) for r in regions) if o is not None]
-        if not ops:
+        out.append(Proposal(PRIMITIVE_FAMILY[base.kind], base.call("part"), f"robust {base.kind}, {share:.0%} on it"))
+        found = operands(base, p, n, rng)
+        if not found:
             continue
-        lines = [base.call("part")]
-        for i, op in enumerate(ops, 1):
-            lines += [op.call(f"part_cut{i}"),
-                      f"boolean_operation(name1='part', name2='part_cut{i}', operation='DIFFERENCE')"]
-        out.append(Proposal(FAMILY, "\n".join(lines) + "\n",
-                            f"{base.kind} minus {', '.join(o.kind for o in ops)}"))
+        note = f"{base.kind} " + ", ".join(f"{how.lower()} {op.kind}" for op, _, how in found)
+        pushed = program(base, [(op, how) for _, op, how in found])
+        out.append(Proposal(FAMILY, pushed, note))
+        fitted = program(base, [(op, how) for op, _, how in found])
+        if fitted != pushed:
+            out.append(Proposal(FAMILY, fitted, note + " (as fitted)"))
     return out

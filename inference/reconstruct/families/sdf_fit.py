@@ -1,0 +1,230 @@
+"""Robust least-squares fits of Blender primitives to points by their signed distance.
+
+A primitive (cube, cylinder, UV sphere, cone, torus: Blender's unit shapes) is placed by a centre, per-axis
+half-extents and a rotation. Its distance at a point is the unit shape's signed distance divided by the
+length of its gradient in world units (first order, exact for a uniform scale). A soft-L1 loss with a
+scale of about the sampling noise lets the fit follow the majority of the points and ignore the rest, so
+a boolean's base primitive is found from the part of its surface the operands left alone."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from inference.reconstruct.families.fitting import PrimitiveFit, frame_with_z, principal_axes
+
+KINDS = ("cube", "cylinder", "uv_sphere", "cone", "torus")
+TORUS_MINOR = 0.25
+TOL = 0.008  # soft-L1 scale and inlier distance, in part sizes (the part's points span about 1)
+MAX_ITERATIONS = 40
+
+
+def _unit(v: np.ndarray, length: np.ndarray) -> np.ndarray:
+    return v / np.maximum(length, 1e-12)[:, None]
+
+
+def _radial(u: np.ndarray, dr: np.ndarray, dz: np.ndarray) -> np.ndarray:
+    """A gradient in (radius, z) of a solid of revolution about local Z, as a 3D gradient."""
+    r = np.maximum(np.hypot(u[:, 0], u[:, 1]), 1e-12)
+    return np.stack([dr * u[:, 0] / r, dr * u[:, 1] / r, dz], axis=1)
+
+
+def _capsule_box(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Signed distance of a 2D box from per-axis excesses ``a``, ``b`` (distance minus half size), and its
+    gradient in (a, b)."""
+    ma, mb = np.maximum(a, 0.0), np.maximum(b, 0.0)
+    out = np.hypot(ma, mb)
+    outside = out > 0
+    first = a >= b
+    ga = np.where(outside, ma / np.maximum(out, 1e-12), first * 1.0)
+    gb = np.where(outside, mb / np.maximum(out, 1e-12), (~first) * 1.0)
+    return out + np.minimum(np.maximum(a, b), 0.0), ga, gb
+
+
+def _cone(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    r, z = np.hypot(u[:, 0], u[:, 1]), u[:, 2]
+    best_d = np.full(len(u), np.inf)
+    vec = np.zeros((len(u), 2))
+    for (ar, az), (br, bz) in (((0.0, -1.0), (1.0, -1.0)), ((1.0, -1.0), (0.0, 1.0))):
+        dr, dz = br - ar, bz - az
+        t = np.clip(((r - ar) * dr + (z - az) * dz) / (dr * dr + dz * dz), 0.0, 1.0)
+        vr, vz = r - ar - t * dr, z - az - t * dz
+        d = np.hypot(vr, vz)
+        closer = d < best_d
+        best_d = np.where(closer, d, best_d)
+        vec[closer] = np.column_stack([vr, vz])[closer]
+    inside = (z >= -1.0) & (z <= 1.0) & (r <= (1.0 - z) / 2)
+    sign = np.where(inside, -1.0, 1.0)
+    g = _unit(vec, best_d) * sign[:, None]
+    return sign * best_d, _radial(u, g[:, 0], g[:, 1])
+
+
+def unit_sdf(kind: str, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance (negative inside) to Blender's unit ``kind`` at unit-space points ``u`` (n, 3), and
+    its gradient in unit space."""
+    if kind == "cube":
+        q = np.abs(u) - 1.0
+        m = np.maximum(q, 0.0)
+        out = np.linalg.norm(m, axis=1)
+        inner = np.eye(3)[np.argmax(q, axis=1)]
+        g = np.where((out > 0)[:, None], _unit(m, out), inner) * np.sign(u + 1e-300)
+        return out + np.minimum(q.max(axis=1), 0.0), g
+    if kind == "uv_sphere":
+        length = np.linalg.norm(u, axis=1)
+        return length - 1.0, _unit(u, length)
+    r, z = np.hypot(u[:, 0], u[:, 1]), u[:, 2]
+    if kind == "cylinder":
+        d, gr, gz = _capsule_box(r - 1.0, np.abs(z) - 1.0)
+        return d, _radial(u, gr, gz * np.sign(z + 1e-300))
+    if kind == "cone":  # base radius 1 at z = -1, apex at z = +1
+        return _cone(u)
+    if kind == "torus":
+        h = np.hypot(r - 1.0, z)
+        return h - TORUS_MINOR, _radial(u, (r - 1.0) / np.maximum(h, 1e-12), z / np.maximum(h, 1e-12))
+    raise ValueError(f"unit_sdf(): unknown primitive kind {kind!r}")
+
+
+def _distance_and_jacobian(fit: PrimitiveFit, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """First-order world distance and its Jacobian in (centre, log scale, small turn of the frame)."""
+    x = points - fit.centre
+    u = x @ fit.frame / fit.scale
+    d, grad = unit_sdf(fit.kind, u)
+    world = (grad / fit.scale) @ fit.frame.T
+    g = np.maximum(np.linalg.norm(world, axis=1), 1e-3)
+    jac = np.concatenate([-world, -grad * u, np.cross(world, x)], axis=1) / g[:, None]
+    return d / g, jac
+
+
+def distance(fit: PrimitiveFit, points: np.ndarray) -> np.ndarray:
+    """Approximate signed distance of ``points`` to the placed primitive, in world units."""
+    return _distance_and_jacobian(fit, points)[0]
+
+
+def _step(fit: PrimitiveFit, delta: np.ndarray) -> PrimitiveFit:
+    frame = Rotation.from_rotvec(delta[6:9]).as_matrix() @ fit.frame
+    return PrimitiveFit(fit.kind, fit.centre + delta[:3], fit.scale * np.exp(np.clip(delta[3:6], -1, 1)), frame)
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x = b`` for a small symmetric positive definite ``a`` by elimination without pivoting (LAPACK's
+    threads cost milliseconds per call for a 9 x 9 system on a loaded machine)."""
+    m = np.column_stack([a, b])
+    n = len(b)
+    for k in range(n):
+        m[k] /= m[k, k]
+        rows = np.arange(n) != k
+        m[rows] -= np.outer(m[rows, k], m[k])
+    return m[:, n]
+
+
+def _cost(d: np.ndarray, tol: float) -> float:
+    return float(np.sum(np.sqrt(1.0 + (d / tol) ** 2) - 1.0))
+
+
+def refit(init: PrimitiveFit, points: np.ndarray, tol: float = TOL, iterations: int = MAX_ITERATIONS) -> PrimitiveFit:
+    """``init`` moved, scaled and turned to minimise the soft-L1 distance of ``points`` to its surface
+    (Levenberg-Marquardt on iteratively reweighted residuals)."""
+    fit, damping = init, 1e-3
+    d, jac = _distance_and_jacobian(fit, points)
+    cost = _cost(d, tol)
+    for _ in range(iterations):
+        w = 1.0 / np.sqrt(1.0 + (d / tol) ** 2)
+        a = np.einsum("ni,nj->ij", jac, jac * w[:, None])
+        b = -np.einsum("ni,n->i", jac, w * d)
+        delta = _solve(a + damping * np.diag(np.diag(a) + 1e-9), b)
+        trial = _step(fit, delta)
+        td, tjac = _distance_and_jacobian(trial, points)
+        tcost = _cost(td, tol)
+        if tcost < cost:
+            converged = cost - tcost < 1e-6 * cost
+            fit, d, jac, cost, damping = trial, td, tjac, tcost, max(damping / 3, 1e-7)
+            if converged:
+                break
+        else:
+            damping *= 4
+            if damping > 1e6:
+                break
+    return fit
+
+
+def inlier_share(fit: PrimitiveFit, points: np.ndarray, tol: float = TOL) -> float:
+    return float(np.mean(np.abs(distance(fit, points)) < 2 * tol))
+
+
+def _extents(points: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Centre and robust half-extents of ``points`` along the frame ``rows``."""
+    local = points @ rows.T
+    lo, hi = np.percentile(local, 1, axis=0), np.percentile(local, 99, axis=0)
+    return ((lo + hi) / 2) @ rows, np.maximum((hi - lo) / 2, 1e-3)
+
+
+def normal_axes(points: np.ndarray, normals: np.ndarray, rng: np.random.Generator,
+                patches: int = 3) -> list[np.ndarray]:
+    """Likely axes of a cylindrical surface: the direction least spanned by the normals, of all the points
+    and of a few neighbourhoods of random points (one of several crossing cylinders each)."""
+    out = []
+    k = min(len(points), max(20, len(points) // 4))
+    tree = cKDTree(points)
+    picks = [np.arange(len(points))] + [tree.query(points[i], k)[1] for i in rng.choice(len(points), patches)]
+    for idx in picks:
+        nn = normals[idx]
+        out.append(np.linalg.eigh(nn.T @ nn)[1][:, 0])
+    return out
+
+
+def initial_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, normals: np.ndarray | None = None,
+                 rng: np.random.Generator | None = None) -> list[PrimitiveFit]:
+    """Starting placements of each kind in the points' principal frame: a cylinder, cone and torus about
+    each principal axis (a cone with its base at either end), half-extents from robust percentiles; with
+    ``normals``, also cylinders about the axes the normals suggest."""
+    _, axes, _ = principal_axes(points)
+    centre, half = _extents(points, axes)
+    out = []
+    for kind in kinds:
+        if kind in ("cube", "uv_sphere"):
+            out.append(PrimitiveFit(kind, centre, half, axes.T))
+            continue
+        for k in range(3):
+            i, j = (k + 1) % 3, (k + 2) % 3
+            scale = np.array([half[i], half[j], half[k]])
+            if kind == "torus":
+                scale = np.array([half[i] / 1.25, half[j] / 1.25, half[k] / TORUS_MINOR])
+            for sign in ((1.0, -1.0) if kind == "cone" else (1.0,)):
+                out.append(PrimitiveFit(kind, centre, scale, frame_with_z(sign * axes[k], axes[i])))
+    if "cylinder" in kinds and normals is not None:
+        for axis in normal_axes(points, normals, rng if rng is not None else np.random.default_rng(0)):
+            frame = frame_with_z(axis)
+            c, h = _extents(points, frame.T)
+            out.append(PrimitiveFit("cylinder", c, h, frame))
+    return out
+
+
+def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3, tol: float = TOL,
+              screen_iterations: int = 6, normals: np.ndarray | None = None,
+              rng: np.random.Generator | None = None) -> list[tuple[PrimitiveFit, float]]:
+    """The ``keep`` best robust fits (with their inlier share), at most one per kind: every start screened
+    by a short fit, the best start of each kind fitted to convergence."""
+    screened: dict[str, tuple[float, PrimitiveFit]] = {}
+    for init in initial_fits(points, kinds, normals, rng):
+        fit = refit(init, points, tol, screen_iterations)
+        share = inlier_share(fit, points, tol)
+        if init.kind not in screened or share > screened[init.kind][0]:
+            screened[init.kind] = (share, fit)
+    ranked = sorted(screened.values(), key=lambda e: -e[0])[:keep]
+    out = []
+    for _, fit in ranked:
+        final = refit(fit, points, tol)
+        out.append((final, inlier_share(final, points, tol)))
+    return sorted(out, key=lambda e: -e[1])
+
+
+def surface_samples(fit: PrimitiveFit, n: int, rng: np.random.Generator) -> np.ndarray:
+    """About ``n`` points on the placed primitive's surface (random unit-space points projected onto the unit
+    shape by two Newton steps; not area-uniform, enough for coverage tests)."""
+    u = rng.uniform(-1.3, 1.3, (n, 3))
+    for _ in range(2):
+        d, grad = unit_sdf(fit.kind, u)
+        u = u - d[:, None] * grad
+    keep = np.abs(unit_sdf(fit.kind, u)[0]) < 1e-3
+    return fit.centre + (u[keep] * fit.scale) @ fit.frame.T
