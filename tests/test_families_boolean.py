@@ -1,7 +1,10 @@
-"""Boolean proposer: a box with a drilled hole and a cylinder with an indent come back as base-minus-operand
-programs that beat the plain base."""
+"""Boolean proposer: a drilled box comes back as a box minus a cylinder of the hole's radius, a union and an
+intersection of two primitives come back with their operation, and synthesized booleans fit; the robust
+signed-distance fit recovers a cone from a poor start."""
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 import pytest
@@ -9,40 +12,77 @@ import pytest
 from benchmarks.proposers import best_proposal, ground_truth, score, synthesized
 from inference.reconstruct.families import boolean
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import primitive_fits
+from inference.reconstruct.families.fitting import PrimitiveFit, primitive_fits
+from inference.reconstruct.families.sdf_fit import distance, refit, surface_samples
 from inference.synthesis.codegen import N, PartCalls, call
 
-BOX = call("create_primitive", name=N(), primitive_type="cube", scale=[0.5, 0.35, 0.2],
-           rotation=[0.95, 0.1, 0.2, 0.2])
+TURN = [0.95, 0.1, 0.2, 0.2]
+BOX = call("create_primitive", name=N(), primitive_type="cube", scale=[0.5, 0.35, 0.2], rotation=TURN)
 
 
-def _drilled(executor, operand: list) -> object:
-    return ground_truth(executor, PartCalls("block", [BOX] + operand + [
-        call("boolean_operation", name1=N(), name2=N("hole"), operation="DIFFERENCE")]), normalise=False)
+def _combined(executor, base, operand, operation: str):
+    return ground_truth(executor, PartCalls("block", [base, operand, call(
+        "boolean_operation", name1=N(), name2=N("other"), operation=operation)]), normalise=False)
+
+
+def _operand_scales(code: str, name: str) -> list[float]:
+    line = next(line for line in code.splitlines() if f"name='{name}'" in line)
+    return [float(v) for v in re.search(r"scale=\[([^\]]*)\]", line).group(1).split(",")]
 
 
 @pytest.mark.parametrize("kind", ["cylinder", "cube"])
-def test_drilled_box_beats_the_plain_box(executor, kind):
+def test_drilled_box_is_a_box_minus_the_hole(executor, kind):
     # A hole through the box's thin axis (local Z), off centre.
-    gt = _drilled(executor, [call("create_primitive", name=N("hole"), primitive_type=kind,
-                                  location=[0.15, 0.05, 0.05], scale=[0.12, 0.12, 0.6],
-                                  rotation=[0.95, 0.1, 0.2, 0.2])])
+    gt = _combined(executor, BOX, call("create_primitive", name=N("other"), primitive_type=kind,
+                                       location=[0.15, 0.05, 0.05], scale=[0.12, 0.12, 0.6], rotation=TURN),
+                   "DIFFERENCE")
     props = boolean.propose(gt.points, gt.normals, np.random.default_rng(0))
-    assert props and all("operation='DIFFERENCE'" in p.code for p in props)
+    cuts = [p for p in props if p.family == "boolean"]
+    assert cuts and all("operation='DIFFERENCE'" in p.code for p in cuts)
     best = best_proposal(executor, gt, props)
     plain = score(executor, gt, Proposal("box", primitive_fits(gt.points)[0].call("part")))
     assert best is not None and plain is not None
-    assert best.proposal.note.startswith("cube minus")
-    # Measured: IoU 0.97-0.98 against 0.92-0.94 for the plain box; CD 5-6e-4 against 1.9-2.1e-3.
-    assert best.iou > 0.93 and best.iou > plain.iou
+    assert best.proposal.family == "boolean" and best.proposal.note.startswith(f"cube difference {kind}")
+    assert best.iou > 0.95 and best.iou > plain.iou
     assert best.cd < 0.5 * plain.cd
+    if kind == "cylinder":  # the hole's radius within 5 %
+        radius = _operand_scales(best.proposal.code, "part_cut1")[:2]
+        assert np.allclose(radius, 0.12, rtol=0.05), radius
 
 
-# Measured (benchmarks/proposers.py, seeds 0-19): IoU mean 0.51 (4 of 20 without missing volume: unions and
-# intersections), CD median 5e-3: the synthesized booleans mix several operations. These two (a difference
-# each) measure IoU 0.91 and 0.99.
+@pytest.mark.parametrize(("operation", "other"), [
+    ("UNION", call("create_primitive", name=N("other"), primitive_type="uv_sphere", location=[0.45, 0.2, 0.1],
+                   scale=[0.3, 0.3, 0.3])),
+    ("INTERSECT", call("create_primitive", name=N("other"), primitive_type="uv_sphere", location=[0.1, 0.0, 0.0],
+                       scale=[0.55, 0.45, 0.5])),
+])
+def test_union_and_intersection_keep_their_operation(executor, operation, other):
+    gt = _combined(executor, BOX, other, operation)
+    props = boolean.propose(gt.points, gt.normals, np.random.default_rng(0))
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.proposal.family == "boolean"
+    assert f"operation='{operation}'" in best.proposal.code
+    assert best.iou > 0.93
+
+
 @pytest.mark.parametrize("seed", [9, 14])
 def test_synthesized_booleans_fit(executor, seed):
     gt = synthesized(executor, "boolean", seed)
     best = best_proposal(executor, gt, boolean.propose(gt.points, gt.normals, np.random.default_rng(seed)))
-    assert best is not None and best.iou > 0.85
+    assert best is not None and best.iou > 0.9
+
+
+def test_robust_fit_recovers_a_cone_from_a_poor_start():
+    frame = np.linalg.qr(np.random.default_rng(3).normal(size=(3, 3)))[0]
+    frame *= np.sign(np.linalg.det(frame))
+    truth = PrimitiveFit("cone", np.array([0.1, -0.2, 0.05]), np.array([0.3, 0.25, 0.45]), frame)
+    points = surface_samples(truth, 4000, np.random.default_rng(1))
+    start = PrimitiveFit("cone", truth.centre + 0.04, truth.scale * 1.2, frame @ _turn(0.15))
+    fit = refit(start, points)
+    assert np.abs(distance(fit, points)).max() < 0.01
+    assert np.allclose(fit.scale, truth.scale, rtol=0.03) and np.allclose(fit.centre, truth.centre, atol=0.01)
+
+
+def _turn(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])

@@ -6,7 +6,15 @@ from collections.abc import Callable
 
 import numpy as np
 
-from inference.reconstruct.families import array, boolean, bridge_loop, fill_grid, revolution, translation
+from inference.reconstruct.families import (
+    array,
+    boolean,
+    bridge_loop,
+    fill_grid,
+    revolution,
+    translation,
+    utensil,
+)
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
 
@@ -20,6 +28,7 @@ PROPOSERS: dict[str, Proposer] = {
     "fill_grid": fill_grid.propose,
     "revolution": revolution.propose,
     "translation": translation.propose,
+    "utensil": utensil.propose,
 }
 
 # Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer.

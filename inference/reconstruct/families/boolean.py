@@ -25,10 +25,13 @@ LINK = 3.0             # points closer than this many point spacings are in one 
 BASE_SHARE = 0.45      # a base must have at least this share of the points on its surface ...
 SECOND_BASE = 0.8      # ... and the second base this fraction of the first's share
 COVER_SAMPLES = 600    # operand surface samples for the coverage test
+TIE = 0.03             # operand scores this close count as equal
 MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
 MIN_GROUP = 0.015      # groups smaller than this share of the points are noise
 MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
+JOINT = 0.8            # one operand for all of a side's groups when this share of their points is on it
+RIM = 0.85             # a face's points lie inside this share of its half-size (its rim belongs to the sides)
 PUSH = 1.0             # how far an unseen face of a cut moves out (part sizes)
 OPERANDS = ("cube", "cylinder", "uv_sphere", "cone")
 PRIMITIVE_FAMILY = {"cube": "box", "cylinder": "cylinder", "uv_sphere": "sphere", "cone": "cone", "torus": "torus"}
@@ -54,7 +57,9 @@ def push_unseen_faces(op: PrimitiveFit, points: np.ndarray) -> PrimitiveFit:
     centre, scale = op.centre.copy(), op.scale.copy()
     for k in axes:
         for sign in (-1.0, 1.0):
-            on_face = np.abs(u[:, k] - sign) * op.scale[k] < 2 * TOL
+            others = np.delete(u, k, axis=1)
+            within = np.hypot(*others.T) < RIM if op.kind == "cylinder" else np.abs(others).max(axis=1) < RIM
+            on_face = (np.abs(u[:, k] - sign) * op.scale[k] < 2 * TOL) & within  # the rim is the side's too
             if on_face.sum() < max(3, 0.02 * len(points)):
                 centre += sign * op.frame[:, k] * PUSH / 2
                 scale[k] += PUSH / 2
@@ -87,35 +92,56 @@ def clipped(op: PrimitiveFit) -> PrimitiveFit:
     return PrimitiveFit(op.kind, op.centre, np.minimum(op.scale, MAX_SCALE), op.frame)
 
 
-def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray,
-             rng: np.random.Generator) -> list[tuple[PrimitiveFit, PrimitiveFit, str]]:
-    """(operand as fitted, operand with unseen faces pushed out, operation) for each group of points off
-    the base's surface, unions first. Each group's operand is the kind whose share of the group on its
-    surface times its surface's coverage by the part's points is highest."""
+Operand = tuple[PrimitiveFit, PrimitiveFit, str]  # as fitted, with unseen cut faces pushed out, operation
+
+
+def best_operand(idx: np.ndarray, base: PrimitiveFit, p: np.ndarray, n: np.ndarray, outside: bool,
+                 tree: cKDTree, spacing: float, rng: np.random.Generator) -> tuple[float, Operand] | None:
+    """The operand for the points ``idx`` (off the base on one side) with its share of them on its
+    surface: the kind whose share times its surface's coverage by the part's points is highest (near-ties
+    to the plainer kind), or None when no kind has MIN_SHARE."""
+    sub = idx if len(idx) <= FIT_POINTS else rng.choice(idx, FIT_POINTS, replace=False)
+    scored = []
+    for fit, share in best_fits(p[sub], OPERANDS, keep=len(OPERANDS), normals=n[sub], rng=rng):
+        if share < MIN_SHARE:
+            continue
+        if fit.scale.max() > MAX_SCALE:  # an open-ended stretch: a plainer kind is likelier
+            share *= 1 - 2 * TIE
+        op = clipped(fit)
+        how = operation(op, p[sub], n[sub], outside)
+        used = op if how == "UNION" else push_unseen_faces(op, p[sub])
+        scored.append((share * coverage(used, base, outside, tree, 2 * spacing, rng), share, (op, used, how)))
+    if not scored:
+        return None
+    top = max(e[0] for e in scored)
+    _, share, chosen = min((e for e in scored if e[0] >= top - TIE), key=lambda e: OPERANDS.index(e[2][0].kind))
+    return share, chosen
+
+
+def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Operand]:
+    """An operand for each group of points off the base's surface, unions first: one operand for all the
+    groups on a side when it explains JOINT of them (an intersection's cut corners), else one per group,
+    a group's leftover points getting operands of their own."""
     d = distance(base, p)
     tree = cKDTree(p)
     spacing = float(np.median(tree.query(p[:: max(1, len(p) // 500)], 2)[0][:, 1]))
-    found: list[tuple[PrimitiveFit, PrimitiveFit, str]] = []
+    found: list[Operand] = []
     minimum, link = max(8, int(MIN_GROUP * len(p))), LINK * spacing
     for outside in (True, False):
         off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
         queue = [off[g] for g in groups(p[off], minimum, link)]
+        if len(queue) > 1:
+            joint = best_operand(np.concatenate(queue), base, p, n, outside, tree, spacing, rng)
+            if joint is not None and joint[0] >= JOINT:
+                found.append(joint[1])
+                continue
         while queue and len(found) < MAX_OPERANDS:
             idx = queue.pop(0)
-            sub = idx if len(idx) <= FIT_POINTS else rng.choice(idx, FIT_POINTS, replace=False)
-            scored = []
-            for fit, share in best_fits(p[sub], OPERANDS, keep=len(OPERANDS), normals=n[sub], rng=rng):
-                if share < MIN_SHARE:
-                    continue
-                op = clipped(fit)
-                how = operation(op, p[sub], n[sub], outside)
-                used = op if how == "UNION" else push_unseen_faces(op, p[sub])
-                scored.append((share * coverage(used, base, outside, tree, 2 * spacing, rng), op, used, how))
-            if not scored:
+            best = best_operand(idx, base, p, n, outside, tree, spacing, rng)
+            if best is None:
                 continue
-            _, op, used, how = max(scored, key=lambda e: e[0])
-            found.append((op, used, how))
-            rest = idx[np.abs(distance(op, p[idx])) > OFF]  # a second operand in the same group
+            found.append(best[1])
+            rest = idx[np.abs(distance(best[1][0], p[idx])) > OFF]  # a second operand in the same group
             queue = sorted(queue + [rest[g] for g in groups(p[rest], minimum, link)], key=len, reverse=True)
     return found
 

@@ -18,6 +18,7 @@ KINDS = ("cube", "cylinder", "uv_sphere", "cone", "torus")
 TORUS_MINOR = 0.25
 TOL = 0.008  # soft-L1 scale and inlier distance, in part sizes (the part's points span about 1)
 MAX_ITERATIONS = 40
+WIDE = 3.0  # the first fits use a loss this many times wider (graduated: far starts still see the surface)
 
 
 def _unit(v: np.ndarray, length: np.ndarray) -> np.ndarray:
@@ -106,7 +107,7 @@ def _step(fit: PrimitiveFit, delta: np.ndarray) -> PrimitiveFit:
     return PrimitiveFit(fit.kind, fit.centre + delta[:3], fit.scale * np.exp(np.clip(delta[3:6], -1, 1)), frame)
 
 
-def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def solve_small(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``a x = b`` for a small symmetric positive definite ``a`` by elimination without pivoting (LAPACK's
     threads cost milliseconds per call for a 9 x 9 system on a loaded machine)."""
     m = np.column_stack([a, b])
@@ -118,24 +119,32 @@ def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return m[:, n]
 
 
-def _cost(d: np.ndarray, tol: float) -> float:
-    return float(np.sum(np.sqrt(1.0 + (d / tol) ** 2) - 1.0))
+def _cost(d: np.ndarray, tol: float, cauchy: bool) -> float:
+    z = (d / tol) ** 2
+    return float(np.sum(np.log1p(z) if cauchy else np.sqrt(1.0 + z) - 1.0))
 
 
-def refit(init: PrimitiveFit, points: np.ndarray, tol: float = TOL, iterations: int = MAX_ITERATIONS) -> PrimitiveFit:
-    """``init`` moved, scaled and turned to minimise the soft-L1 distance of ``points`` to its surface
-    (Levenberg-Marquardt on iteratively reweighted residuals)."""
+def _weights(d: np.ndarray, tol: float, cauchy: bool) -> np.ndarray:
+    z = (d / tol) ** 2
+    return 1.0 / (1.0 + z) if cauchy else 1.0 / np.sqrt(1.0 + z)
+
+
+def refit(init: PrimitiveFit, points: np.ndarray, tol: float = TOL, iterations: int = MAX_ITERATIONS,
+          cauchy: bool = False) -> PrimitiveFit:
+    """``init`` moved, scaled and turned to minimise the soft-L1 (or, ``cauchy``, the Cauchy) loss of the
+    distance of ``points`` to its surface (Levenberg-Marquardt on iteratively reweighted residuals). The
+    Cauchy loss all but ignores far points: it locks a good start onto the majority surface."""
     fit, damping = init, 1e-3
     d, jac = _distance_and_jacobian(fit, points)
-    cost = _cost(d, tol)
+    cost = _cost(d, tol, cauchy)
     for _ in range(iterations):
-        w = 1.0 / np.sqrt(1.0 + (d / tol) ** 2)
+        w = _weights(d, tol, cauchy)
         a = np.einsum("ni,nj->ij", jac, jac * w[:, None])
         b = -np.einsum("ni,n->i", jac, w * d)
-        delta = _solve(a + damping * np.diag(np.diag(a) + 1e-9), b)
+        delta = solve_small(a + damping * np.diag(np.diag(a) + 1e-9), b)
         trial = _step(fit, delta)
         td, tjac = _distance_and_jacobian(trial, points)
-        tcost = _cost(td, tol)
+        tcost = _cost(td, tol, cauchy)
         if tcost < cost:
             converged = cost - tcost < 1e-6 * cost
             fit, d, jac, cost, damping = trial, td, tjac, tcost, max(damping / 3, 1e-7)
@@ -173,6 +182,44 @@ def normal_axes(points: np.ndarray, normals: np.ndarray, rng: np.random.Generato
     return out
 
 
+FLAT = np.cos(np.radians(8.0))  # normals within this angle of each other count as one flat direction
+FRAME_NORMALS = 400
+
+
+def normal_frame(normals: np.ndarray) -> np.ndarray | None:
+    """Rows of a frame from the two densest perpendicular normal directions (a box's faces stand out from
+    the spread normals of a curved operand), or None when the normals have no flat direction."""
+    n = normals[:: max(1, len(normals) // FRAME_NORMALS)]
+    close = np.abs(n @ n.T) > FLAT
+    density = close.sum(axis=1)
+    first = int(np.argmax(density))
+    if density[first] < 0.05 * len(n):
+        return None
+    across = np.abs(n @ n[first]) < np.sin(np.radians(10.0))
+    if not across.any():
+        return None
+    second = int(np.flatnonzero(across)[np.argmax(density[across])])
+    a = n[first]
+    b = n[second] - a * (a @ n[second])
+    b /= np.linalg.norm(b)
+    return np.array([a, b, np.cross(a, b)])
+
+
+def _faces_box(points: np.ndarray, normals: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Centre and half-extents along ``rows`` from the points whose normals face along each row (the
+    box's own faces), else from all points."""
+    centre, half = np.zeros(3), np.zeros(3)
+    for k, axis in enumerate(rows):
+        t = points @ axis
+        facing = np.abs(normals @ axis) > FLAT
+        if facing.sum() >= 6:
+            t = t[facing]
+        lo, hi = np.percentile(t, 2), np.percentile(t, 98)
+        centre += axis * (lo + hi) / 2
+        half[k] = max((hi - lo) / 2, 1e-3)
+    return centre, half
+
+
 def initial_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, normals: np.ndarray | None = None,
                  rng: np.random.Generator | None = None) -> list[PrimitiveFit]:
     """Starting placements of each kind in the points' principal frame: a cylinder, cone and torus about
@@ -192,6 +239,9 @@ def initial_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, normals: np
                 scale = np.array([half[i] / 1.25, half[j] / 1.25, half[k] / TORUS_MINOR])
             for sign in ((1.0, -1.0) if kind == "cone" else (1.0,)):
                 out.append(PrimitiveFit(kind, centre, scale, frame_with_z(sign * axes[k], axes[i])))
+    rows = None if normals is None else normal_frame(normals)
+    if rows is not None and "cube" in kinds:
+        out.append(PrimitiveFit("cube", *_faces_box(points, normals, rows), rows.T))
     if "cylinder" in kinds and normals is not None:
         for axis in normal_axes(points, normals, rng if rng is not None else np.random.default_rng(0)):
             frame = frame_with_z(axis)
@@ -207,14 +257,14 @@ def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3,
     by a short fit, the best start of each kind fitted to convergence."""
     screened: dict[str, tuple[float, PrimitiveFit]] = {}
     for init in initial_fits(points, kinds, normals, rng):
-        fit = refit(init, points, tol, screen_iterations)
+        fit = refit(init, points, WIDE * tol, screen_iterations, cauchy=True)
         share = inlier_share(fit, points, tol)
         if init.kind not in screened or share > screened[init.kind][0]:
             screened[init.kind] = (share, fit)
     ranked = sorted(screened.values(), key=lambda e: -e[0])[:keep]
     out = []
     for _, fit in ranked:
-        final = refit(fit, points, tol)
+        final = refit(refit(fit, points, WIDE * tol, cauchy=True), points, tol, cauchy=True)
         out.append((final, inlier_share(final, points, tol)))
     return sorted(out, key=lambda e: -e[1])
 
