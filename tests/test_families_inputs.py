@@ -8,7 +8,9 @@ import pytest
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.base import Proposal
 
-FAMILIES = ("revolution", "translation", "bridge_loop", "array", "boolean", "fill_grid")
+FAMILIES = ("revolution", "translation", "bridge_loop", "array", "boolean", "fill_grid", "utensil")
+# the families a proposer's programs may belong to beyond its own name (a boolean's base alone is a primitive)
+EMITS = {"boolean": {"box", "cylinder", "sphere", "cone", "torus"}, "utensil": {"spoon", "fork"}}
 rng0 = np.random.default_rng(0)
 ODD = {
     "empty": (np.zeros((0, 3)), None),
@@ -38,7 +40,8 @@ def test_odd_input_gives_no_proposal(family, case):
 def test_degenerate_shapes_never_raise(family, case):
     points, normals = SHAPES[case]
     out = PROPOSERS[family](points, normals, np.random.default_rng(0))
-    assert isinstance(out, list) and all(isinstance(p, Proposal) and p.family == family for p in out)
+    assert isinstance(out, list) and all(isinstance(p, Proposal) and p.family in {family} | EMITS.get(family, set())
+                                       for p in out)
     for p in out:
         compile(p.code, family, "exec")
         assert "name='part'" in p.code

@@ -24,6 +24,7 @@ OFF = 2.5 * TOL        # farther than this from the base's surface, a point belo
 LINK = 3.0             # points closer than this many point spacings are in one group
 BASE_SHARE = 0.45      # a base must have at least this share of the points on its surface ...
 SECOND_BASE = 0.8      # ... and the second base this fraction of the first's share
+MIN_BASE, MAX_BASE = 1e-3, 2.0  # a base's half-extents lie within these multiples of the part's size
 COVER_SAMPLES = 600    # operand surface samples for the coverage test
 TIE = 0.03             # operand scores this close count as equal
 MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
@@ -163,7 +164,9 @@ def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Gener
 def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
     sub = np.arange(len(p)) if len(p) <= FIT_POINTS else rng.choice(len(p), FIT_POINTS, replace=False)
     out = []
-    bases = best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng)
+    size = float(np.max(np.ptp(p, axis=0)))
+    bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng)
+             if MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size]  # no degenerate base
     for base, share in bases:
         if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue

@@ -16,7 +16,8 @@ from inference.reconstruct.families.sdf_fit import solve_small
 
 MAX_POINTS = 4000
 BINS = 50
-MIN_ELONGATION = 3.0   # length over width of anything taken for cutlery
+MIN_ELONGATION = 3.0   # length over width of anything taken for cutlery ...
+MIN_WIDTH = 0.01       # ... and width over length (a line of points is no sheet)
 MAX_FLATNESS = 0.8     # height (sheet and its bend) over width, at most
 HEAD_SHARE = (0.25, 0.4)
 NECK_RANGE = (0.55, 0.8)  # where the neck is looked for along the length
@@ -108,7 +109,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     c, axes, _ = principal_axes(p)
     t = (p - c) @ axes.T
     extent = np.ptp(t, axis=0)
-    if extent[0] < MIN_ELONGATION * extent[1] or extent[2] > MAX_FLATNESS * extent[1]:
+    if not MIN_WIDTH * extent[0] < extent[1] < extent[0] / MIN_ELONGATION or extent[2] > MAX_FLATNESS * extent[1]:
         return []
     x = (t[:, 0] - t[:, 0].min()) / extent[0]
     width = _profile(x, t[:, 1], _half_width)
