@@ -21,6 +21,7 @@ from inference.reconstruct.families.skeleton import (
     resample,
     smooth,
 )
+from inference.reconstruct.shapes import fit_circle
 
 FAMILY = "translation"
 MAX_POINTS = 1500
@@ -29,6 +30,7 @@ SLICES = 12
 SAMPLES = 64
 MAX_KNOTS = 8
 OUTLINE_KNOTS = 12
+ARC_GAP = np.radians(60.0)  # a section whose points leave a wider gap around their circle is an open arc
 Z = np.array([0.0, 0.0, 1.0])
 
 
@@ -242,11 +244,35 @@ def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     out.append((float(np.mean(np.abs(r - np.interp(ang, mids, rr, period=2 * np.pi)))), "outline",
                 f"create_curve(name='part_section', control_points={vec(pts)}, "
                 f"handle_type={[0] * (2 * OUTLINE_KNOTS)}, closed=True, center='MEDIAN')"))
+    arc = arc_section(q)
+    if arc is not None:
+        out.append(arc)
     return sorted(out, key=lambda t: t[0])
 
 
-def sweep_code(section: str, knots: np.ndarray, radii: np.ndarray, codes: list[int], closed: bool) -> str:
-    caps = "none" if closed else "both"
+def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
+    """An open circular arc through the section points (an open profile swept into a strip), when the
+    points leave a gap of more than ARC_GAP around the circle fitted to them; None otherwise."""
+    if len(q) < 10:
+        return None
+    centre, radius = fit_circle(q)
+    if not 0 < radius < 50 * float(np.max(np.ptp(q, axis=0))):
+        return None
+    ang = np.sort(np.arctan2(q[:, 1] - centre[1], q[:, 0] - centre[0]))
+    gaps = np.diff(np.concatenate([ang, ang[:1] + 2 * np.pi]))
+    k = int(np.argmax(gaps))
+    if gaps[k] < ARC_GAP:
+        return None
+    start, span = ang[(k + 1) % len(ang)], 2 * np.pi - gaps[k]
+    a = start + np.array([0.0, span / 2, span])
+    pts = np.stack([centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a), np.zeros(3)], axis=1)
+    err = float(np.mean(np.abs(np.linalg.norm(q - centre, axis=1) - radius)))
+    return err, "arc", f"create_arc_by_3Dpoints(name='part_section', control_points={vec(pts)})"
+
+
+def sweep_code(section: str, knots: np.ndarray, radii: np.ndarray, codes: list[int], closed: bool,
+               open_section: bool = False) -> str:
+    caps = "none" if closed or open_section else "both"
     return (f"{section}\ncreate_curve(name='part', profile_name='part_section', control_points={vec(knots)}, "
             f"points_radius={vec(np.round(radii, 3))}, handle_type={codes}, closed={closed}, thickness=0.0, "
             f"fill_caps='{caps}')\n")
@@ -324,7 +350,7 @@ def _sections(p: np.ndarray, knots: np.ndarray, closed: bool, size: float, corne
     body = np.ones(len(s), bool) if closed else (s > 0.5 * size) & (s < path.s[-1] - 0.5 * size)
     shape = q[body] / scale[body, None] if body.sum() > 20 else q / scale[:, None]
     codes = _codes(len(knots), closed, corners)
-    return [Proposal(FAMILY, sweep_code(call, knots, radii, codes, closed),
+    return [Proposal(FAMILY, sweep_code(call, knots, radii, codes, closed, open_section=kind == "arc"),
                      f"{source} path, {kind} section, {len(knots)} {'VECTOR' if corners else 'AUTO'} "
                      f"knots{' closed' if closed else ''}")
             for _, kind, call in section_calls(shape)[:2]]
