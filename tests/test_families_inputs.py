@@ -8,9 +8,10 @@ import pytest
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.base import Proposal
 
-FAMILIES = ("revolution", "translation", "bridge_loop", "array", "boolean", "fill_grid", "utensil")
+FAMILIES = ("revolution", "translation", "bridge_loop", "array", "boolean", "fill_grid", "utensil", "loop")
 # the families a proposer's programs may belong to beyond its own name (a boolean's base alone is a primitive)
-EMITS = {"boolean": {"box", "cylinder", "sphere", "cone", "torus"}, "utensil": {"spoon", "fork"}}
+EMITS = {"boolean": {"box", "cylinder", "sphere", "cone", "torus"}, "utensil": {"spoon", "fork"},
+         "loop": {"translation"}}
 rng0 = np.random.default_rng(0)
 ODD = {
     "empty": (np.zeros((0, 3)), None),
