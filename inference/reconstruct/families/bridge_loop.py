@@ -12,24 +12,48 @@ from inference.reconstruct.families.translation import Skeleton, recentre, secti
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 1500
-LOOPS = (3, 5)
+LOOPS = (2, 3, 5)
 KNOTS = 8
 CUTS = 8
+CAP_FACING = 0.85   # |normal . tangent| of a point on an end's cap
+CAP_POINTS = 20
+CAP_EDGE = 99       # percentile of a cap's points' distance that is its outline
 
 
-def loop_outline(q: np.ndarray, knots: int) -> np.ndarray:
-    """Polar outline of 2D section points: the far edge of each of ``knots`` sectors from profile +X."""
+def loop_outline(q: np.ndarray, knots: int, edge: float = 95) -> np.ndarray:
+    """Polar outline of 2D section points: the far edge (the ``edge`` percentile of the distance) of each
+    of ``knots`` sectors from profile +X."""
     ang = np.mod(np.arctan2(q[:, 1], q[:, 0]) + np.pi / knots, 2 * np.pi)
     r = np.linalg.norm(q, axis=1)
     bins = np.minimum((ang / (2 * np.pi) * knots).astype(int), knots - 1)
     fallback = float(np.percentile(r, 90)) if len(r) else 0.0
-    rr = np.array([np.percentile(r[bins == b], 95) if (bins == b).sum() >= 3 else fallback for b in range(knots)])
+    rr = np.array([np.percentile(r[bins == b], edge) if (bins == b).sum() >= 3 else fallback for b in range(knots)])
     a = np.arange(knots) * 2 * np.pi / knots
     return np.stack([rr * np.cos(a), rr * np.sin(a)], axis=1)
 
 
-def loops(p: np.ndarray, sk: Skeleton, count: int) -> list[np.ndarray] | None:
-    """``count`` world-space loops across the path at even steps, or None when a section has too few points."""
+def cap_loop(p: np.ndarray, n: np.ndarray, near: np.ndarray, tangent: np.ndarray,
+             frame: np.ndarray) -> np.ndarray | None:
+    """The loop around an end's cap (a filled end loop is a flat face): the outline of the points near the
+    end whose normals face along the path, in the plane they lie in, or None without such a face."""
+    facing = near & (np.abs(n @ tangent) > CAP_FACING)
+    if facing.sum() < CAP_POINTS:
+        return None
+    cap = p[facing]
+    normal = n[facing] * np.sign(n[facing] @ tangent)[:, None]
+    normal = normal.mean(axis=0)
+    normal /= np.linalg.norm(normal)
+    centre = cap.mean(axis=0)
+    u = frame[0] - normal * (frame[0] @ normal)
+    u /= np.linalg.norm(u)
+    v = np.cross(normal, u) * np.sign(np.cross(normal, u) @ frame[1])
+    ring = loop_outline(np.stack([(cap - centre) @ u, (cap - centre) @ v], axis=1), KNOTS, CAP_EDGE)
+    return centre + ring[:, :1] * u + ring[:, 1:] * v
+
+
+def loops(p: np.ndarray, n: np.ndarray, sk: Skeleton, count: int) -> list[np.ndarray] | None:
+    """``count`` world-space loops across the path at even steps (the end loops on the caps where the ends
+    have flat faces), or None when a section has too few points."""
     q, s = section_points(p, sk)
     length = float(sk.s[-1])
     window = length / (2 * (count - 1))
@@ -43,6 +67,12 @@ def loops(p: np.ndarray, sk: Skeleton, count: int) -> list[np.ndarray] | None:
         # The end loops take the frame from a little inside: the path's very ends turn with the caps.
         i = int(np.clip(np.searchsorted(sk.s, at), 0, len(sk.curve) - 1))
         f = int(np.clip(np.searchsorted(sk.s, np.clip(at, window / 2, length - window / 2)), 0, len(sk.curve) - 1))
+        if k in (0, count - 1):
+            tangent = sk.curve[min(i + 1, len(sk.curve) - 1)] - sk.curve[max(i - 1, 0)]
+            cap = cap_loop(p, n, near, tangent / max(np.linalg.norm(tangent), 1e-12), sk.frames[f])
+            if cap is not None:
+                out.append(cap)
+                continue
         ring = loop_outline(q[near], KNOTS)
         out.append(sk.curve[i] + ring[:, :1] * sk.frames[f, 0] + ring[:, 1:] * sk.frames[f, 1])
     return out
@@ -69,7 +99,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
             continue
         sk = recentre(p, found)
         for count in LOOPS:
-            rings = loops(p, sk, count)
+            rings = loops(p, n, sk, count)
             if rings is not None:
                 out.append(Proposal(FAMILY, bridge_code(rings), f"{count} loops on the {source} path"))
     return out
