@@ -18,7 +18,7 @@ from inference.reconstruct.families.sdf_fit import KINDS, TOL, best_fits, distan
 
 FAMILY = "boolean"
 MAX_POINTS = 3000
-FIT_POINTS = 700
+FIT_POINTS = 500
 BASES = 2              # base primitives tried
 OFF = 2.5 * TOL        # farther than this from the base's surface, a point belongs to an operand
 LINK = 3.0             # points closer than this many point spacings are in one group
@@ -31,10 +31,12 @@ MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial sur
 MIN_GROUP = 0.015      # groups smaller than this share of the points are noise
 MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
+MAX_TRIES = 4          # groups fitted per base, at most (the largest first)
 JOINT = 0.8            # one operand for all of a side's groups when this share of their points is on it
 RIM = 0.85             # a face's points lie inside this share of its half-size (its rim belongs to the sides)
 PUSH = 1.0             # how far an unseen face of a cut moves out (part sizes)
 OPERANDS = ("cube", "cylinder", "uv_sphere", "cone")
+OPERAND_KINDS = 3      # the best-screened operand kinds fitted in full
 PRIMITIVE_FAMILY = {"cube": "box", "cylinder": "cylinder", "uv_sphere": "sphere", "cone": "cone", "torus": "torus"}
 
 
@@ -103,7 +105,7 @@ def best_operand(idx: np.ndarray, base: PrimitiveFit, p: np.ndarray, n: np.ndarr
     to the plainer kind), or None when no kind has MIN_SHARE."""
     sub = idx if len(idx) <= FIT_POINTS else rng.choice(idx, FIT_POINTS, replace=False)
     scored = []
-    for fit, share in best_fits(p[sub], OPERANDS, keep=len(OPERANDS), normals=n[sub], rng=rng):
+    for fit, share in best_fits(p[sub], OPERANDS, keep=OPERAND_KINDS, normals=n[sub], rng=rng):
         if share < MIN_SHARE:
             continue
         if fit.scale.max() > MAX_SCALE:  # an open-ended stretch: a plainer kind is likelier
@@ -127,6 +129,7 @@ def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Ge
     tree = cKDTree(p)
     spacing = float(np.median(tree.query(p[:: max(1, len(p) // 500)], 2)[0][:, 1]))
     found: list[Operand] = []
+    tries = 0
     minimum, link = max(8, int(MIN_GROUP * len(p))), LINK * spacing
     for outside in (True, False):
         off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
@@ -136,8 +139,9 @@ def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Ge
             if joint is not None and joint[0] >= JOINT:
                 found.append(joint[1])
                 continue
-        while queue and len(found) < MAX_OPERANDS:
+        while queue and len(found) < MAX_OPERANDS and tries < MAX_TRIES:
             idx = queue.pop(0)
+            tries += 1
             best = best_operand(idx, base, p, n, outside, tree, spacing, rng)
             if best is None:
                 continue

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.spatial import cKDTree
-from scipy.spatial.transform import Rotation
 
 from inference.reconstruct.families.fitting import PrimitiveFit, frame_with_z, principal_axes
 
@@ -18,6 +17,8 @@ KINDS = ("cube", "cylinder", "uv_sphere", "cone", "torus")
 TORUS_MINOR = 0.25
 TOL = 0.008  # soft-L1 scale and inlier distance, in part sizes (the part's points span about 1)
 MAX_ITERATIONS = 40
+FINAL_ITERATIONS = 20  # per stage of a kind's final fit
+SCREEN_POINTS = 300    # starts are screened on an even subset of this many points
 WIDE = 3.0  # the first fits use a loss this many times wider (graduated: far starts still see the surface)
 
 
@@ -102,8 +103,18 @@ def distance(fit: PrimitiveFit, points: np.ndarray) -> np.ndarray:
     return _distance_and_jacobian(fit, points)[0]
 
 
+def _turn(w: np.ndarray) -> np.ndarray:
+    """The rotation matrix of rotation vector ``w`` (Rodrigues)."""
+    angle = float(np.sqrt(w @ w))
+    if angle < 1e-12:
+        return np.eye(3)
+    k = w / angle
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * (cross @ cross)
+
+
 def _step(fit: PrimitiveFit, delta: np.ndarray) -> PrimitiveFit:
-    frame = Rotation.from_rotvec(delta[6:9]).as_matrix() @ fit.frame
+    frame = _turn(delta[6:9]) @ fit.frame
     return PrimitiveFit(fit.kind, fit.centre + delta[:3], fit.scale * np.exp(np.clip(delta[3:6], -1, 1)), frame)
 
 
@@ -256,15 +267,17 @@ def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3,
     """The ``keep`` best robust fits (with their inlier share), at most one per kind: every start screened
     by a short fit, the best start of each kind fitted to convergence."""
     screened: dict[str, tuple[float, PrimitiveFit]] = {}
+    few = points[:: max(1, len(points) // SCREEN_POINTS)]
     for init in initial_fits(points, kinds, normals, rng):
-        fit = refit(init, points, WIDE * tol, screen_iterations, cauchy=True)
-        share = inlier_share(fit, points, tol)
+        fit = refit(init, few, WIDE * tol, screen_iterations, cauchy=True)
+        share = inlier_share(fit, few, tol)
         if init.kind not in screened or share > screened[init.kind][0]:
             screened[init.kind] = (share, fit)
     ranked = sorted(screened.values(), key=lambda e: -e[0])[:keep]
     out = []
     for _, fit in ranked:
-        final = refit(refit(fit, points, WIDE * tol, cauchy=True), points, tol, cauchy=True)
+        final = refit(refit(fit, points, WIDE * tol, FINAL_ITERATIONS, cauchy=True), points, tol,
+                      FINAL_ITERATIONS, cauchy=True)
         out.append((final, inlier_share(final, points, tol)))
     return sorted(out, key=lambda e: -e[1])
 
