@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import ast
+
 import numpy as np
 import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
 from inference.reconstruct.families import bridge_loop
 from inference.synthesis.codegen import N, PartCalls, call
+from shape_api.transform.rotations import matrix_to_quat, quat_to_matrix
 
 UP = [0.7071, -0.7071, 0.0, 0.0]  # local Z onto world +Y
 
@@ -32,3 +35,33 @@ def test_synthesized_bridges_fit(executor, seed):
     gt = synthesized(executor, "bridge_loop", seed)
     best = best_proposal(executor, gt, bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(seed)))
     assert best is not None and best.iou > 0.7 and best.cd < 1e-3
+
+
+def _tilted(axis, angle: float) -> list[float]:
+    """UP turned by ``angle`` about world ``axis`` (w, x, y, z)."""
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    turn = np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+    return [float(v) for v in matrix_to_quat(turn @ quat_to_matrix(np.array(UP)))]
+
+
+def test_tilted_end_loops_are_the_caps(executor):
+    # Two loops, the first tilted 20 degrees off the path: its cap is found in its own plane.
+    tilt = _tilted([1.0, 0.0, 0.0], np.radians(20))
+    loops = [call("create_circle", name=N("loop1"), radius=0.3, location=[0.0, -0.5, 0.0], rotation=tilt),
+             call("create_polygon", name=N("loop2"), sides=6, radius=0.25, location=[0.1, 0.5, 0.0], rotation=UP)]
+    bridge = call("bridge_edge_loops", name=N(), profile_name=[N("loop1"), N("loop2")], number_cuts=6,
+                  fill_caps="both")
+    gt = ground_truth(executor, PartCalls("bridge", loops + [bridge]), normalise=False)
+    props = bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(0))
+    best = best_proposal(executor, gt, props)
+    # Measured: IoU 0.79 (the hexagon's corners come out round), 0.72 with perpendicular end slices.
+    assert best is not None and best.iou > 0.75
+    truth = quat_to_matrix(np.array(tilt))[:, 2]
+    for prop in [best.proposal] + [p for p in props if p.note.startswith("2 loops")]:
+        rings = [np.array(ast.literal_eval(c.split(", handle_type")[0]))
+                 for c in prop.code.split("control_points=")[1:]]
+        tilted = min(rings, key=lambda r: np.linalg.norm(r.mean(axis=0) - [0.0, -0.5, 0.0]))
+        normal = np.linalg.svd(tilted - tilted.mean(axis=0))[2][2]
+        assert np.degrees(np.arccos(min(abs(normal @ truth), 1.0))) < 5.0, prop.note
+        assert np.linalg.norm(tilted.mean(axis=0) - [0.0, -0.5, 0.0]) < 0.03, prop.note

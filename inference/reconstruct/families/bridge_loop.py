@@ -15,7 +15,9 @@ MAX_POINTS = 1500
 LOOPS = (2, 3, 5)
 KNOTS = 8
 CUTS = 8
-CAP_FACING = 0.85   # |normal . tangent| of a point on an end's cap
+CAP_FACING = 0.8    # normal . outward tangent of a point that may be on an end's cap ...
+CAP_SAME = np.cos(np.radians(12.0))  # ... then within this angle of the cap points' mean normal ...
+CAP_PLANE = 0.01    # ... and this close (part sizes) to their plane
 CAP_POINTS = 20
 CAP_EDGE = 99       # percentile of a cap's points' distance that is its outline
 
@@ -32,17 +34,25 @@ def loop_outline(q: np.ndarray, knots: int, edge: float = 95) -> np.ndarray:
     return np.stack([rr * np.cos(a), rr * np.sin(a)], axis=1)
 
 
-def cap_loop(p: np.ndarray, n: np.ndarray, near: np.ndarray, tangent: np.ndarray,
+def cap_loop(p: np.ndarray, n: np.ndarray, near: np.ndarray, outward: np.ndarray,
              frame: np.ndarray) -> np.ndarray | None:
-    """The loop around an end's cap (a filled end loop is a flat face): the outline of the points near the
-    end whose normals face along the path, in the plane they lie in, or None without such a face."""
-    facing = near & (np.abs(n @ tangent) > CAP_FACING)
+    """The loop around an end's cap (a filled end loop is a flat face): among the points near the end, those
+    facing out of it, narrowed to the commonest normal direction and to one plane; their outline in that
+    plane. None without such a face."""
+    facing = near & (n @ outward > CAP_FACING)
     if facing.sum() < CAP_POINTS:
         return None
-    cap = p[facing]
-    normal = n[facing] * np.sign(n[facing] @ tangent)[:, None]
-    normal = normal.mean(axis=0)
-    normal /= np.linalg.norm(normal)
+    few = n[facing][:: max(1, int(facing.sum()) // 300)]
+    normal = few[int(np.argmax((few @ few.T > CAP_SAME).sum(axis=1)))]  # the flat face's: the commonest
+    level = p @ normal
+    flat = near & (n @ normal > CAP_SAME)
+    if flat.sum() < CAP_POINTS:
+        return None
+    # the outermost plane with that normal (a side face may share it further in)
+    flat &= np.abs(level - np.percentile(level[flat], 90)) < CAP_PLANE * float(np.max(np.ptp(p, axis=0)))
+    if flat.sum() < CAP_POINTS:
+        return None
+    cap = p[flat]
     centre = cap.mean(axis=0)
     u = frame[0] - normal * (frame[0] @ normal)
     u /= np.linalg.norm(u)
@@ -68,8 +78,12 @@ def loops(p: np.ndarray, n: np.ndarray, sk: Skeleton, count: int) -> list[np.nda
         i = int(np.clip(np.searchsorted(sk.s, at), 0, len(sk.curve) - 1))
         f = int(np.clip(np.searchsorted(sk.s, np.clip(at, window / 2, length - window / 2)), 0, len(sk.curve) - 1))
         if k in (0, count - 1):
-            tangent = sk.curve[min(i + 1, len(sk.curve) - 1)] - sk.curve[max(i - 1, 0)]
-            cap = cap_loop(p, n, near, tangent / max(np.linalg.norm(tangent), 1e-12), sk.frames[f])
+            # out of the part at this end: from the other half's points to this half's (the path's own
+            # ends turn with the caps)
+            half = s <= length / 2 if k == 0 else s >= length / 2
+            outward = p[half].mean(axis=0) - p[~half].mean(axis=0)
+            outward /= max(np.linalg.norm(outward), 1e-12)
+            cap = cap_loop(p, n, half, outward, sk.frames[f])  # the whole half: a tilted cap is long
             if cap is not None:
                 out.append(cap)
                 continue
