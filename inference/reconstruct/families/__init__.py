@@ -33,5 +33,6 @@ PROPOSERS: dict[str, Proposer] = {
     "utensil": utensil.propose,
 }
 
-# Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer.
-GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS)}
+# Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer,
+# 'translation' for both sweep proposers (free paths and planar loops).
+GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS), "translation": ("translation", "loop")}
