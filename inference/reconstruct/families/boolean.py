@@ -161,7 +161,8 @@ def program(base: PrimitiveFit, ops: list[tuple[PrimitiveFit, str]]) -> str:
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     """For each of the best robust base fits: the base alone (a primitive proposal) and, when points lie
-    off it, the base combined with its fitted operands (pushed-out cuts, and as fitted)."""
+    off it, the base combined with its fitted operands (pushed-out cuts, and as fitted), and with the first
+    of several operands alone."""
     return guarded(_fit, points, normals, rng, MAX_POINTS)
 
 
@@ -184,4 +185,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         fitted = program(base, [(op, how) for op, _, how in found])
         if fitted != pushed:
             out.append(Proposal(FAMILY, fitted, note + " (as fitted)"))
+        if len(found) > 1:  # the first operand alone: a later one may be a misread of a trim or a seam
+            _, op, how = found[0]
+            out.append(Proposal(FAMILY, program(base, [(op, how)]), f"{base.kind} {how.lower()} {op.kind} only"))
     return out
