@@ -6,7 +6,16 @@ from collections.abc import Callable
 
 import numpy as np
 
-from inference.reconstruct.families import array, boolean, bridge_loop, fill_grid, revolution, translation
+from inference.reconstruct.families import (
+    array,
+    boolean,
+    bridge_loop,
+    fill_grid,
+    planar_loop,
+    revolution,
+    translation,
+    utensil,
+)
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
 
@@ -18,9 +27,12 @@ PROPOSERS: dict[str, Proposer] = {
     "boolean": boolean.propose,
     "bridge_loop": bridge_loop.propose,
     "fill_grid": fill_grid.propose,
+    "loop": planar_loop.propose,
     "revolution": revolution.propose,
     "translation": translation.propose,
+    "utensil": utensil.propose,
 }
 
-# Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer.
-GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS)}
+# Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer,
+# 'translation' for both sweep proposers (free paths and planar loops).
+GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS), "translation": ("translation", "loop")}
