@@ -13,8 +13,7 @@ from PySide6.QtWidgets import QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout,
 from app.session import METHODS, UP_AXES, ReconstructOptions
 
 FAMILIES = ("box", "cylinder", "sphere", "cone", "torus", "primitive", "translation", "revolution", "bridge_loop",
-            "array", "boolean", "fill_grid")
-FAMILY_TEXT = {"translation": "sweep (translation)", "bridge_loop": "bridge loop", "fill_grid": "fill grid"}
+            "array", "boolean", "fill_grid", "utensil")
 
 
 def engine() -> Any:

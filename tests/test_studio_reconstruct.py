@@ -37,6 +37,14 @@ def test_command_line_reconstruct_flag():
         parse_args(["--reconstruct"])
 
 
+def test_fit_as_offers_only_families_the_engine_fits():
+    from app.reconstruct_panel import FAMILIES
+    from inference.reconstruct.fit import families_for
+
+    for family in FAMILIES:
+        assert families_for(family), family
+
+
 @pytest.fixture(scope="module")
 def engine():
     module = pytest.importorskip("inference.reconstruct")
