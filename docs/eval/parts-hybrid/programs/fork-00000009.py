@@ -5,6 +5,5 @@ from bpy_lib import *
 delete_all()
 
 # object name: object
-# part_1: tube
-create_rectangle(name='part_section_1', width=0.149315, length=0.024369, rotation_rad=0.0)
-create_curve(name='tube_1', profile_name='part_section_1', control_points=[[0.808174, 0.270447, -0.730869], [0.43169, 0.308428, -0.537634], [0.128067, 0.347566, -0.349357], [-0.385048, 0.406482, -0.00465208], [-0.911319, 0.474071, 0.37721]], points_radius=[1.944, 1.697, 0.784, 0.836, 0.686], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
+# part_1: rod
+create_fork(name='rod_1', x_tip=0.88, thickness=0.006939, n_cuts=4, x_anchors=[0.0, 0.36, 0.72, 0.804, 0.916, 1.0], y_anchors=[0.02638, 0.02228, 0.02147, 0.06411, 0.07431, 0.06105], z_anchors=[0.02021, 0.001073, 0.0, 0.002618, 0.01343, 0.03115], location=[-0.0589728, 0.369745, -0.19384], rotation=[0.957518, -0.002935, 0.283824, -0.050933], scale=[2.06865, 2.06865, 2.06865])

@@ -5,6 +5,5 @@ from bpy_lib import *
 delete_all()
 
 # object name: object
-# part_1: tube
-create_rectangle(name='part_section_1', width=0.0523111, length=0.180789, rotation_rad=0.08333)
-create_curve(name='tube_1', profile_name='part_section_1', control_points=[[0.658961, 0.243468, -0.943119], [0.546011, -0.0442528, -0.321792], [0.432926, -0.268657, 0.180763], [0.329741, -0.427938, 0.56604], [0.212327, -0.549253, 0.924939]], points_radius=[0.467, 0.563, 0.826, 1.81, 2.073], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
+# part_1: rod
+create_spoon(name='rod_1', z_depth=0.007805, thickness=0.006945, x_anchors=[0.0, 0.345, 0.69, 0.783, 0.907, 1.0], y_anchors=[0.02435, 0.02112, 0.02188, 0.06825, 0.0902, 0.07084], z_anchors=[0.02612, 0.00458, 0.0, 0.005136, 0.01213, 0.0314], location=[0.460509, -0.173982, -0.0137876], rotation=[0.624473, -0.042767, -0.694906, -0.353991], scale=[2.0938, 2.0938, 2.0938])
