@@ -46,3 +46,12 @@ def test_degenerate_shapes_never_raise(family, case):
     for p in out:
         compile(p.code, family, "exec")
         assert "name='part'" in p.code
+
+
+def test_principal_axes_of_a_single_point_are_finite():
+    from inference.reconstruct.families.fitting import principal_axes
+
+    with np.errstate(all="raise"):
+        c, axes, variances = principal_axes(np.array([[0.5, -1.0, 2.0]]))
+    assert np.allclose(c, [0.5, -1.0, 2.0]) and np.isfinite(axes).all() and np.allclose(variances, 0)
+    assert np.isclose(np.linalg.det(axes), 1.0)

@@ -79,7 +79,8 @@ def estimate_normals(p: np.ndarray) -> np.ndarray:
 def principal_axes(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centroid, axes as rows by decreasing spread (right-handed), and the variances."""
     c = p.mean(axis=0)
-    vals, vecs = np.linalg.eigh(np.cov((p - c).T))
+    d = p - c
+    vals, vecs = np.linalg.eigh(d.T @ d / max(len(p) - 1, 1))  # np.cov, but a single point gives zeros, not NaN
     axes = vecs[:, ::-1].T.copy()
     if np.linalg.det(axes) < 0:
         axes[2] *= -1
