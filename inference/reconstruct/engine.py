@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import threading
 import time
@@ -84,6 +85,11 @@ class _Job:
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
+
+    @functools.cached_property
+    def spacing(self) -> float:
+        """The working cloud's median nearest-neighbour distance."""
+        return float(np.median(cKDTree(self.work.points).query(self.work.points, k=2)[0][:, 1]))
 
 
 def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: str = "y", budget_s: float = 20.0,
@@ -179,7 +185,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     """Part ids when one executed revolution explains most of the object (part 0; what it leaves, such as a
     handle, decomposed into the next parts), else None. ``stop`` is set once the revolution is kept."""
     work = job.work
-    spacing = _spacing(work.points)
+    spacing = job.spacing
     whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
     if whole is None:
         return None
@@ -195,18 +201,13 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     return ids
 
 
-def _spacing(points: np.ndarray) -> float:
-    """Median nearest-neighbour distance."""
-    return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
-
-
 def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of: dict[int, str],
                  share: float, split: bool) -> tuple[list[list[Candidate]], list[str]]:
     """Candidates (best first) and a label for every part, each reported as it is solved. With ``split``,
     points a part's program leaves unexplained become parts of their own (``groups`` and ``ids`` grow)."""
     solved: list[list[Candidate]] = []
     labels: list[str] = []
-    spacing = _spacing(job.work.points)
+    spacing = job.spacing
     extra = 0
     k = -1
     while k + 1 < len(groups):
