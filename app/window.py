@@ -45,6 +45,7 @@ from app.recovery import RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session, error_status, suggest_up
 from app.views import ViewPair
+from viewer.view import own_window
 
 APP_NAME = "MeshCoder Studio"
 SPLITTER_SHARES = (0.16, 0.17, 0.17, 0.5)  # side | points | parts | code: the code pane gets half the width
@@ -156,8 +157,8 @@ class StudioWindow(QMainWindow):
         layout.addWidget(self.find_bar)
         self.splitter = QSplitter(Qt.Orientation.Horizontal)
         self.splitter.addWidget(side)
-        self.splitter.addWidget(_titled("Input points", self.point_view))
-        self.splitter.addWidget(_titled("Parts from code", self.part_stack))
+        for title, view in (("Input points", self.point_view), ("Parts from code", self.part_stack)):
+            self.splitter.addWidget(own_window(_titled(title, view)))
         self.splitter.addWidget(_titled("Code", code, self.edits.outline))
         self._default_split = True  # until a saved layout is restored: applied at the first show
         self.setCentralWidget(self.splitter)

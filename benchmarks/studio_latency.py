@@ -1,14 +1,21 @@
-"""Edit -> mesh-updated latency of the studio for a one-number edit (p50/p95 over 50 edits).
+"""Edit -> updated-pixels latency of the studio for a one-number edit (p50/p95 over 50 edits).
 
-Measured from the editor change to the updated pixels (the part view rendered with the new meshes), for
-the bundled demo (14 parts) and the 22-part armchair of the published size (benchmarks/armchair.py: 87
-lines up to 576 characters, sweeps, bridge loops, revolutions), with the debounce at 0 ms (add the
-debounce, 200 ms by default, for what a typing user sees). Baselines, measured in the same run: the same
-edits executed directly by a non-incremental Executor (a full run), and by an incremental one as the studio's
-worker runs them (the floor: what is left above it is the studio's own work — the thread hops, the meshes into
-VTK, the part list, one render).
+Measured from the editor change to the updated pixels on screen: the part view's new frame composed into the
+window and handed to the display (``QOpenGLWidget.frameSwapped`` after the render with the new meshes; the render
+itself only fills VTK's framebuffer, the blit into the widget and the window's composition follow in Qt's next
+paint). For the bundled demo (14 parts) and the 22-part armchair of the published size (benchmarks/armchair.py:
+87 lines up to 576 characters, sweeps, bridge loops, revolutions), with the debounce at 0 ms (add the debounce,
+200 ms by default, for what a typing user sees). Baselines, measured in the same run: the same edits executed
+directly by a non-incremental Executor (a full run), and by an incremental one as the studio's worker runs them
+(the floor: what is left above it is the studio's own work — the thread hops, the meshes into VTK, the part
+list, one render, one composed frame).
 
-    .venv/bin/python benchmarks/studio_latency.py [--edits 50]
+With ``--breakdown`` it also prints where an edit's time goes (medians): edit -> the job thread starts the run
+(the GUI thread's work before the hand-over and the thread hop), ``Executor.run`` (parse, analysis, Blender
+worker, mesh transfer), run end -> the render has finished (the hop back, meshes into VTK, part list, render),
+render -> the frame is on screen (blit, composition, swap).
+
+    .venv/bin/python benchmarks/studio_latency.py [--edits 50] [--breakdown]
 
 Needs a display; without one it re-runs itself under xvfb-run.
 """
@@ -42,10 +49,13 @@ def edits(script: str, count: int) -> list[tuple[str, int, int, str]]:
     return out
 
 
-def studio_latencies(script: str, count: int) -> tuple[list[float], list[float]]:
-    """Per edit: wall seconds from the edit to the updated pixels, and the CPU seconds the studio's process
+STAGES = ("to job thread", "Executor.run", "to rendered", "to on screen")
+
+
+def studio_latencies(script: str, count: int) -> tuple[list[float], list[float], list[tuple[float, ...]]]:
+    """Per edit: wall seconds from the edit to the updated pixels on screen, the CPU seconds the studio's process
     spent on it (every thread: GUI, job thread, the software renderer's; not the Blender worker) — the CPU
-    figure is what a loaded machine cannot inflate."""
+    figure is what a loaded machine cannot inflate — and the seconds of each of ``STAGES``."""
     from PySide6.QtCore import QEventLoop, QTimer
 
     from app.window import StudioWindow
@@ -53,23 +63,48 @@ def studio_latencies(script: str, count: int) -> tuple[list[float], list[float]]
     win = StudioWindow()
     win.show()
     loop = QEventLoop()
-    win.scene_updated.connect(loop.quit)
+    marks: dict[str, float] = {}
+
+    def mark(name: str) -> None:
+        marks.setdefault(name, time.monotonic())
+
+    def on_swapped() -> None:
+        if "rendered" in marks:  # the first frame composed after the render that drew the new meshes
+            mark("shown")
+            loop.quit()
+
+    win.scene_updated.connect(lambda: mark("rendered"))
+    win.part_view.frameSwapped.connect(on_swapped)
+    jobs: list = []
+    win.runner.jobs.started.connect(jobs.append)
+    guard = QTimer(singleShot=True)
+    guard.timeout.connect(loop.quit)
     win.load_script_text(script, None)
     win.run_now()
-    QTimer.singleShot(60000, loop.quit)
+    guard.start(60000)
     loop.exec()
     win.runner.debounce_ms = 0
-    times, cpu = [], []
+    times, cpu, stages = [], [], []
     for _new, start, end, text in edits(script, count):
-        t0, c0 = time.perf_counter(), time.process_time()
+        marks.clear()
+        jobs.clear()
+        t0, c0 = time.monotonic(), time.process_time()
         win.editor.replace_range(start, end, text)
+        guard.start(10000)
         loop.exec()
-        times.append(time.perf_counter() - t0)
+        if "shown" not in marks:
+            raise RuntimeError("the edit's frame did not reach the screen within 10 s")
+        times.append(marks["shown"] - t0)
         cpu.append(time.process_time() - c0)
+        job, result = [j for j in jobs if j.name == "run"][-1], win.last_result
+        run_end = job.started + result.seconds
+        stages.append((job.started - t0, result.seconds, marks["rendered"] - run_end,
+                       marks["shown"] - marks["rendered"]))
+    guard.stop()
     win.session.dirty = False
     win.editor.setSavePoint()
     win.close()
-    return times, cpu
+    return times, cpu, stages
 
 
 def baseline_latencies(script: str, count: int, incremental: bool = False) -> list[float]:
@@ -89,6 +124,7 @@ def baseline_latencies(script: str, count: int, incremental: bool = False) -> li
 def main() -> None:
     parser = argparse.ArgumentParser(description="studio edit-to-mesh latency")
     parser.add_argument("--edits", type=int, default=50)
+    parser.add_argument("--breakdown", action="store_true", help="also print where an edit's time goes")
     args = parser.parse_args()
     if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
         sys.exit(subprocess.call(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", sys.executable, *sys.argv]))
@@ -103,8 +139,10 @@ def main() -> None:
     print(f"load average {os.getloadavg()[0]:.1f} at the start")
     print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'CPU/edit':>9s} {'incremental p50':>16s} {'p95':>8s} "
           f"{'full run p50':>13s} {'p95':>8s}")
+    breakdowns = {}
     for label, script in scripts.items():
-        studio, cpu = (np.array(v) * 1000 for v in studio_latencies(script, args.edits))
+        studio, cpu, stages = (np.array(v) * 1000 for v in studio_latencies(script, args.edits))
+        breakdowns[label] = np.median(stages, axis=0)
         floor = np.array(baseline_latencies(script, args.edits, incremental=True)) * 1000
         base = np.array(baseline_latencies(script, args.edits)) * 1000
         p50, p95 = np.percentile(studio, [50, 95])
@@ -112,6 +150,10 @@ def main() -> None:
         b50, b95 = np.percentile(base, [50, 95])
         print(f"{label:24s} {p50:9.1f}ms {p95:6.1f}ms {np.median(cpu):7.1f}ms {f50:14.1f}ms {f95:6.1f}ms "
               f"{b50:11.1f}ms {b95:6.1f}ms", flush=True)
+    if args.breakdown:
+        print(f"\nmedian ms per stage: {'script':24s}" + "".join(f"{s:>16s}" for s in STAGES))
+        for label, medians in breakdowns.items():
+            print(f"{'':21s}{label:24s}" + "".join(f"{m:16.1f}" for m in medians))
     print(f"load average {os.getloadavg()[0]:.1f} at the end")
     del app
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pyvista as pv
-from PySide6.QtCore import QTimer, Signal
+from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QCursor
-from PySide6.QtWidgets import QToolTip
+from PySide6.QtWidgets import QToolTip, QWidget
 from pyvistaqt import QtInteractor
 from vtkmodules.vtkRenderingCore import vtkPropPicker
 
@@ -158,6 +158,20 @@ class View3D(QtInteractor):
         self._settle_timer.stop()
         self._settle()
         self.screenshot(path)
+
+
+def own_window(container: QWidget) -> QWidget:
+    """Give ``container`` (holding a 3D view) a native window of its own and return it.
+
+    A view is a QOpenGLWidget: Qt draws it into a texture and composes every native window that holds one with
+    OpenGL, the whole window for each frame. Alone in its own native window, a view's new frame composes and
+    swaps only that window, and the rest of the studio (code, lists, status bar) goes back to plain raster
+    flushes of what changed. On a software renderer this is most of the cost of getting a frame on screen: the
+    whole studio window took 20-30 ms per frame, a view's own window a third of that.
+    """
+    container.setAttribute(Qt.WidgetAttribute.WA_DontCreateNativeAncestors)
+    container.setAttribute(Qt.WidgetAttribute.WA_NativeWindow)
+    return container
 
 
 def joint_bounds(boxes: list[np.ndarray | None]) -> tuple[float, ...] | None:
