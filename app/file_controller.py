@@ -44,9 +44,9 @@ class FileController(QObject):
         self.recent_scripts = files.RecentFiles(settings, "scripts")
         self.recent_points = files.RecentFiles(settings, "points")
         self._autosave_timer = QTimer(self, interval=AUTOSAVE_MS)
-        self._autosave_timer.timeout.connect(self.autosave)
+        self._autosave_timer.timeout.connect(lambda: self.autosave(background=True))
         self._autosave_timer.start()
-        runner.about_to_run.connect(lambda _script: self.autosave())
+        runner.about_to_run.connect(lambda _script: self.autosave(background=True))  # off the edit's path
         self.open_points_action = self._action("Open &points or mesh…", self.open_points, "Ctrl+Shift+O")
 
     def _action(self, text: str, slot: Callable[[], object], shortcut: QKeySequence | str | None = None) -> QAction:
@@ -173,10 +173,12 @@ class FileController(QObject):
         self.title_changed.emit()
         return True
 
-    def autosave(self) -> None:
-        """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale."""
+    def autosave(self, background: bool = False) -> None:
+        """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale.
+        ``background``: the file is written on another thread (the GUI does not wait for the disk's fsyncs)."""
         if self.is_modified():
-            self.store.save(self.editor.text(), self.session.script_path)
+            save = self.store.save_soon if background else self.store.save
+            save(self.editor.text(), self.session.script_path)
         else:
             self.store.discard()
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -57,6 +58,9 @@ class RecoveryStore:
         self.meta_path = self.home / "recovery.json"
         self.lock_path = self.home / "session.lock"
         self._last_saved: str | None = None
+        self._writer: ThreadPoolExecutor | None = None  # the background saves, one at a time, in order
+        self._queued: Future | None = None
+        self._queued_text: str | None = None
 
     def previous_session_crashed(self) -> bool:
         """True when a lock from a process that is gone is present (read before :meth:`begin_session`)."""
@@ -87,6 +91,26 @@ class RecoveryStore:
 
     def save(self, text: str, script_path: Path | None = None) -> bool:
         """Write ``text`` to the recovery file; returns False when it was already saved unchanged."""
+        self.wait()
+        return self._write(text, script_path)
+
+    def save_soon(self, text: str, script_path: Path | None = None) -> None:
+        """Write ``text`` to the recovery file on a background thread: the caller (the GUI, as a run is handed to
+        the worker) does not wait for the disk. Writes happen in the order asked; :meth:`save`, :meth:`discard`
+        and :meth:`end_session` wait for them first."""
+        if text == (self._queued_text if self._queued is not None else self._last_saved):
+            return
+        if self._writer is None:
+            self._writer = ThreadPoolExecutor(max_workers=1, thread_name_prefix="autosave")
+        self._queued, self._queued_text = self._writer.submit(self._write, text, script_path), text
+
+    def wait(self) -> None:
+        """Wait for the background saves (an error of one is raised here)."""
+        queued, self._queued = self._queued, None
+        if queued is not None:
+            queued.result()
+
+    def _write(self, text: str, script_path: Path | None) -> bool:
         if text == self._last_saved:
             return False
         atomic.write_text(self.buffer_path, text)
@@ -96,6 +120,7 @@ class RecoveryStore:
         return True
 
     def discard(self) -> None:
+        self.wait()
         for path in (self.buffer_path, self.meta_path):
             path.unlink(missing_ok=True)
         self._last_saved = None

@@ -168,6 +168,22 @@ def test_recovery_round_trip_and_crash_detection(tmp_path):
     assert not store.lock_path.exists() and RecoveryStore(tmp_path).pending_recovery() is None
 
 
+def test_background_saves_land_in_order_and_never_after_a_discard(tmp_path):
+    store = RecoveryStore(tmp_path)
+    store.begin_session()
+    for k in range(20):
+        store.save_soon(f"x = {k}\n", Path("/tmp/a.py"))
+    store.wait()
+    assert store.buffer_path.read_text(encoding="utf-8") == "x = 19\n"  # the newest text, not an older one
+    assert not store.save("x = 19\n")  # already saved: the background write counted
+    store.save_soon("x = 20\n")
+    store.discard()  # waits for the queued write, then removes it: nothing stale to recover
+    assert not store.buffer_path.exists() and not store.meta_path.exists()
+    store.save_soon("x = 21\n")
+    store.end_session()
+    assert not store.buffer_path.exists() and not store.lock_path.exists()
+
+
 def test_studio_home_env_override(tmp_path, monkeypatch):
     from app.recovery import HOME_ENV, studio_home
 
