@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import os
 import pickle
 import struct
@@ -260,3 +261,21 @@ def test_protocol_round_trip_and_refusals():
     with pytest.raises(ChannelClosed):
         recv(read_fd)
     os.close(read_fd)
+
+
+def test_worker_parses_a_single_statement_at_its_script_line():
+    """An incremental run sends the worker only the statements it runs, each with its first line; what they
+    compile to reports the script's lines, as the whole script parsed would."""
+    import traceback
+
+    from shape_api.executor.protocol import SCRIPT_FILENAME
+    from shape_api.executor.worker import _statement, script_line
+
+    node = _statement(7, "create_primitive(name='a',\n                 scale=[1 / 0, 1, 1])")
+    assert (node.lineno, node.end_lineno) == (7, 8)
+    code = compile(ast.Module(body=[node], type_ignores=[]), SCRIPT_FILENAME, "exec", dont_inherit=True)
+    with pytest.raises(ZeroDivisionError) as caught:
+        exec(code, {"create_primitive": lambda **_: None})
+    assert script_line(caught.value.__traceback__) == 8, traceback.format_exception(caught.value)
+    with pytest.raises(ValueError, match="line 3: expected one statement, got 2"):
+        _statement(3, "a()\nb()")

@@ -7,7 +7,13 @@ import ast
 import pytest
 
 from shape_api.executor import Executor
-from shape_api.executor.sandbox import SandboxViolation, check_script, module_problem, restricted_builtins
+from shape_api.executor.sandbox import (
+    ModuleSnapshot,
+    SandboxViolation,
+    check_script,
+    module_problem,
+    restricted_builtins,
+)
 
 HEADER = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"  # 3 lines
 
@@ -195,6 +201,28 @@ def test_module_monkeypatching_does_not_reach_the_next_script(untrusted):
     res = untrusted.run("import math\nimport mathutils.bvhtree\nfrom bpy_lib import *\n"
                         "print(math.pi > 3.14, hasattr(math, 'extra'), math.tau > 6, create_primitive is len)\n")
     assert res.ok and res.stdout == "True False True False\n"
+
+
+
+def test_module_snapshot_undoes_every_kind_of_change_and_only_those(monkeypatch):
+    """In process (no Blender): the snapshot's fast check passes untouched modules and catches each change, also one
+    that keeps the keys and the objects (two names deleted and re-added, each bound to the other's object)."""
+    import sys
+    import types
+
+    first, second, sub = object(), object(), types.ModuleType("math.snapshot_probe.sub")
+    probe = types.ModuleType("math.snapshot_probe")
+    probe.a, probe.b, probe.c = first, second, 3
+    monkeypatch.setitem(sys.modules, probe.__name__, probe)
+    snapshot = ModuleSnapshot()
+    assert snapshot.restore() == []  # nothing changed anywhere
+    del probe.a, probe.b
+    probe.b, probe.a = first, second  # the same keys and objects as before, each name bound to the other's
+    assert snapshot.restore() == ["math.snapshot_probe"] and probe.a is first and probe.b is second
+    probe.c, probe.extra, probe.sub = 4, 1, sub
+    del probe.a
+    assert snapshot.restore() == ["math.snapshot_probe"]
+    assert (probe.a, probe.c, hasattr(probe, "extra"), probe.sub) == (first, 3, False, sub)  # a submodule stays
 
 
 def test_script_that_breaks_blenders_frame_gets_a_fresh_worker(untrusted):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import math
 import os
 import threading
@@ -79,7 +80,7 @@ class Executor:
         plan = None
         if analysis is not None and self._baseline is not None and self._saved_generation == self._worker.generation:
             plan = plan_update(self._baseline, analysis)
-        result = self._execute(script, analysis, plan)
+        result = self._execute(script, analysis, plan, tree)
         if plan is not None and result.error is not None and result.error.kind == "script":
             # A full run fails at the same statement but leaves a different partial scene: report that one.
             result = self._execute(script, analysis, None)
@@ -89,12 +90,16 @@ class Executor:
             result = self._execute(script, analysis, None)
         return result
 
-    def _execute(self, script: str, analysis: Analysis | None, plan: Plan | None) -> Result:
+    def _execute(self, script: str, analysis: Analysis | None, plan: Plan | None,
+                 tree: ast.Module | None = None) -> Result:
         previous, self._baseline, self._saved_generation = self._baseline, None, None
         request = {"op": "run", "script": script, "trusted": self.trusted,
                    "cpu_budget": self.timeout * (os.cpu_count() or 1) + 5.0}
         if plan is not None:
             request.update(indices=list(plan.indices), teardown=list(plan.teardown))
+            if tree is not None and analysis is not None:
+                # The statements to run, each with its line: the worker need not parse the whole script again.
+                request["statements"] = {i: (tree.body[i].lineno, analysis.statements[i].key) for i in plan.indices}
         try:
             reply = self._worker.request(request, self.timeout)
         except WorkerFailure as failure:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import ast
 import builtins
+import functools
+import operator
 import re
 import string
 import sys
@@ -215,13 +217,15 @@ class ModuleSnapshot:
 
     def __init__(self) -> None:
         self._saved = [(module, dict(vars(module))) for name, module in list(sys.modules.items())
-                       if isinstance(module, types.ModuleType) and module_problem(name) is None]
+                       if isinstance(module, types.ModuleType) and _importable(name)]
 
     def restore(self) -> list[str]:
         """Put changed, added or deleted module attributes back; the names of the modules that needed it."""
         touched = []
         for module, saved in self._saved:
             current = vars(module)
+            if _same_entries(current, saved):
+                continue
             changed = [k for k, v in saved.items() if current.get(k, _MISSING) is not v]
             added = [k for k, v in current.items() if k not in saved and not isinstance(v, types.ModuleType)]
             if changed or added:
@@ -231,6 +235,19 @@ class ModuleSnapshot:
                 for key in changed:
                     current[key] = saved[key]
         return touched
+
+
+@functools.lru_cache(maxsize=8192)
+def _importable(name: str) -> bool:
+    return module_problem(name) is None
+
+
+def _same_entries(current: dict, saved: dict) -> bool:
+    """Whether ``current`` holds exactly ``saved``'s entries: the same key and value objects in the same order (a
+    dict keeps its order when values are only replaced, so any change shows). Identity only: nothing a script
+    put in a namespace is called (no ``__eq__``, no ``__hash__``). The check every untouched module takes, in C."""
+    return (len(current) == len(saved) and all(map(operator.is_, current, saved))
+            and all(map(operator.is_, current.values(), saved.values())))
 
 
 _MISSING = object()

@@ -15,7 +15,7 @@ import os
 import signal
 import sys
 import traceback
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from shape_api.executor import limits, reaper
 from shape_api.executor.protocol import SCRIPT_FILENAME, ChannelClosed, recv, send
@@ -89,9 +89,11 @@ class WorkerSession:
         return {"op": op, "internal_error": f"unknown request {op!r}"}
 
     def run(self, message: dict) -> dict:
+        """``script``, run whole; or, with ``indices`` (and a scene to build on), only those top-level statements
+        after deleting the ``teardown`` lineages. ``statements`` ({index: (line, text)}, the statements to run)
+        spares parsing the whole script again for them."""
         script: str = message["script"]
         indices: list[int] | None = message.get("indices")
-        tree = ast.parse(script, SCRIPT_FILENAME)
         out, err = io.StringIO(), io.StringIO()
         records: dict[int, tuple[list[str], list[str]]] = {}
         error = None
@@ -100,14 +102,19 @@ class WorkerSession:
         modules = ModuleSnapshot()
         limits.set_cpu_budget(message.get("cpu_budget", 60.0))
         try:
+            if full or "statements" not in message:
+                body = ast.parse(script, SCRIPT_FILENAME).body
+                nodes = dict(enumerate(body))
+            else:
+                body, nodes = [], {i: _statement(line, text) for i, (line, text) in message["statements"].items()}
             with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), self._untrusted(not trusted):
                 if full:
                     self.state.reset()
                     self.namespace = _namespace(trusted)
-                    indices = list(range(len(tree.body)))
+                    indices = list(range(len(body)))
                 else:
                     self.state.teardown(message.get("teardown", ()))
-                self._execute(tree, indices, records)
+                self._execute(body, nodes, indices, records)
         except BaseException as exc:  # noqa: B036 - SystemExit and friends from the script are script errors too
             error = describe(exc)
         finally:
@@ -124,13 +131,15 @@ class WorkerSession:
         return {"op": "run", "parts": parts, "error": error, "stdout": out.getvalue(), "stderr": err.getvalue(),
                 "records": records, "statements_run": len(records), "full": full, "restart": not self.state.intact()}
 
-    def _execute(self, tree: ast.Module, indices: Sequence[int], records: dict) -> None:
-        if any(isinstance(s, ast.ImportFrom) and s.module == "__future__" for s in tree.body):
-            exec(compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True), self.namespace)
+    def _execute(self, body: list[ast.stmt], nodes: Mapping[int, ast.stmt], indices: Sequence[int],
+                 records: dict) -> None:
+        if any(isinstance(s, ast.ImportFrom) and s.module == "__future__" for s in body):
+            exec(compile(ast.Module(body=body, type_ignores=[]), SCRIPT_FILENAME, "exec", dont_inherit=True),
+                 self.namespace)
             return
         for index in indices:
             before = self.state.object_names()
-            code = compile(ast.Module(body=[tree.body[index]], type_ignores=[]), SCRIPT_FILENAME, "exec",
+            code = compile(ast.Module(body=[nodes[index]], type_ignores=[]), SCRIPT_FILENAME, "exec",
                            dont_inherit=True)
             try:
                 exec(code, self.namespace)
@@ -171,6 +180,14 @@ class WorkerSession:
         blocks = sum(len(getattr(bpy.data, a)) for a in dir(bpy.data)
                      if isinstance(getattr(bpy.data, a, None), bpy.types.bpy_prop_collection))
         return {"op": "stats", "datablocks": blocks, "rss": limits.rss_bytes(), "blender": bpy.app.version_string}
+
+
+def _statement(line: int, text: str) -> ast.stmt:
+    """The one top-level statement ``text``, which starts on ``line`` of the script (tracebacks name that line)."""
+    tree = ast.parse(text, SCRIPT_FILENAME)
+    if len(tree.body) != 1:
+        raise ValueError(f"line {line}: expected one statement, got {len(tree.body)}")
+    return ast.increment_lineno(tree, line - 1).body[0]
 
 
 def _namespace(trusted: bool) -> dict:
