@@ -283,6 +283,35 @@ def test_unchanged_script_reuses_everything(executors):
     assert_same(again, first)
 
 
+
+def test_only_changed_parts_cross_the_pipe_and_results_share_no_arrays(executors):
+    """A one-number edit brings one part's arrays from the worker (the others are the executor's copies of the last
+    reply's), and still every result owns its arrays: changing one result's never reaches the next."""
+    incremental, full = executors
+    replies = []
+    request = incremental._worker.request
+
+    def spy(message, timeout):
+        reply = request(message, timeout)
+        replies.append(reply)
+        return reply
+
+    incremental._worker.request = spy
+    try:
+        first = incremental.run(SYNTHETIC)
+        edited = SYNTHETIC.replace("location=[2.0, 0.0, 0.0]", "location=[2.0, 0.5, 0.0]")
+        got = incremental.run(edited)
+    finally:
+        del incremental._worker.request
+    assert got.mode == "incremental"
+    assert sorted(n for n, arrays in replies[-1]["parts"].items() if arrays is not None) == ["dup", "dup.001"]
+    assert_same(got, full.run(edited))
+    for name in first.parts:
+        assert first.parts[name].vertices is not got.parts[name].vertices
+    got.parts["box"].vertices[:] = 0
+    assert_same(incremental.run(SYNTHETIC), first)
+
+
 # ---------------------------------------------------------------- synthesized programs, mixed edits (regression)
 # The synthesis generators' object programs (many lineages) under chains of number and structural edits: the
 # shapes the hunt in benchmarks/incremental_equivalence.py ran hundreds of. Families whose full runs are not

@@ -44,6 +44,8 @@ class Executor:
         self._lock = threading.Lock()
         self._baseline: Baseline | None = None
         self._saved_generation: int | None = None  # worker generation whose scene holds a successful run
+        self._last_parts: dict[str, tuple] = {}  # the arrays of the parts of the worker's last reply
+        self._parts_generation: int | None = None  # the worker generation they came from
         self._closed = False
 
     @property
@@ -109,6 +111,11 @@ class Executor:
         if "internal_error" in reply:
             self._worker.restart()
             return _failed(ScriptError("crash", "ExecutorError", reply["internal_error"], None))
+        try:
+            arrays = self._part_arrays(reply["parts"])
+        except KeyError as exc:
+            self._worker.restart()
+            return _failed(ScriptError("crash", "ExecutorError", f"worker referred to part {exc} it never sent", None))
 
         if reply["full"]:
             plan = None  # the worker had no scene to build on
@@ -123,9 +130,20 @@ class Executor:
             self._saved_generation = self._worker.generation
             if analysis is not None:
                 self._baseline = next_baseline(analysis, reply["records"], previous, plan)
-        parts = {name: Part(v, f) for name, (v, f) in reply["parts"].items()}
+        parts = {name: Part(v, f) for name, (v, f) in arrays.items()}
         return Result(ok=error is None, parts=parts, error=error, stdout=reply["stdout"], stderr=reply["stderr"],
                       mode="full" if plan is None else "incremental", statements_run=reply["statements_run"])
+
+    def _part_arrays(self, sent: dict) -> dict[str, tuple]:
+        """The reply's parts as arrays: the worker sends a part only when it changed since its last reply (None
+        otherwise: one edited part of twenty moves one part's arrays over the pipe, not the whole object). Those
+        kept are copied into each result, so no two results share an array."""
+        if self._parts_generation != self._worker.generation:  # a new worker: nothing was sent yet
+            self._last_parts, self._parts_generation = {}, self._worker.generation
+        last = self._last_parts
+        self._last_parts = {name: last[name] if arrays is None else arrays for name, arrays in sent.items()}
+        return {name: arrays if sent[name] is not None else (arrays[0].copy(), arrays[1].copy())
+                for name, arrays in self._last_parts.items()}
 
     def save_blend(self, path: str | os.PathLike, up: str = "z") -> Path:
         """Write the scene of the last successful run to a .blend file.

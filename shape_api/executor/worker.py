@@ -65,6 +65,7 @@ class WorkerSession:
         self.state = SceneState()
         self._warm_up()
         self.namespace: dict | None = None
+        self._sent: dict[str, tuple] = {}  # the parts of the last reply (the scene state's cached arrays)
 
     def _warm_up(self) -> None:
         # The first depsgraph evaluation starts Blender's thread pool; do it before the memory limit is measured.
@@ -128,6 +129,9 @@ class WorkerSession:
                 error = error or describe(exc)
         if error is not None:
             self.namespace = None
+        # A part whose arrays went out with the last reply is sent as None: the executor still holds them.
+        sent, self._sent = self._sent, parts
+        parts = {name: None if sent.get(name) is arrays else arrays for name, arrays in parts.items()}
         return {"op": "run", "parts": parts, "error": error, "stdout": out.getvalue(), "stderr": err.getvalue(),
                 "records": records, "statements_run": len(records), "full": full, "restart": not self.state.intact()}
 
