@@ -227,6 +227,69 @@ def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
     qtbot.waitUntil(lambda: window.part_view.renderer.GetUseFXAA(), timeout=3000)
 
 
+
+def _screen_pixels(qapp, view) -> np.ndarray:
+    """What the display shows where ``view`` is (read back from the X server), as (H, W, 3) ints."""
+    image = qapp.primaryScreen().grabWindow(0).toImage()
+    image = image.convertToFormat(image.Format.Format_RGB888)
+    rows = np.frombuffer(image.constBits(), np.uint8).reshape(image.height(), image.bytesPerLine())
+    screen = rows[:, :image.width() * 3].reshape(image.height(), image.width(), 3)
+    corner = view.mapToGlobal(view.rect().topLeft())
+    return screen[corner.y():corner.y() + view.height(), corner.x():corner.x() + view.width()].astype(int)
+
+
+def _frame_pixels(view) -> np.ndarray:
+    """The frame VTK rendered last (not rendered again), as (H, W, 3) ints."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.render_window)
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    width, height, _ = grab.GetOutput().GetDimensions()
+    pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, -1)
+    return pixels[::-1, :, :3].astype(int)
+
+
+def test_an_edit_s_frame_is_on_screen_when_the_view_says_so(window, qapp, qtbot):
+    """The views compose in native windows of their own: the frame of an edit reaches the display, whole and
+    at once (``frameSwapped``, where the latency benchmark stops its clock), and the other view stays shown."""
+    _restore_demo(window, qtbot)
+    points_before = _screen_pixels(qapp, window.point_view)
+    assert _non_background_fraction(points_before) > 0.02
+    for view in (window.part_view, window.point_view):
+        assert view.nativeParentWidget() is not window  # a window of its own: composed alone, not with the studio
+    editor = window.editor
+    start = editor.text().encode().index(b"scale=[0.25") + len("scale=[")
+    before = _screen_pixels(qapp, window.part_view)
+    seen: list = []
+
+    def on_swapped() -> None:  # the first frame composed after the edit's render: what it put on the display
+        if seen == ["rendered"]:
+            seen.append((_screen_pixels(qapp, window.part_view), _frame_pixels(window.part_view)))
+
+    def on_rendered() -> None:
+        seen.append("rendered")
+
+    window.scene_updated.connect(on_rendered)
+    window.part_view.frameSwapped.connect(on_swapped)
+    try:
+        editor.replace_range(start, start + len("0.25"), "0.4")
+        qtbot.waitUntil(lambda: len(seen) == 2, timeout=RUN_TIMEOUT_MS)
+    finally:
+        window.scene_updated.disconnect(on_rendered)
+        window.part_view.frameSwapped.disconnect(on_swapped)
+    shown, frame = seen[1]
+    rows, cols = shown.shape[:2]  # the part of the view inside the display
+    assert rows > 100 and cols > 100
+    # the new frame itself (up to the display's colour depth: pytest-xvfb's is 16 bits)
+    assert (np.abs(shown - frame[:rows, :cols]).max(axis=2) > 16).mean() < 1e-3
+    assert (np.abs(shown - before).max(axis=2) > 30).mean() > 0.005  # the wider seat changed what is shown
+    assert (np.abs(_screen_pixels(qapp, window.point_view) - points_before).max(axis=2) > 16).mean() < 1e-3
+
+
 def test_a_new_block_takes_its_place_in_the_part_list(window, qtbot):
     # The blocks are parsed off the edit's path to its pixels; the part list re-sorts once they are.
     _restore_demo(window, qtbot)
