@@ -6,6 +6,7 @@ replace one another in a single pending slot. The GUI thread never waits on Blen
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -45,6 +46,8 @@ class Runner(QObject):
         self._timer = QTimer(self, singleShot=True, interval=debounce_ms)
         self._timer.timeout.connect(self._on_debounce)
         self._scheduled: str | None = None
+        self._last_edit: float | None = None  # time.monotonic() of the last scheduled edit
+        self._posted = False  # a single edit's run is posted and has not started yet
         self._generation = 0
         self._busy = False
         self._pending: tuple[int, str] | None = None
@@ -74,13 +77,21 @@ class Runner(QObject):
         return self._executor
 
     def schedule(self, script: str) -> None:
-        """Run ``script`` after the debounce interval unless another edit comes first (no-op when auto is off)."""
+        """Run ``script`` for an edit (no-op when auto is off): at once when it is a single edit — the first after
+        the debounce interval passed without one —, else once the edits stop for that interval (a burst of typing
+        runs its first keystroke and then its last version, not every one in between)."""
         if not self.auto:
             return
         self._scheduled = script
-        if self._timer.interval() == 0:
+        now = time.monotonic()
+        quiet = self._last_edit is None or (now - self._last_edit) * 1000 >= self._timer.interval()
+        self._last_edit = now
+        if self._posted:
+            return  # the same edit's second notification (a replace is a delete and an insert): it runs the newest
+        if quiet and not self._timer.isActive():
             # A posted call, not a zero timer: it runs before the pending repaint (a low-priority event), so
             # Blender starts while the editor paints instead of after it.
+            self._posted = True
             QTimer.singleShot(0, self._on_debounce)
         else:
             self._timer.start()
@@ -95,6 +106,7 @@ class Runner(QObject):
         self._scheduled = None
 
     def _on_debounce(self) -> None:
+        self._posted = False
         if self._scheduled is not None:
             script, self._scheduled = self._scheduled, None
             self._submit(script)

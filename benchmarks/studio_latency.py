@@ -4,11 +4,12 @@ Measured from the editor change to the updated pixels on screen: the part view's
 window and handed to the display (``QOpenGLWidget.frameSwapped`` after the render with the new meshes; the render
 itself only fills VTK's framebuffer, the blit into the widget and the window's composition follow in Qt's next
 paint). For the bundled demo (14 parts) and the 22-part armchair of the published size (benchmarks/armchair.py:
-87 lines up to 576 characters, sweeps, bridge loops, revolutions), with the debounce at 0 ms (add the debounce,
-200 ms by default, for what a typing user sees). Baselines, measured in the same run: the same edits executed
-directly by a non-incremental Executor (a full run), and by an incremental one as the studio's worker runs them
-(the floor: what is left above it is the studio's own work — the thread hops, the meshes into VTK, the part
-list, one render, one composed frame).
+87 lines up to 576 characters, sweeps, bridge loops, revolutions), with the studio's default debounce (200 ms):
+each edit comes after a pause of that length, as a single edit does, and runs at once (the edits of a burst of
+typing that follow its first run once more when the burst ends). Baselines, measured in the same run: the same
+edits executed directly by a non-incremental Executor (a full run), and by an incremental one as the studio's
+worker runs them (the floor: what is left above it is the studio's own work — the thread hops, the meshes into
+VTK, the part list, one render, one composed frame).
 
 With ``--breakdown`` it also prints where an edit's time goes (medians): edit -> the job thread starts the run
 (the GUI thread's work before the hand-over and the thread hop), ``Executor.run`` (parse, analysis, Blender
@@ -83,10 +84,11 @@ def studio_latencies(script: str, count: int) -> tuple[list[float], list[float],
     win.run_now()
     guard.start(60000)
     loop.exec()
-    win.runner.debounce_ms = 0
     times, cpu, stages = [], [], []
     for _new, start, end, text in edits(script, count):
         marks.clear()
+        guard.start(win.runner.debounce_ms + 20)  # a pause before the edit (not timed): a single edit, not typing
+        loop.exec()
         jobs.clear()
         t0, c0 = time.monotonic(), time.process_time()
         win.editor.replace_range(start, end, text)

@@ -40,19 +40,27 @@ def test_busy_worker_coalesces_to_the_newest_script(runner, qtbot):
     assert runner.results_dropped == 4
 
 
-def test_debounce_runs_once_after_the_last_edit(runner, qtbot):
+def test_a_single_edit_runs_at_once_and_a_burst_once_more_after_its_last_edit(runner, qtbot):
     results = []
-    runner.result_ready.connect(lambda res, script: results.append(res))
-    for i in range(1, 4):
+    runner.result_ready.connect(lambda res, script: results.append((res, script)))
+    runner.schedule(BOX.format(s=0.1))
+    runner.schedule(BOX.format(s=0.1))  # the same edit's second notification (delete + insert): one run
+    qtbot.waitUntil(lambda: runner.runs_started == 1, timeout=runner.debounce_ms // 2)  # no debounce wait
+    for i in range(2, 5):
         runner.schedule(BOX.format(s=i / 10))
         qtbot.wait(30)
-    assert runner.runs_started == 0
-    qtbot.waitUntil(lambda: bool(results), timeout=60000)
-    assert runner.runs_started == 1 and _width(results[0]) == pytest.approx(0.6, abs=1e-4)
+    assert runner.runs_started == 1  # the rest of the burst waits until it ends
+    qtbot.waitUntil(lambda: bool(results) and results[-1][1] == BOX.format(s=0.4), timeout=60000)
+    qtbot.wait(2 * runner.debounce_ms)
+    assert runner.runs_started == 2 and _width(results[-1][0]) == pytest.approx(0.8, abs=1e-4)
+    qtbot.wait(runner.debounce_ms)  # quiet again: the next edit is a single one
+    runner.schedule(BOX.format(s=0.45))
+    qtbot.waitUntil(lambda: runner.runs_started == 3, timeout=runner.debounce_ms // 2)
+    qtbot.waitUntil(lambda: not runner.busy, timeout=60000)
     runner.auto = False
     runner.schedule(BOX.format(s=0.9))
     qtbot.wait(400)
-    assert runner.runs_started == 1
+    assert runner.runs_started == 3
 
 
 def test_jobs_run_on_the_worker_thread_with_the_executor(runner, qtbot, tmp_path):

@@ -213,6 +213,8 @@ def test_typing_a_scale_number_reruns_once_and_resizes_the_part(window, qtbot):
     with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):
         qtbot.keyClicks(editor, "0.4")
     qtbot.wait(2 * window.runner.debounce_ms)
+    # A single edit runs at once, not after the debounce: the three keys came in one pass of the event loop,
+    # before its posted run started, so that one run took the newest text.
     assert window.runner.runs_started == runs + 1
     assert "scale=[0.4, 0.025, 0.24]" in editor.text()
     after = _bounds(window.parts["seat_1"])
