@@ -176,11 +176,13 @@ class FileController(QObject):
     def autosave(self, background: bool = False) -> None:
         """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale.
         ``background``: the file is written on another thread (the GUI does not wait for the disk's fsyncs)."""
-        if self.is_modified():
-            save = self.store.save_soon if background else self.store.save
-            save(self.editor.text(), self.session.script_path)
-        else:
+        if not self.is_modified():
             self.store.discard()
+        elif background:
+            self.store.save_soon(self.editor.text(), self.session.script_path, on_error=lambda exc: self.message.emit(
+                f"Autosave failed: {exc}"))  # emitted from the writing thread: queued to the GUI's
+        else:
+            self.store.save(self.editor.text(), self.session.script_path)
 
     # points
     def open_points(self, path: str | Path | None = None) -> bool:

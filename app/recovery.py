@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -94,15 +95,28 @@ class RecoveryStore:
         self.wait()
         return self._write(text, script_path)
 
-    def save_soon(self, text: str, script_path: Path | None = None) -> None:
+    def save_soon(self, text: str, script_path: Path | None = None,
+                  on_error: Callable[[OSError], None] | None = None) -> None:
         """Write ``text`` to the recovery file on a background thread: the caller (the GUI, as a run is handed to
         the worker) does not wait for the disk. Writes happen in the order asked; :meth:`save`, :meth:`discard`
-        and :meth:`end_session` wait for them first."""
+        and :meth:`end_session` wait for them first. A write that fails calls ``on_error`` (from the writing
+        thread) instead of raising at the next wait."""
         if text == (self._queued_text if self._queued is not None else self._last_saved):
             return
         if self._writer is None:
             self._writer = ThreadPoolExecutor(max_workers=1, thread_name_prefix="autosave")
-        self._queued, self._queued_text = self._writer.submit(self._write, text, script_path), text
+        self._queued = self._writer.submit(self._write_reporting, text, script_path, on_error)
+        self._queued_text = text
+
+    def _write_reporting(self, text: str, script_path: Path | None,
+                         on_error: Callable[[OSError], None] | None) -> bool:
+        try:
+            return self._write(text, script_path)
+        except OSError as exc:
+            if on_error is None:
+                raise
+            on_error(exc)
+            return False
 
     def wait(self) -> None:
         """Wait for the background saves (an error of one is raised here)."""

@@ -182,6 +182,11 @@ def test_background_saves_land_in_order_and_never_after_a_discard(tmp_path):
     store.save_soon("x = 21\n")
     store.end_session()
     assert not store.buffer_path.exists() and not store.lock_path.exists()
+    failures = []
+    store.home.rename(tmp_path.with_name(tmp_path.name + "_gone"))  # the studio home vanished: writes fail
+    store.save_soon("x = 22\n", on_error=failures.append)
+    store.wait()  # reported to on_error, not raised here
+    assert len(failures) == 1 and isinstance(failures[0], FileNotFoundError)
 
 
 def test_studio_home_env_override(tmp_path, monkeypatch):
