@@ -1,12 +1,13 @@
 """Edit -> updated-pixels latency of the studio for a one-number edit (p50/p95 over 50 edits).
 
-Measured from the editor change to the updated pixels on screen: the part view's new frame composed into the
+Measured from the editor change to the updated pixels on screen: the part view's new frame composed into its
 window and handed to the display (``QOpenGLWidget.frameSwapped`` after the render with the new meshes; the render
 itself only fills VTK's framebuffer, the blit into the widget and the window's composition follow in Qt's next
 paint). For the bundled demo (14 parts) and the 22-part armchair of the published size (benchmarks/armchair.py:
 87 lines up to 576 characters, sweeps, bridge loops, revolutions), with the studio's default debounce (200 ms):
 each edit comes after a pause of that length, as a single edit does, and runs at once (the edits of a burst of
-typing that follow its first run once more when the burst ends). Baselines, measured in the same run: the same
+typing that follow its first run once more when the burst ends), and the caret in the edited number, as when a user
+types it (the customizer shows the call, the part is outlined in 3D). Baselines, measured in the same run: the same
 edits executed directly by a non-incremental Executor (a full run), and by an incremental one as the studio's
 worker runs them (the floor: what is left above it is the studio's own work — the thread hops, the meshes into
 VTK, the part list, one render, one composed frame).
@@ -85,7 +86,10 @@ def studio_latencies(script: str, count: int) -> tuple[list[float], list[float],
     guard.start(60000)
     loop.exec()
     times, cpu, stages = [], [], []
-    for _new, start, end, text in edits(script, count):
+    todo = edits(script, count)
+    # The caret in the number, as when a user types it: the customizer shows its call and the part is outlined.
+    win.editor.gotoPos(todo[0][1])
+    for _new, start, end, text in todo:
         marks.clear()
         guard.start(win.runner.debounce_ms + 20)  # a pause before the edit (not timed): a single edit, not typing
         loop.exec()
