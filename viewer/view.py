@@ -166,8 +166,9 @@ def own_window(container: QWidget) -> QWidget:
     A view is a QOpenGLWidget: Qt draws it into a texture and composes every native window that holds one with
     OpenGL, the whole window for each frame. Alone in its own native window, a view's new frame composes and
     swaps only that window, and the rest of the studio (code, lists, status bar) goes back to plain raster
-    flushes of what changed. On a software renderer this is most of the cost of getting a frame on screen: the
-    whole studio window took 20-30 ms per frame, a view's own window a third of that.
+    flushes of what changed. On a software renderer this was most of the way from a rendered frame to the display:
+    at load 10-15 on the shared 2-core box, 64-98 ms a frame for the whole studio window, 24-34 ms for a view's own
+    (the median from the render's end to ``frameSwapped``, benchmarks/studio_latency.py --breakdown).
     """
     container.setAttribute(Qt.WidgetAttribute.WA_DontCreateNativeAncestors)
     container.setAttribute(Qt.WidgetAttribute.WA_NativeWindow)
