@@ -3,13 +3,23 @@
 from __future__ import annotations
 
 import json
+import threading
 
 import numpy as np
 import pytest
 import trimesh
 
 from app.cli import main
-from inference.evaluate import EvaluationError, Program, evaluate, mesh_samples, resolve_method, score, write_report
+from inference.evaluate import (
+    EvaluationError,
+    Program,
+    WarmPools,
+    evaluate,
+    mesh_samples,
+    resolve_method,
+    score,
+    write_report,
+)
 from inference.evaluate.results import RESULTS, read_results, start_run
 from inference.oriented_box import oriented_box, oriented_box_code
 from inference.pointcloud import PointCloud, sample_surface, save_points
@@ -233,3 +243,32 @@ def test_dataset_samples_match_the_stored_rows_and_limit_per_family(three_parts)
         np.testing.assert_array_equal(s.normals, stored[s.id]["normals"])
         assert s.reference_code == stored[s.id]["code"] and s.group == stored[s.id]["family"]
     assert dataset_ids(three_parts, "parts", "all", limit=1) == sorted(stored)
+
+
+@pytest.mark.worker
+def test_the_engine_runs_every_sample_of_a_thread_on_one_warm_pool():
+    # Booting the Blender workers is not part of a sample's reconstruction: a thread's samples share a pool
+    # (its workers keep their process ids), another thread gets its own, and close() ends them all.
+    box = trimesh.creation.box(extents=(1.0, 0.5, 0.25))
+    points, normals = sample_surface(np.asarray(box.vertices), np.asarray(box.faces), 4096, seed=1)
+    pools = WarmPools()
+    try:
+        method = resolve_method("fit", "parts", 1.0, pools=pools)
+        programs = [method(points, normals) for _ in range(2)]
+        pool = pools.get()
+        pids = [e.worker_pid for e in pool.executors]
+        method(points, normals)
+        assert pools.get() is pool and [e.worker_pid for e in pool.executors] == pids
+        other = []
+        thread = threading.Thread(target=lambda: other.append(pools.get()))
+        thread.start()
+        thread.join()
+        assert other[0] is not pool
+    finally:
+        pools.close()
+    with pytest.raises(RuntimeError):
+        pool.map(["pass"])
+    with pytest.raises(RuntimeError):
+        other[0].map(["pass"])
+    assert programs[0].code == programs[1].code and programs[0].parts == 1
+    assert "primitive_type='cube'" in programs[0].code

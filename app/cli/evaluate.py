@@ -59,7 +59,7 @@ def _common(p: argparse.ArgumentParser, level: str, limit_help: str) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
-    from inference.evaluate import EvaluationError, evaluate, resolve_method, write_report
+    from inference.evaluate import EvaluationError, WarmPools, evaluate, resolve_method, write_report
     from inference.evaluate.results import read_results, start_run
     from inference.evaluate.samples import SampleError, dataset_ids, dataset_samples, mesh_files, mesh_samples
     from inference.evaluate.summary import running_text, summarise
@@ -69,8 +69,9 @@ def handle(args: argparse.Namespace) -> int:
               "split": args.split if level != "meshes" else None, "seed": args.seed, "budget_s": args.budget,
               "cd_points": args.cd_points, "voxels": args.voxels, "limit": args.limit, "workers": args.workers,
               "command": _command(args)}
+    pools = WarmPools()  # the engine's executor pools stay warm from one sample to the next
     try:
-        method = resolve_method(args.method, level, args.budget, args.seed, getattr(args, "up", "y"))
+        method = resolve_method(args.method, level, args.budget, args.seed, getattr(args, "up", "y"), pools)
         if level == "meshes":
             planned = [i for i, _ in mesh_files(args.inputs)][:args.limit]
         else:
@@ -97,6 +98,7 @@ def handle(args: argparse.Namespace) -> int:
                      cd_points=args.cd_points, voxels=args.voxels, on_result=progress)
         finally:
             bar.close()
+            pools.close()
         report = write_report(args.output)
     except (EvaluationError, SampleError) as exc:
         raise InputError(str(exc)) from None

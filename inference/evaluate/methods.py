@@ -6,6 +6,7 @@ that raises or returns a program that does not run is a counted failure, never a
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -40,9 +41,38 @@ def box_program(points: np.ndarray, single_part: bool) -> Program:
     return Program(HEADER + "\n# object name: object\n# part_1: box\n" + block + "\n", 1)
 
 
-def resolve_method(name: str, level: str, budget_s: float, seed: int = 0, up: str = "y") -> Method:
+class WarmPools:
+    """One reconstruction executor pool per evaluation thread, booted on the thread's first sample and kept
+    warm for its next samples (as ``meshcoder reconstruct`` keeps one pool for several inputs), all closed
+    together by :meth:`close`."""
+
+    def __init__(self) -> None:
+        self._local = threading.local()
+        self._all: list = []
+        self._lock = threading.Lock()
+
+    def get(self):
+        pool = getattr(self._local, "pool", None)
+        if pool is None:
+            from inference.reconstruct.pools import make_pool
+
+            pool = self._local.pool = make_pool()
+            with self._lock:
+                self._all.append(pool)
+        return pool
+
+    def close(self) -> None:
+        with self._lock:
+            pools, self._all = self._all, []
+        for pool in pools:
+            pool.close()
+
+
+def resolve_method(name: str, level: str, budget_s: float, seed: int = 0, up: str = "y",
+                   pools: WarmPools | None = None) -> Method:
     """The method called ``name`` for ``level`` ('parts' reconstructs each sample as a single part).
 
+    With ``pools`` the engine runs on its thread's warm pool; without, each sample boots a pool of its own.
     The engine's methods need ``inference.reconstruct.reconstruct``; EvaluationError says so when it is missing.
     """
     if name not in METHODS:
@@ -58,7 +88,7 @@ def resolve_method(name: str, level: str, budget_s: float, seed: int = 0, up: st
 
     def engine(points: np.ndarray, normals: np.ndarray | None) -> Program:
         result = reconstruct(points, normals, up=up, budget_s=budget_s, method=name, single_part=single_part,
-                             seed=seed)
+                             seed=seed, pool=None if pools is None else pools.get())
         return Program(result.code, len(result.parts))
 
     return engine
