@@ -10,7 +10,7 @@ import numpy as np
 
 from inference.reconstruct.families import GROUPS, PROPOSERS
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.primitive import fallback_box
+from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
 from inference.reconstruct.inputs import check_points, estimate_normals
 from inference.reconstruct.model_source import model_codes
 from inference.reconstruct.pools import pool_or_own
@@ -26,6 +26,12 @@ KEEP = 3  # candidates reported per part
 IOU_CHECKED = 5  # best candidates by CD whose voxel IoU is measured
 CD_TIE = 1.3  # within this factor of the best CD, the higher IoU wins
 EVAL_SECONDS = 0.08  # planning figure for one execution + scoring, per worker
+# A closed-form primitive whose CD is within NEAR_PERFECT of the sampling floor (the CD of a perfect program,
+# Scorer.floor) and whose voxel IoU reaches NEAR_PERFECT_IOU explains the part: the costlier families are
+# not proposed and nothing is refined. (Measured on training parts: exact primitives score 1.03-1.06 x the
+# floor, thin panels that a primitive only approximates 1.35 x and more, with IoU under 0.85.)
+NEAR_PERFECT = 1.15
+NEAR_PERFECT_IOU = 0.85
 
 
 def families_for(family: str | None) -> list[str]:
@@ -45,21 +51,33 @@ def check_method(method: str) -> str:
     return method
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[str], method: str, seed: int,
-            warnings: list[str]) -> list[tuple[Proposal, str]]:
-    """(proposal, source) pairs: the fallback box first, then the proposers' and the model's."""
-    rng = np.random.default_rng(seed)
-    out = [(fallback_box(points), "box")]
+def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[str], method: str,
+            rng: np.random.Generator, warnings: list[str], box: bool = True,
+            model: bool = True) -> list[tuple[Proposal, str]]:
+    """(proposal, source) pairs: the fallback box first (with ``box``), then the proposers' and (with
+    ``model``) the part model's."""
+    out = [(fallback_box(points), "box")] if box else []
     if method in ("fit", "hybrid"):
         for name in families:
             try:
                 out += [(p, "fit") for p in PROPOSERS[name](points, normals, rng)]
             except Exception as exc:  # noqa: BLE001 - one failing proposer must not stop the part
                 warnings.append(f"{name} proposer failed: {type(exc).__name__}: {exc}")
-    if method in ("model", "hybrid"):
+    if model and method in ("model", "hybrid"):
         out += [(Proposal("model", code, "part model"), "model")
                 for code in model_codes(points, normals, MODEL_SAMPLES, warnings, hybrid=method == "hybrid")]
     return out
+
+
+def stages(families: list[str]) -> list[list[str]]:
+    """The closed-form primitives first, then the other families (skipped when a primitive is near-perfect)."""
+    first = [f for f in families if f in PRIMITIVE_PROPOSERS]
+    return [first, [f for f in families if f not in PRIMITIVE_PROPOSERS]]
+
+
+def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool:
+    best = min(entries, key=lambda e: e[2].cd)[2]
+    return best.cd <= NEAR_PERFECT * scorer.floor and scorer.iou(best.mesh) >= NEAR_PERFECT_IOU
 
 
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
@@ -73,12 +91,20 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
     scorer = Scorer(points, pool, seed=seed)
-    proposals = propose(points, normals, families_for(family), method, seed, warnings)
-    scored = scorer.run([p.code for p, _ in proposals])
-    entries = [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=True)]
+    rng = np.random.default_rng(seed)
+    first, rest = stages(families_for(family))
+    entries: list[tuple[str, str, Scored]] = []
+    explained = False
+    for names in (first, rest):
+        proposals = propose(points, normals, names, method, rng, warnings, box=not entries, model=names is rest)
+        scored = scorer.run([p.code for p, _ in proposals])
+        entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=True)]
+        explained = near_perfect(entries, scorer)
+        if explained:
+            break
     workers = len(pool.executors)
-    evaluations = int(budget_s * workers / EVAL_SECONDS) - len(proposals)
-    if refine_literals and evaluations > 0:
+    evaluations = int(budget_s * workers / EVAL_SECONDS) - len(entries)
+    if refine_literals and evaluations > 0 and not explained:
         ranked = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)
         chosen, seen = [], set()
         for e in ranked:

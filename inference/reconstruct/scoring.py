@@ -61,6 +61,10 @@ class Scorer:
         self.target = self.normalise(self.points[pick])
         self.tree = cKDTree(self.target)
         self.executions = 0
+        # The sampling floor: the CD of ``n`` other points of the same cloud (what a perfect program's
+        # samples score), 0 when the cloud has too few points to tell.
+        others = np.setdiff1d(np.arange(len(self.points)), pick)
+        self.floor = self.cd(self.points[rng.choice(others, n, replace=False)]) if len(others) >= n else 0.0
 
     def normalise(self, points: np.ndarray) -> np.ndarray:
         return (np.asarray(points, dtype=np.float64) - self.centre) * self.scale

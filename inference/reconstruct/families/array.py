@@ -13,13 +13,14 @@ from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, primitive_fits, principal_axes, vec
 
 FAMILY = "array"
-MAX_POINTS = 3000
+MAX_POINTS = 16384  # all of a part: subsampled, the gaps between close pieces close up
 LINK = 3.0            # points closer than LINK x the median neighbour spacing are in one piece
 MIN_SHARE = 0.01      # pieces with fewer points than this share of the cloud are noise
 CONGRUENT = 0.35      # relative tolerance on point count and extents between congruent pieces
 SPACING = 0.2         # relative tolerance on the spacing of consecutive centres
 MAX_JOINED = 24       # at most this many pieces are written out one by one
 COLLINEAR = 0.1       # centres' second spread below this share of the first: a line, not a grid
+ON_LATTICE = 0.25     # every centre within this share of a piece's size of its lattice node (else a bent row)
 
 
 def pieces(p: np.ndarray) -> list[np.ndarray]:
@@ -75,9 +76,11 @@ def lattice(centres: np.ndarray, size: float) -> tuple[np.ndarray, list[int], li
         step = (levels[-1] - levels[0]) / max(len(levels) - 1, 1)
         offsets.append(axes[k] * step)
         start = start + axes[k] * levels[0]
-    if dims == 2 and counts[0] * counts[1] != len(centres):
+    if int(np.prod(counts)) != len(centres):
         return None
-    if dims == 1 and counts[0] != len(centres):
+    steps = np.stack(np.meshgrid(*[np.arange(n) for n in counts], indexing="ij"), axis=-1).reshape(-1, dims)
+    nodes = start + steps @ np.array(offsets)
+    if cKDTree(nodes).query(centres)[0].max() > ON_LATTICE * size:
         return None
     return start, counts, offsets
 

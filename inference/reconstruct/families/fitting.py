@@ -183,27 +183,27 @@ def _box(p: np.ndarray) -> PrimitiveFit:
 
 
 def primitive_fits(p: np.ndarray) -> list[PrimitiveFit]:
-    """A box (the smallest near the principal axes), a cylinder, an ellipsoid, a cone and a torus (principal
-    axes) fitted to ``p``, half-extents from robust percentiles."""
+    """A box (the smallest near the principal axes), an ellipsoid, a torus, and a cylinder and a cone along
+    each principal axis (elliptic: scaled per axis, as a baked primitive's are), half-extents from robust
+    percentiles in the principal frame."""
     c, axes, _ = principal_axes(p)
     local = (p - c) @ axes.T
     lo, hi = np.percentile(local, 0.5, axis=0), np.percentile(local, 99.5, axis=0)
     half = np.maximum((hi - lo) / 2, 1e-4)
-    centre = c + ((lo + hi) / 2) @ axes
+    mid = (lo + hi) / 2
+    centre = c + mid @ axes
     m = axes.T
-    # Cylinder / cone axis: the principal axis whose two cross extents are the most alike.
-    k = int(np.argmin([abs(half[(i + 1) % 3] - half[(i + 2) % 3]) / max(half[(i + 1) % 3], half[(i + 2) % 3])
-                       for i in range(3)]))
-    j, l_ = (k + 1) % 3, (k + 2) % 3
-    radius = float(np.mean([half[j], half[l_]]))
-    round_scale = np.array([radius, radius, half[k]])
-    # Cone: base (local z = -1) at the end whose cross-section is wider.
-    h = local[:, k] - (lo[k] + hi[k]) / 2
-    cross = np.linalg.norm(local[:, [j, l_]] - ((lo + hi) / 2)[[j, l_]], axis=1)
-    wide_low = cross[h < 0].mean() > cross[h > 0].mean() if (h < 0).any() and (h > 0).any() else True
-    return [_box(p),
-            PrimitiveFit("cylinder", centre, round_scale, frame_with_z(axes[k], axes[j])),
-            PrimitiveFit("uv_sphere", centre, half, m),
-            PrimitiveFit("cone", centre, round_scale, frame_with_z(axes[k] if wide_low else -axes[k], axes[j])),
+    fits = [_box(p), PrimitiveFit("uv_sphere", centre, half, m),
             # Torus (ring 1 + 0.25, tube height 2 x 0.25) lying across the thinnest axis.
             PrimitiveFit("torus", centre, np.array([half[0] / 1.25, half[1] / 1.25, half[2] / 0.25]), m)]
+    for k in range(3):
+        j, l_ = (k + 1) % 3, (k + 2) % 3  # a cyclic turn of right-handed rows stays right-handed
+        frame = np.stack([axes[j], axes[l_], axes[k]], axis=1)
+        scale = half[[j, l_, k]]
+        # Cone: base (local z = -1) at the end whose cross-section is wider.
+        h = local[:, k] - mid[k]
+        cross = np.linalg.norm((local[:, [j, l_]] - mid[[j, l_]]) / half[[j, l_]], axis=1)
+        wide_low = cross[h < 0].mean() > cross[h > 0].mean() if (h < 0).any() and (h > 0).any() else True
+        fits += [PrimitiveFit("cylinder", centre, scale, frame),
+                 PrimitiveFit("cone", centre, scale, frame if wide_low else frame * np.array([1.0, -1.0, -1.0]))]
+    return fits
