@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
+from inference.pointcloud import sample_surface
 from inference.reconstruct.families import array
 from inference.synthesis.codegen import N, PartCalls, call
 
@@ -57,3 +58,50 @@ def test_synthesized_arrays_fit(executor, seed):
     gt = synthesized(executor, "array", seed)
     best = best_proposal(executor, gt, array.propose(gt.points, gt.normals, np.random.default_rng(seed)))
     assert best is not None and best.iou > 0.8 and best.cd < 2e-4
+
+
+def _element_scale(code: str) -> np.ndarray:
+    return np.array([float(v) for v in re.search(r"scale=\[([^\]]+)\]", code)[1].split(",")])
+
+
+def test_grid_of_elliptic_cylinders_recovers_counts_and_element(executor):
+    # A baked cylinder scaled per axis (elliptic section 0.05 x 0.03, half height 0.04) in a 4 x 3 grid: the
+    # counts, the element's kind and its three half-extents come back.
+    calls = [call("create_primitive", name=N(), primitive_type="cylinder", scale=[0.05, 0.03, 0.04],
+                  rotation=ROTATION, apply=True),
+             call("array_2d", name=N(), fit_type_1="FIXED_COUNT", fit_type_2="FIXED_COUNT", count_1=4, count_2=3,
+                  constant_offset_1=[0.16, 0.0, 0.0], constant_offset_2=[0.0, 0.0, 0.14])]
+    gt = ground_truth(executor, PartCalls("studs", calls), normalise=False)
+    props = array.propose(gt.points, gt.normals, np.random.default_rng(0))
+    assert props
+    counts = sorted(int(v) for v in re.search(r"count_1=(\d+), count_2=(\d+)", props[0].code).groups())
+    assert counts == [3, 4]
+    best = best_proposal(executor, gt, props)
+    assert best is not None and "cylinder" in best.proposal.note
+    assert np.allclose(np.sort(_element_scale(best.proposal.code)), [0.03, 0.04, 0.05], atol=0.004)
+    assert best.iou > 0.8
+
+
+def test_pieces_a_few_spacings_apart_are_still_an_array(executor):
+    # 10 slabs 0.03 apart in a cloud of 16,384 points: five point spacings, under two in a 3,000-point subset.
+    calls = [call("create_primitive", name=N(), primitive_type="cube", scale=[0.04, 0.1, 0.1], apply=True),
+             call("array_1d", name=N(), fit_type="FIXED_COUNT", count=10, constant_offset=[0.11, 0.0, 0.0])]
+    gt = ground_truth(executor, PartCalls("slabs", calls), normalise=False)
+    points, normals = sample_surface(gt.vertices, gt.faces, 16384, seed=0)
+    props = array.propose(points, normals, np.random.default_rng(0))
+    assert props and all("count=10," in p.code for p in props)
+    offset = np.array([float(v) for v in re.search(r"constant_offset=\[([^\]]+)\]", props[0].code)[1].split(",")])
+    assert np.linalg.norm(np.abs(offset) - [0.11, 0.0, 0.0]) < 0.005
+
+
+def test_a_bent_row_is_joined_not_forced_onto_a_straight_line():
+    # Congruent spheres on a shallow arc: evenly spaced, nearly in a row, but up to 0.03 off any straight one.
+    rng = np.random.default_rng(0)
+    unit = rng.normal(size=(600, 3))
+    unit = 0.04 * unit / np.linalg.norm(unit, axis=1, keepdims=True)
+    angles = np.linspace(0, 0.7, 6)
+    centres = np.stack([np.cos(angles), np.sin(angles), 0 * angles], axis=1) * 0.8
+    points = np.concatenate([unit + c for c in centres])
+    props = array.propose(points, None, np.random.default_rng(0))
+    assert props and all("join_obj" in p.code and "array_1d" not in p.code for p in props)
+    assert all(p.code.count("create_primitive") == 6 for p in props)

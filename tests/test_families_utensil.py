@@ -46,3 +46,15 @@ def test_a_box_is_no_cutlery():
     box = rng.uniform(-1, 1, (2000, 3)) * [0.5, 0.3, 0.2]
     box[np.arange(2000), rng.integers(0, 3, 2000)] = np.sign(rng.uniform(-1, 1, 2000)) * 0.3
     assert utensil.propose(box, None, rng) == []
+
+
+@pytest.mark.parametrize("seed", [1, 4])
+def test_spoon_bowl_depth_and_head_come_back(executor, seed):
+    # The dent measured across the head is about half of z_depth (the subdivided, solidified sheet rounds it
+    # off): the proposal's z_depth is within 25 % of the true one, the head's half width within 10 %.
+    part = synth.spoon(np.random.default_rng(seed))
+    gt = ground_truth(executor, part, seed, normalise=False)
+    props = [p for p in utensil.propose(gt.points, gt.normals, np.random.default_rng(0)) if p.family == "spoon"]
+    depth = max(_literal(p.code, "z_depth") for p in props)  # one of the two sides up sees the dent
+    assert depth == pytest.approx(_literal(gt.code, "z_depth"), rel=0.25)
+    assert _list(props[0].code, "y_anchors")[4] == pytest.approx(_list(gt.code, "y_anchors")[4], rel=0.1)

@@ -17,9 +17,12 @@ from inference.metrics import voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct import Candidate, ReconstructionError, fit_part, reconstruct
 from inference.reconstruct.decompose import decompose
+from inference.reconstruct.families import PROPOSERS
+from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
+from inference.reconstruct.fit import NEAR_PERFECT, near_perfect, propose, solve, stages
 from inference.reconstruct.inputs import estimate_normals, prepare
 from inference.reconstruct.pools import make_pool
-from inference.reconstruct.scoring import merged_mesh
+from inference.reconstruct.scoring import Scorer, merged_mesh
 from shape_api.program import HEADER
 
 TWO_BOXES = """\
@@ -130,6 +133,39 @@ def test_every_candidate_is_executed_and_the_box_is_always_there(pool):
     for c in candidates:
         assert _mesh(pool, c.code) is not None
         assert np.isfinite(c.cd) and 0 <= c.iou <= 1
+
+
+def _first_stage(pool, points, normals) -> tuple[Scorer, list]:
+    scorer = Scorer(points, pool)
+    proposals = propose(points, normals, stages(list(PROPOSERS))[0], "fit", np.random.default_rng(0), [])
+    runs = scorer.run([p.code for p, _ in proposals])
+    return scorer, [(p.family, source, run) for (p, source), run in zip(proposals, runs, strict=True)]
+
+
+def test_an_exact_primitive_ends_the_search_at_the_primitives(pool):
+    # The sampling floor is what an exact program scores; a box found at it (the working cloud's 16,384
+    # points) explains the part, so the costlier families are not proposed and nothing is refined.
+    code = ("create_primitive(name='b', primitive_type='cube', location=[0.1, 0.0, -0.2], scale=[0.5, 0.3, 0.2], "
+            "rotation=[0.9, 0.3, 0.2, 0.1])")
+    _, points, normals = _cloud(pool, code, n=16384)
+    scorer, entries = _first_stage(pool, points, normals)
+    assert scorer.floor > 0 and scorer.run([code])[0].cd <= NEAR_PERFECT * scorer.floor
+    assert near_perfect(entries, scorer)
+    runs = solve(points, normals, pool=pool, budget_s=2.0)
+    assert {c.family for c, _ in runs} <= set(PRIMITIVE_PROPOSERS) and all(c.source != "refined" for c, _ in runs)
+    best = runs[0][0]
+    assert best.family == "box" and best.iou > 0.85
+    assert np.allclose(sorted(_scale(best.code)), [0.2, 0.3, 0.5], atol=0.01)
+
+
+def test_a_part_no_primitive_explains_goes_on_to_the_other_families(pool):
+    code = ("create_primitive(name='b', primitive_type='cube', scale=[0.04, 0.1, 0.1], apply=True)\n"
+            "array_1d(name='b', fit_type='FIXED_COUNT', count=6, constant_offset=[0.2, 0.0, 0.0])")
+    _, points, normals = _cloud(pool, code, n=16384)
+    scorer, entries = _first_stage(pool, points, normals)
+    assert not near_perfect(entries, scorer)
+    runs = solve(points, normals, pool=pool, budget_s=2.0)
+    assert runs[0][0].family == "array" and "count=6," in runs[0][0].code
 
 
 # ------------------------------------------------------------------------------------------ decomposition
