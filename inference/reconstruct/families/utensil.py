@@ -14,7 +14,7 @@ from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, num, principal_axes, quat, vec
 from inference.reconstruct.families.sdf_fit import solve_small
 
-MAX_POINTS = 4000
+MAX_POINTS = 16384  # all of a part: the anchors read off a random subset vary with it
 BINS = 50
 MIN_ELONGATION = 3.0   # length over width of anything taken for cutlery ...
 MIN_WIDTH = 0.01       # ... and width over length (a line of points is no sheet)
