@@ -14,7 +14,7 @@ from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, num, principal_axes, quat, vec
 from inference.reconstruct.families.sdf_fit import solve_small
 
-MAX_POINTS = 4000
+MAX_POINTS = 16384  # all of a part: the anchors read off a random subset vary with it
 BINS = 50
 MIN_ELONGATION = 3.0   # length over width of anything taken for cutlery ...
 MIN_WIDTH = 0.01       # ... and width over length (a line of points is no sheet)
@@ -23,7 +23,7 @@ HEAD_SHARE = (0.25, 0.4)
 NECK_RANGE = (0.55, 0.8)  # where the neck is looked for along the length
 NECK_STEP = 0.01
 EDGE_ROWS = 0.6        # across the sheet beyond this share of the half width, the height is an anchor's
-DENT_KEPT = 0.75       # a subdivision step keeps this share of the bowl's dent
+DENT_KEPT = 0.55       # the dent measured across the head (subdivided, solidified) is this share of z_depth
 FORK_CUTS = (2, 3, 4)
 EDGE = 0.03            # anchors at the very ends are read this far inside (the sheet's ends are rounded)
 ACROSS = 16            # sub-bins across the head when looking for a fork's slots
