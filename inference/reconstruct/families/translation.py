@@ -31,6 +31,11 @@ SAMPLES = 64
 MAX_KNOTS = 8
 OUTLINE_KNOTS = 12
 ARC_GAP = np.radians(60.0)  # a section whose points leave a wider gap around their circle is an open arc
+STRIP = 0.02  # an arc section thicker than this share of its length is a solidified strip ...
+MAX_STRIP = 0.5  # ... up to this share of its radius
+ARC_FIT = 0.3  # a path within this many section sizes of a circle (and its plane) is a circular arc ...
+ARC_FIT_LENGTH = 0.02
+ARC_TURN = np.radians(20.0)  # ... when it turns at least this far
 Z = np.array([0.0, 0.0, 1.0])
 
 
@@ -204,12 +209,22 @@ def _codes(count: int, closed: bool, corners: bool) -> list[int]:
 
 
 def _radii(rad: np.ndarray, s: np.ndarray, knot_s: np.ndarray, span: float) -> np.ndarray:
-    """Section size near each knot relative to the median, from the points' distances to the path."""
+    """Section size at each knot relative to the median, from the points' distances to the path: a straight
+    line fitted to distance against arc length near the knot (a taper reads right up to the end knots)."""
     overall = float(np.median(rad))
     out = []
     for k in knot_s:
         near = np.abs(s - k) < span
-        out.append(float(np.median(rad[near])) / overall if near.sum() > 10 else 1.0)
+        if near.sum() <= 10:
+            out.append(1.0)
+            continue
+        x = s[near] - k
+        if np.ptp(x) > 0.5 * span:
+            slope, at = np.polyfit(x, rad[near], 1)
+            at = float(np.clip(at, np.percentile(rad[near], 10), np.percentile(rad[near], 90) + abs(slope) * span))
+        else:
+            at = float(np.median(rad[near]))
+        out.append(at / overall)
     return np.clip(np.array(out), 0.2, 5.0)
 
 
@@ -250,9 +265,29 @@ def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     return sorted(out, key=lambda t: t[0])
 
 
-def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
-    """An open circular arc through the section points (an open profile swept into a strip), when the
-    points leave a gap of more than ARC_GAP around the circle fitted to them; None otherwise."""
+@dataclass(frozen=True)
+class Arc:
+    """A circular arc fitted to 2D section points: centre, radius, start angle and span (radians), the mean
+    distance of the points to it and the spread of that distance (a strip's thickness)."""
+
+    centre: np.ndarray
+    radius: float
+    start: float
+    span: float
+    err: float
+    thickness: float
+
+    def call(self, offset: float = 0.0) -> str:
+        """The arc (its radius moved by ``offset``) as a profile named 'part_section'."""
+        a = self.start + np.array([0.0, self.span / 2, self.span])
+        r = self.radius + offset
+        pts = np.stack([self.centre[0] + r * np.cos(a), self.centre[1] + r * np.sin(a), np.zeros(3)], axis=1)
+        return f"create_arc_by_3Dpoints(name='part_section', control_points={vec(pts)})"
+
+
+def fit_arc(q: np.ndarray) -> Arc | None:
+    """The open circular arc through the section points, when they leave a gap of more than ARC_GAP around
+    the circle fitted to them; None otherwise."""
     if len(q) < 10:
         return None
     centre, radius = fit_circle(q)
@@ -263,19 +298,50 @@ def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
     k = int(np.argmax(gaps))
     if gaps[k] < ARC_GAP:
         return None
-    start, span = ang[(k + 1) % len(ang)], 2 * np.pi - gaps[k]
-    a = start + np.array([0.0, span / 2, span])
-    pts = np.stack([centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a), np.zeros(3)], axis=1)
-    err = float(np.mean(np.abs(np.linalg.norm(q - centre, axis=1) - radius)))
-    return err, "arc", f"create_arc_by_3Dpoints(name='part_section', control_points={vec(pts)})"
+    resid = np.abs(np.linalg.norm(q - centre, axis=1) - radius)
+    # a strip's two faces lie half its thickness either side of the middle arc
+    return Arc(centre, radius, float(ang[(k + 1) % len(ang)]), float(2 * np.pi - gaps[k]), float(np.mean(resid)),
+               2 * float(np.median(resid)))
+
+
+def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
+    """An open circular arc through the section points (an open profile swept into a strip) with its mean
+    distance to them, or None (see fit_arc)."""
+    arc = fit_arc(q)
+    return None if arc is None else (arc.err, "arc", arc.call())
+
+
+def profiles(shape: np.ndarray) -> list[tuple[str, str, float]]:
+    """(kind, profile call, sweep thickness) of the best two sections of the 2D section points ``shape``;
+    an arc whose points spread across it is a solidified strip: its thickness, with the arc on either face
+    (the side solidify grows to follows the surface's normals)."""
+    out = []
+    for _, kind, call in section_calls(shape)[:2]:
+        arc = fit_arc(shape) if kind == "arc" else None
+        if arc is None or not STRIP * arc.radius * arc.span < arc.thickness < MAX_STRIP * arc.radius:
+            out.append((kind, call, 0.0))
+            continue
+        out += [(f"arc strip ({side})", arc.call(sign * arc.thickness / 2), arc.thickness)
+                for side, sign in (("inner", -1.0), ("outer", 1.0))]
+    return out
 
 
 def sweep_code(section: str, knots: np.ndarray, radii: np.ndarray, codes: list[int], closed: bool,
-               open_section: bool = False) -> str:
+               open_section: bool = False, thickness: float = 0.0) -> str:
     caps = "none" if closed or open_section else "both"
     return (f"{section}\ncreate_curve(name='part', profile_name='part_section', control_points={vec(knots)}, "
-            f"points_radius={vec(np.round(radii, 3))}, handle_type={codes}, closed={closed}, thickness=0.0, "
-            f"fill_caps='{caps}')\n")
+            f"points_radius={vec(np.round(radii, 3))}, handle_type={codes}, closed={closed}, "
+            f"thickness={num(thickness)}, fill_caps='{caps}')\n")
+
+
+def arc_sweep_code(section: str, ends: np.ndarray, radii: np.ndarray, open_section: bool = False,
+                   thickness: float = 0.0) -> str:
+    """``section`` swept along the circular arc through ``ends`` (start, middle, end; the call runs from its
+    third point to its first, the radii in that order)."""
+    caps = "none" if open_section else "both"
+    return (f"{section}\ncreate_arc_by_3Dpoints(name='part', profile_name='part_section', "
+            f"control_points={vec(ends[::-1])}, points_radius={vec(np.round(radii, 3))}, "
+            f"thickness={num(thickness)}, fill_caps='{caps}')\n")
 
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
@@ -334,23 +400,71 @@ def _sweeps(p: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
     for corners in (True, False):
         idx = _knots(sk, size, 0.5 if corners else 0.25)
         knots = sharpen(sk.curve, idx, sk.closed) if corners else sk.curve[idx]
-        out += _sections(p, knots, sk.closed, size, corners, source)
+        path = polyline_skeleton(knots, sk.closed)
+        knot_s = arc_length(np.concatenate([knots, knots[:1]]) if sk.closed else knots)[:len(knots)]
+        radii, shape = read_sections(p, path, knot_s, size)
+        codes = _codes(len(knots), sk.closed, corners)
+        out += [Proposal(FAMILY, sweep_code(call, knots, radii, codes, sk.closed, kind.startswith("arc"), thick),
+                         f"{source} path, {kind} section, {len(knots)} {'VECTOR' if corners else 'AUTO'} "
+                         f"knots{' closed' if sk.closed else ''}")
+                for kind, call, thick in profiles(shape)]
+    ends = None if sk.closed else arc_path(sk.curve, size)
+    if ends is not None:
+        path = arc_skeleton(ends)
+        radii, shape = read_sections(p, path, np.array([0.0, path.s[-1]]), size)
+        out += [Proposal(FAMILY, arc_sweep_code(call, ends, radii, kind.startswith("arc"), thick),
+                         f"{source} path, {kind} section, circular arc")
+                for kind, call, thick in profiles(shape)]
     return out
 
 
-def _sections(p: np.ndarray, knots: np.ndarray, closed: bool, size: float, corners: bool,
-              source: str) -> list[Proposal]:
-    # Sections are read in the frames of the path that will be written (its twist follows the knots).
-    path = polyline_skeleton(knots, closed)
+def read_sections(p: np.ndarray, path: Skeleton, knot_s: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray]:
+    """The relative section size at each knot and the 2D section points scaled back to size 1, read in the
+    frames of the path that will be written (its twist follows the knots), caps left out."""
     q, s = section_points(p, path)
     rad = np.linalg.norm(q, axis=1)
-    knot_s = arc_length(np.concatenate([knots, knots[:1]]) if closed else knots)[:len(knots)]
-    radii = _radii(rad, s, knot_s, span=max(2 * size, 0.05 * path.s[-1]))
-    scale = np.interp(s, knot_s, radii) if len(knot_s) > 1 else np.ones(len(s))
-    body = np.ones(len(s), bool) if closed else (s > 0.5 * size) & (s < path.s[-1] - 0.5 * size)
-    shape = q[body] / scale[body, None] if body.sum() > 20 else q / scale[:, None]
-    codes = _codes(len(knots), closed, corners)
-    return [Proposal(FAMILY, sweep_code(call, knots, radii, codes, closed, open_section=kind == "arc"),
-                     f"{source} path, {kind} section, {len(knots)} {'VECTOR' if corners else 'AUTO'} "
-                     f"knots{' closed' if closed else ''}")
-            for _, kind, call in section_calls(shape)[:2]]
+    body = np.ones(len(s), bool) if path.closed else (s > 0.5 * size) & (s < path.s[-1] - 0.5 * size)
+    if body.sum() <= 20:
+        body[:] = True
+    radii = _radii(rad[body], s[body], knot_s, span=max(2 * size, 0.05 * path.s[-1]))
+    scale = np.interp(s[body], knot_s, radii) if len(knot_s) > 1 else np.ones(int(body.sum()))
+    return radii, q[body] / scale[:, None]
+
+
+def arc_path(curve: np.ndarray, size: float) -> np.ndarray | None:
+    """Start, middle and end of the circular arc the path ``curve`` follows (away from its ends, which turn
+    with the caps: in a plane and on one circle to within ARC_FIT section sizes or ARC_FIT_LENGTH of its
+    length, turning ARC_TURN or more one way), or None."""
+    inner = curve[len(curve) // 16: len(curve) - len(curve) // 16]
+    tol = max(ARC_FIT * size, ARC_FIT_LENGTH * float(arc_length(curve)[-1]))
+    centre = inner.mean(axis=0)
+    _, _, vt = np.linalg.svd(inner - centre)
+    if np.abs((inner - centre) @ vt[2]).max() > tol:
+        return None
+    c2, radius = fit_circle((inner - centre) @ vt[:2].T)
+    uv = (curve - centre) @ vt[:2].T
+    if np.abs(np.linalg.norm(uv[len(curve) // 16: len(curve) - len(curve) // 16] - c2, axis=1) - radius).max() > tol:
+        return None
+    ang = np.unwrap(np.arctan2(uv[:, 1] - c2[1], uv[:, 0] - c2[0]))
+    turn = ang[-1] - ang[0]
+    if not ARC_TURN <= abs(turn) < 2 * np.pi - ARC_TURN or np.any(np.diff(ang) * np.sign(turn) < -0.05):
+        return None
+    a = ang[0] + np.array([0.0, 0.5, 1.0]) * turn
+    flat = c2 + radius * np.stack([np.cos(a), np.sin(a)], axis=1)
+    return centre + flat @ vt[:2]
+
+
+def arc_skeleton(ends: np.ndarray) -> Skeleton:
+    """The skeleton of the circular arc through ``ends`` (start, middle, end) with the sweep's frames."""
+    a, b, c = ends
+    ab, ac = b - a, c - a
+    normal = np.cross(ab, ac)
+    # circumcentre of the three points
+    centre = a + (np.cross(normal, ab) * (ac @ ac) + np.cross(ac, normal) * (ab @ ab)) / (2 * (normal @ normal))
+    u = (a - centre) / np.linalg.norm(a - centre)
+    v = np.cross(normal / np.linalg.norm(normal), u)
+    radius = float(np.linalg.norm(a - centre))
+    turn = float(np.arctan2((c - centre) @ v, (c - centre) @ u)) % (2 * np.pi)
+    t = np.linspace(0.0, turn, 2 * SAMPLES + 1)[:, None]
+    dense = centre + radius * (np.cos(t) * u + np.sin(t) * v)
+    return Skeleton(dense, False, sweep_frames(dense), arc_length(dense))
