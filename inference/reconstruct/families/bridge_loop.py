@@ -1,6 +1,7 @@
-"""Bridged loops -> ``bridge_edge_loops`` of 3-6 closed sections: the sweep skeleton of the translation
-proposer, sections sliced across it at even steps (the first and last at the ends), each a polar outline in the
-path's frame (so the loops start at matching angles), written as closed AUTO curves and bridged with caps."""
+"""Bridged loops -> ``bridge_edge_loops`` of closed sections: the sweep skeleton of the translation proposer,
+sections sliced across it at even steps between the end loops (the caps' outlines in their own planes where the
+ends are flat), each a polar outline in the path's frame (so the loops start at matching angles). A few smooth
+loops bridged along the path (a hand-made bridge), or many thin slices bridged straight (any outline)."""
 
 from __future__ import annotations
 
@@ -13,41 +14,65 @@ from inference.reconstruct.families.fitting import guarded, vec
 from inference.reconstruct.families.translation import Skeleton, recentre, section_points, skeletons
 
 FAMILY = "bridge_loop"
-MAX_POINTS = 1500
+MAX_POINTS = 4000   # thin slices need the points: a few per sector of each
 LOOPS = (2, 3, 5)
 KNOTS = 8
 CUTS = 8
 DENSE_LOOPS = 9
-DENSE_KNOTS = 24
-DENSE_EDGE = 50   # thin slices: the sectors' median distance is the surface
+DENSE_EDGE = 50     # a thin slice's surface: the median distance in each sector
+MIN_SECTOR = 3      # points a sector needs to have its own distance
 CAP_FACING = 0.8    # normal . outward tangent of a point that may be on an end's cap ...
 CAP_SAME = np.cos(np.radians(12.0))  # ... then within this angle of the cap points' mean normal ...
 CAP_PLANE = 0.01    # ... and this close (part sizes) to their plane
 CAP_POINTS = 20
 CAP_EDGE = 99       # percentile of a cap's points' distance that is its outline
+FEW_NORMALS = 300
 
 
 def loop_outline(q: np.ndarray, knots: int, edge: float = 95) -> np.ndarray:
     """Polar outline of 2D section points: the far edge (the ``edge`` percentile of the distance) of each
-    of ``knots`` sectors from profile +X."""
+    of ``knots`` sectors from profile +X (the 90th percentile of all where a sector has too few points)."""
     ang = np.mod(np.arctan2(q[:, 1], q[:, 0]) + np.pi / knots, 2 * np.pi)
     r = np.linalg.norm(q, axis=1)
     bins = np.minimum((ang / (2 * np.pi) * knots).astype(int), knots - 1)
     fallback = float(np.percentile(r, 90)) if len(r) else 0.0
-    rr = np.array([np.percentile(r[bins == b], edge) if (bins == b).sum() >= 3 else fallback for b in range(knots)])
+    # every sector's percentile at once (linear interpolation, as np.percentile): sorted by sector, then distance
+    rs = r[np.lexsort((r, bins))]
+    counts = np.bincount(bins, minlength=knots)
+    pos = np.concatenate([[0], np.cumsum(counts)[:-1]]) + np.maximum(counts - 1, 0) * edge / 100
+    lo = np.minimum(np.floor(pos).astype(int), max(len(rs) - 1, 0))
+    hi = np.minimum(lo + 1, max(len(rs) - 1, 0))
+    rr = np.full(knots, fallback)
+    ok = counts >= MIN_SECTOR
+    rr[ok] = rs[lo[ok]] + (pos[ok] - lo[ok]) * (rs[hi[ok]] - rs[lo[ok]])
     a = np.arange(knots) * 2 * np.pi / knots
     return np.stack([rr * np.cos(a), rr * np.sin(a)], axis=1)
 
 
-def cap_loop(p: np.ndarray, n: np.ndarray, near: np.ndarray, outward: np.ndarray, frame: np.ndarray,
-             knots: int = KNOTS) -> tuple[np.ndarray, np.ndarray] | None:
-    """The loop around an end's cap (a filled end loop is a flat face): among the points near the end, those
-    facing out of it, narrowed to the commonest normal direction and to one plane; their outline in that
-    plane, and which points are on the cap. None without such a face."""
+@dataclass(frozen=True)
+class Cap:
+    """A flat end face: its points (``mask``), their centre, the in-plane axes (along the path's profile X
+    and Y) and their 2D coordinates."""
+
+    mask: np.ndarray
+    centre: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    uv: np.ndarray
+
+    def ring(self, knots: int) -> np.ndarray:
+        """The cap's outline as a world-space loop of ``knots`` points."""
+        ring = loop_outline(self.uv, knots, CAP_EDGE)
+        return self.centre + ring[:, :1] * self.u + ring[:, 1:] * self.v
+
+
+def find_cap(p: np.ndarray, n: np.ndarray, near: np.ndarray, outward: np.ndarray, frame: np.ndarray) -> Cap | None:
+    """The cap of an end (a filled end loop is a flat face): among the points ``near`` the end, those facing
+    out of it, narrowed to the commonest normal direction and to one plane. None without such a face."""
     facing = near & (n @ outward > CAP_FACING)
     if facing.sum() < CAP_POINTS:
         return None
-    few = n[facing][:: max(1, int(facing.sum()) // 300)]
+    few = n[facing][:: max(1, int(facing.sum()) // FEW_NORMALS)]
     normal = few[int(np.argmax((few @ few.T > CAP_SAME).sum(axis=1)))]  # the flat face's: the commonest
     level = p @ normal
     flat = near & (n @ normal > CAP_SAME)
@@ -62,8 +87,40 @@ def cap_loop(p: np.ndarray, n: np.ndarray, near: np.ndarray, outward: np.ndarray
     u = frame[0] - normal * (frame[0] @ normal)
     u /= np.linalg.norm(u)
     v = np.cross(normal, u) * np.sign(np.cross(normal, u) @ frame[1])
-    ring = loop_outline(np.stack([(cap - centre) @ u, (cap - centre) @ v], axis=1), knots, CAP_EDGE)
-    return centre + ring[:, :1] * u + ring[:, 1:] * v, flat
+    return Cap(flat, centre, u, v, np.stack([(cap - centre) @ u, (cap - centre) @ v], axis=1))
+
+
+@dataclass(frozen=True)
+class Sections:
+    """The points read across one skeleton: 2D section coordinates ``q`` and arc length ``s`` of each, the
+    caps of the two ends (None where an end is not flat) and the stretch between them that slices may take."""
+
+    sk: Skeleton
+    q: np.ndarray
+    s: np.ndarray
+    caps: tuple[Cap | None, Cap | None]
+    first: float
+    last: float
+
+
+def sections(p: np.ndarray, n: np.ndarray, sk: Skeleton) -> Sections:
+    q, s = section_points(p, sk)
+    length = float(sk.s[-1])
+    caps = []
+    for start in (True, False):
+        # out of the part at this end: from the other half's points to this half's (the path's own ends turn
+        # with the caps); the frame from a quarter inside; the whole half searched: a tilted cap is long
+        half = s <= length / 2 if start else s >= length / 2
+        outward = p[half].mean(axis=0) - p[~half].mean(axis=0)
+        outward /= max(np.linalg.norm(outward), 1e-12)
+        f = int(np.clip(np.searchsorted(sk.s, length / 4 if start else 3 * length / 4), 0, len(sk.curve) - 1))
+        caps.append(find_cap(p, n, half, outward, sk.frames[f]))
+    # Slices start beyond a cap's points (a tilted cap reaches into the path): their far edge along it.
+    first = float(np.percentile(s[caps[0].mask], 98)) if caps[0] is not None else 0.0
+    last = float(np.percentile(s[caps[1].mask], 2)) if caps[1] is not None else length
+    if not last > first:
+        first, last = 0.0, length
+    return Sections(sk, q, s, (caps[0], caps[1]), first, last)
 
 
 @dataclass(frozen=True)
@@ -82,44 +139,23 @@ class Style:
         return self.count > max(LOOPS)
 
 
-# A few smooth loops (the loops of a hand-made bridge) and many polyline loops (any outline, corners kept).
-STYLES = tuple(Style(c) for c in LOOPS) + (Style(DENSE_LOOPS, KNOTS + 4, DENSE_EDGE),
-                                          Style(DENSE_LOOPS, DENSE_KNOTS, DENSE_EDGE, corners=True))
+# A few smooth loops (the loops of a hand-made bridge) and many thin slices, smooth or with corners.
+STYLES = tuple(Style(c) for c in LOOPS) + (Style(DENSE_LOOPS, 12, DENSE_EDGE),
+                                          Style(DENSE_LOOPS, 24, DENSE_EDGE, corners=True))
 
 
-def _end_caps(p: np.ndarray, n: np.ndarray, sk: Skeleton, s: np.ndarray,
-              knots: int) -> list[tuple[np.ndarray, np.ndarray] | None]:
-    """The cap loop of each end of the path (None where an end has no flat face) with its points' mask."""
-    length = float(sk.s[-1])
-    caps = []
-    for start in (True, False):
-        # out of the part at this end: from the other half's points to this half's (the path's own ends turn
-        # with the caps); the frame from a quarter inside
-        half = s <= length / 2 if start else s >= length / 2
-        outward = p[half].mean(axis=0) - p[~half].mean(axis=0)
-        outward /= max(np.linalg.norm(outward), 1e-12)
-        f = int(np.clip(np.searchsorted(sk.s, length / 4 if start else 3 * length / 4), 0, len(sk.curve) - 1))
-        caps.append(cap_loop(p, n, half, outward, sk.frames[f], knots))  # the whole half: a tilted cap is long
-    return caps
-
-
-def loops(p: np.ndarray, n: np.ndarray, sk: Skeleton, style: Style) -> list[np.ndarray] | None:
+def loops(cut: Sections, style: Style) -> list[np.ndarray] | None:
     """``style.count`` world-space loops across the path at even steps (the end loops on the caps where the
     ends have flat faces, the others between the caps), or None when a section has too few points."""
-    q, s = section_points(p, sk)
+    sk, q, s = cut.sk, cut.q, cut.s
     length = float(sk.s[-1])
-    caps = _end_caps(p, n, sk, s, style.knots)
-    # Slices start beyond a cap's points (a tilted cap reaches into the path): their far edge along it.
-    first = float(np.percentile(s[caps[0][1]], 98)) if caps[0] is not None else 0.0
-    last = float(np.percentile(s[caps[1][1]], 2)) if caps[1] is not None else length
-    if not last > first:
-        first, last = 0.0, length
     count = style.count
-    window = (last - first) / (2 * (count - 1))
+    window = (cut.last - cut.first) / (2 * (count - 1))
     out = []
-    for k, at in enumerate(np.linspace(first, last, count)):
-        if k in (0, count - 1) and caps[0 if k == 0 else 1] is not None:
-            out.append(caps[0 if k == 0 else 1][0])
+    for k, at in enumerate(np.linspace(cut.first, cut.last, count)):
+        cap = cut.caps[0] if k == 0 else cut.caps[1] if k == count - 1 else None
+        if cap is not None:
+            out.append(cap.ring(style.knots))
             continue
         lo, hi = (at, at + window) if k == 0 else (at - window, at) if k == count - 1 else (at - window / 2,
                                                                                            at + window / 2)
@@ -146,7 +182,7 @@ def bridge_code(rings: list[np.ndarray], style: Style) -> str:
 
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    """Bridge proposals (a few smooth loops, or many polyline loops, on each skeleton) or [] when the points
+    """Bridge proposals (a few smooth loops, or many thin slices, on each skeleton) or [] when the points
     have no usable skeleton."""
     return guarded(_fit, points, normals, rng, MAX_POINTS)
 
@@ -156,9 +192,9 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     for source, found in skeletons(p, n, rng):
         if found.closed:
             continue
-        sk = recentre(p, found)
+        cut = sections(p, n, recentre(p, found))
         for style in STYLES:
-            rings = loops(p, n, sk, style)
+            rings = loops(cut, style)
             if rings is not None:
                 kind = "polyline" if style.corners else "smooth"
                 out.append(Proposal(FAMILY, bridge_code(rings, style),
