@@ -65,3 +65,22 @@ def test_tilted_end_loops_are_the_caps(executor):
         normal = np.linalg.svd(tilted - tilted.mean(axis=0))[2][2]
         assert np.degrees(np.arccos(min(abs(normal @ truth), 1.0))) < 5.0, prop.note
         assert np.linalg.norm(tilted.mean(axis=0) - [0.0, -0.5, 0.0]) < 0.03, prop.note
+
+
+def test_square_section_bridge_keeps_its_corners(executor):
+    # Two squares (half side 0.2) along Y, turned 20 degrees about the path to each other.
+    loops = [call("create_quad", name=N(f"loop{k}"), control_points=[
+        [0.2 * np.cos(a + t) / np.cos(np.pi / 4) * 1.0, y, 0.2 * np.sin(a + t) / np.cos(np.pi / 4)]
+        for a in np.pi / 4 + np.arange(4) * np.pi / 2]) for k, (y, t) in enumerate([(-0.5, 0.0), (0.5, 0.0)], 1)]
+    bridge = call("bridge_edge_loops", name=N(), profile_name=[N("loop1"), N("loop2")], number_cuts=4,
+                  fill_caps="both")
+    gt = ground_truth(executor, PartCalls("beam", loops + [bridge]), normalise=False)
+    best = best_proposal(executor, gt, bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    assert best is not None and best.iou > 0.9
+    # the middle of the beam reaches its corners (a rounded section falls short of them by up to 29 %)
+    mid = best.vertices[np.abs(best.vertices[:, 1]) < 0.3]
+    corner = 0.2 * np.sqrt(2)
+    reach = [float(np.max(mid[:, [0, 2]] @ np.array([np.cos(a), np.sin(a)])))
+             for a in np.pi / 4 + np.arange(4) * np.pi / 2]
+    assert min(reach) > 0.9 * corner
+    assert max(reach) < 1.05 * corner

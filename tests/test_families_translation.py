@@ -64,3 +64,76 @@ def test_synthesized_sweeps_fit(executor, seed):
     assert best is not None
     assert best.cd < 1.5e-3
     assert best.iou > 0.6
+
+
+def _calls(code: str) -> dict[str, dict]:
+    """Keyword arguments of each call in ``code`` by function name (the last call of a name wins)."""
+    import ast
+
+    return {node.func.id: {kw.arg: ast.literal_eval(kw.value) for kw in node.keywords}
+            for node in ast.walk(ast.parse(code)) if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)}
+
+
+def _radius_along(knots: np.ndarray, radii: np.ndarray, section: float, at: np.ndarray) -> np.ndarray:
+    """Section radius of a swept polyline (radii linear between knots) at the feet of points ``at``."""
+    _, s = point_to_polyline(at, knots)
+    knot_s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(knots, axis=0), axis=1))])
+    return section * np.interp(s, knot_s, radii)
+
+
+def test_polyline_tube_of_varying_radius_recovers_path_and_radius(executor):
+    radii = [0.7, 1.5, 0.9, 1.3]
+    part = PartCalls("tube", [call("create_circle", name=N("section"), radius=RADIUS, center="MEDIAN"),
+                              call("create_curve", name=N(), profile_name=N("section"), control_points=PATH,
+                                   points_radius=radii, handle_type=[1] * 8, thickness=0.0, fill_caps="both")])
+    gt = ground_truth(executor, part, normalise=False)
+    props = [p for p in translation.propose(gt.points, gt.normals, np.random.default_rng(0))
+             if "VECTOR" in p.note and "circle section" in p.note]
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.iou > 0.8
+    args = _calls(best.proposal.code)
+    knots = np.array(args["create_curve"]["control_points"])
+    fitted = np.array(args["create_curve"]["points_radius"])
+    # the corners: every true knot within a radius of a fitted one
+    assert all(np.linalg.norm(knots - k, axis=1).min() < 1.5 * RADIUS for k in PATH)
+    # the section radius along the path within 15 % of the truth, away from the caps
+    along = resample(PATH, 60)[5:-5]
+    truth = _radius_along(PATH, np.array(radii), RADIUS, along)
+    got = _radius_along(knots, fitted, args["create_circle"]["radius"], along)
+    assert np.abs(got / truth - 1).max() < 0.15
+
+
+def _arc_tube(executor, section: list, thickness: float = 0.0, caps: str = "both"):
+    ends = [[0.45, 0.0, 0.0], [0.0, 0.3, 0.1], [-0.45, 0.0, 0.2]]
+    part = PartCalls("arc", section + [call("create_arc_by_3Dpoints", name=N(), profile_name=N("section"),
+                                            control_points=ends, points_radius=[1.3, 0.8], thickness=thickness,
+                                            fill_caps=caps)])
+    return ground_truth(executor, part, normalise=False), np.array(ends)
+
+
+def test_arc_swept_tube_recovers_its_circle(executor):
+    gt, ends = _arc_tube(executor, [call("create_circle", name=N("section"), radius=0.05, center="MEDIAN")])
+    props = translation.propose(gt.points, gt.normals, np.random.default_rng(0))
+    arcs = [p for p in props if "circular arc" in p.note]
+    assert arcs
+    best = best_proposal(executor, gt, props)
+    assert best is not None and "circular arc" in best.proposal.note and best.iou > 0.85
+    fitted = np.array(_calls(best.proposal.code)["create_arc_by_3Dpoints"]["control_points"])
+    truth = translation.arc_skeleton(ends[::-1])  # the call runs from its third point to its first
+    d, _ = point_to_polyline(translation.arc_skeleton(fitted[::-1]).curve, truth.curve)
+    assert d.max() < 0.03
+    # the taper keeps its direction and size: radii[0] belongs to the third point, 1.3 / 0.8 at the truth's
+    radii = _calls(best.proposal.code)["create_arc_by_3Dpoints"]["points_radius"]
+    big, small = (radii[0], radii[1]) if np.linalg.norm(fitted[2] - ends[2]) < 0.05 else (radii[1], radii[0])
+    assert abs(big / small / (1.3 / 0.8) - 1) < 0.15
+
+
+def test_arc_strip_gets_its_thickness(executor):
+    arc = [[0.06, 0.0, 0.0], [0.0, 0.06, 0.0], [-0.06, 0.0, 0.0]]
+    gt, _ = _arc_tube(executor, [call("create_arc_by_3Dpoints", name=N("section"), control_points=arc)],
+                      thickness=0.02, caps="none")
+    best = best_proposal(executor, gt, translation.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    assert best is not None and "arc strip" in best.proposal.note
+    path = _calls(best.proposal.code)["create_arc_by_3Dpoints"]
+    assert abs(path["thickness"] - 0.02) < 0.006
+    assert best.iou > 0.6

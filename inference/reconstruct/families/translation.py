@@ -313,16 +313,15 @@ def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
 
 def profiles(shape: np.ndarray) -> list[tuple[str, str, float]]:
     """(kind, profile call, sweep thickness) of the best two sections of the 2D section points ``shape``;
-    an arc whose points spread across it is a solidified strip: its thickness, with the arc on either face
-    (the side solidify grows to follows the surface's normals)."""
+    an arc whose points spread across it may be a solidified strip: then also with its thickness, the arc on
+    either face (the side solidify grows to follows the surface's normals)."""
     out = []
     for _, kind, call in section_calls(shape)[:2]:
+        out.append((kind, call, 0.0))  # also for a strip: a sheet thinner than the data resolves is one
         arc = fit_arc(shape) if kind == "arc" else None
-        if arc is None or not STRIP * arc.radius * arc.span < arc.thickness < MAX_STRIP * arc.radius:
-            out.append((kind, call, 0.0))
-            continue
-        out += [(f"arc strip ({side})", arc.call(sign * arc.thickness / 2), arc.thickness)
-                for side, sign in (("inner", -1.0), ("outer", 1.0))]
+        if arc is not None and STRIP * arc.radius * arc.span < arc.thickness < MAX_STRIP * arc.radius:
+            out += [(f"arc strip ({side})", arc.call(sign * arc.thickness / 2), arc.thickness)
+                    for side, sign in (("inner", -1.0), ("outer", 1.0))]
     return out
 
 
