@@ -15,7 +15,7 @@ from inference.reconstruct.families.translation import Skeleton, recentre, secti
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each
-LOOPS = (2, 3, 5)
+LOOPS = (3, 5)
 KNOTS = 8
 CUTS = 8
 DENSE_LOOPS = 9

@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import ConvexHull
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, num, principal_axes, vec
@@ -31,6 +32,10 @@ SAMPLES = 64
 MAX_KNOTS = 8
 OUTLINE_KNOTS = 12
 ARC_GAP = np.radians(60.0)  # a section whose points leave a wider gap around their circle is an open arc
+POLYGON_SECTORS = 48  # polar sectors of the outline a polygon section is read from
+POLYGON_CUT = 0.03  # a polygon's corner cutting off less than this share of its area is no corner (a 9-gon's cut 5 %)
+POLYGON_MAX = 9   # more corners: a round section
+POLYGON_SIDE = 0.05  # a side holds at least this share of the points
 STRIP = 0.02  # an arc section thicker than this share of its length is a solidified strip ...
 MAX_STRIP = 0.5  # ... up to this share of its radius
 ARC_FIT = 0.3  # a path within this many section sizes of a circle (and its plane) is a circular arc ...
@@ -234,7 +239,8 @@ def _rot(a: float) -> np.ndarray:
 
 def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     """Profile calls named 'part_section' for 2D section points ``q`` (circle, turned rectangle, polar
-    outline), each with its mean distance from the points to the outline it makes."""
+    outline, polygon with VECTOR corners, open arc), each with its mean distance from the points to the
+    outline it makes."""
     r = np.linalg.norm(q, axis=1)
     radius = float(np.percentile(r, 75))
     out = [(float(np.mean(np.abs(r - radius))), "circle",
@@ -259,10 +265,90 @@ def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     out.append((float(np.mean(np.abs(r - np.interp(ang, mids, rr, period=2 * np.pi)))), "outline",
                 f"create_curve(name='part_section', control_points={vec(pts)}, "
                 f"handle_type={[0] * (2 * OUTLINE_KNOTS)}, closed=True, center='MEDIAN')"))
+    corners = polygon_corners(_outline(q, r, ang, POLYGON_SECTORS), q[:: max(1, len(q) // 600)])
+    if corners is not None:
+        pts = np.column_stack([corners, np.zeros(len(corners))])
+        out.append((_polygon_error(q, corners), "polygon",
+                    f"create_curve(name='part_section', control_points={vec(pts)}, "
+                    f"handle_type={[1] * (2 * len(corners))}, closed=True, center='POINT')"))
     arc = arc_section(q)
     if arc is not None:
         out.append(arc)
     return sorted(out, key=lambda t: t[0])
+
+
+def _outline(q: np.ndarray, r: np.ndarray, ang: np.ndarray, sectors: int) -> np.ndarray:
+    """The 95th-percentile distance of each of ``sectors`` polar sectors as 2D points (the sector's middle
+    angle; sectors without points left out)."""
+    edges = np.linspace(-np.pi, np.pi, sectors + 1)
+    bins = np.clip(np.searchsorted(edges, ang, side="right") - 1, 0, sectors - 1)
+    mids = (edges[:-1] + edges[1:]) / 2
+    keep = [b for b in range(sectors) if (bins == b).sum() >= 3]
+    rr = np.array([np.percentile(r[bins == b], 95) for b in keep])
+    return np.stack([rr * np.cos(mids[keep]), rr * np.sin(mids[keep])], axis=1)
+
+
+def polygon_corners(outline: np.ndarray, q: np.ndarray) -> np.ndarray | None:
+    """The corners of a convex polygon with at most POLYGON_MAX corners around the 2D section points ``q``:
+    the convex hull of their polar ``outline``, the corner cutting off the least area dropped while it cuts
+    off less than POLYGON_CUT of the area, then each side a line fitted to the points nearest it and the
+    corners where neighbouring lines meet (sides that hold too few points dropped). None when more corners
+    are needed (a round section)."""
+    if len(outline) < 3:
+        return None
+    hull = outline[ConvexHull(outline).vertices]
+    area = _area(hull)
+    while len(hull) > 3:
+        prev, nxt = np.roll(hull, 1, axis=0), np.roll(hull, -1, axis=0)
+        cut = np.abs(np.cross(hull - prev, nxt - prev)) / 2
+        k = int(np.argmin(cut))
+        if cut[k] > POLYGON_CUT * area:
+            break
+        hull = np.delete(hull, k, axis=0)
+    for _ in range(2):
+        if not 3 <= len(hull) <= POLYGON_MAX:
+            return None
+        side = np.argmin(_side_distances(q, hull), axis=1)
+        lines = []
+        for k in range(len(hull)):
+            on = q[side == k]
+            if len(on) < POLYGON_SIDE * len(q):
+                continue
+            centre = on.mean(axis=0)
+            direction = np.linalg.svd(on - centre)[2][0]
+            lines.append((centre, direction))
+        if len(lines) < 3:
+            return None
+        corners = []
+        for (p1, d1), (p2, d2) in zip(lines, lines[1:] + lines[:1], strict=True):
+            den = d1[0] * d2[1] - d1[1] * d2[0]
+            if abs(den) < 1e-9:
+                return None
+            w = p2 - p1
+            corners.append(p1 + d1 * (w[0] * d2[1] - w[1] * d2[0]) / den)
+        hull = np.array(corners)
+    reach = float(np.max(np.linalg.norm(q, axis=1)))
+    return hull if 3 <= len(hull) <= POLYGON_MAX and np.linalg.norm(hull, axis=1).max() < 2 * reach else None
+
+
+def _side_distances(q: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """(points, sides) distances from the points to the polygon's sides (segments)."""
+    a, b = corners, np.roll(corners, -1, axis=0)
+    d = b - a
+    t = np.clip(np.einsum("nkd,kd->nk", q[:, None, :] - a[None], d) / np.maximum(np.einsum("kd,kd->k", d, d),
+                                                                                 1e-18), 0, 1)
+    foot = a[None] + t[:, :, None] * d[None]
+    return np.linalg.norm(q[:, None, :] - foot, axis=2)
+
+
+def _area(poly: np.ndarray) -> float:
+    x, y = poly[:, 0], poly[:, 1]
+    return float(abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) / 2)
+
+
+def _polygon_error(q: np.ndarray, corners: np.ndarray) -> float:
+    """Mean distance from the points to the polygon's sides."""
+    return float(np.mean(np.min(_side_distances(q, corners), axis=1)))
 
 
 @dataclass(frozen=True)
