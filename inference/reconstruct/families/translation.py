@@ -1,7 +1,9 @@
-"""Sweeps -> ``create_curve`` with a profile: the curve skeleton (midpoints across the solid, contracted, the
-longest path of their spanning tree; ends extended to the caps; closed loops detected), knots where the path
-turns, the cross-section in the executor's sweep frame (profile X = T x Z, Y = X x T, minimum twist) as a
-circle, a turned rectangle or a polar outline, and a per-knot radius from the section size along the path."""
+"""Sweeps -> ``create_curve`` (or ``create_arc_by_3Dpoints``) with a profile: the curve skeleton (midpoints
+across the solid, contracted, the longest path of their spanning tree; ends extended to the caps; closed loops
+detected), knots where the path turns (or one circular arc when the path stays on a circle), the cross-section
+in the executor's sweep frame (profile X = T x Z, Y = X x T, minimum twist) as a circle, a turned rectangle, a
+polar outline, a polygon with sharp corners or an open arc (a strip, solidified when its points spread across
+it), and a per-knot radius from the section size along the path."""
 
 from __future__ import annotations
 
