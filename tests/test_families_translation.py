@@ -137,3 +137,37 @@ def test_arc_strip_gets_its_thickness(executor):
     path = _calls(best.proposal.code)["create_arc_by_3Dpoints"]
     assert abs(path["thickness"] - 0.02) < 0.006
     assert best.iou > 0.6
+
+
+def test_polygon_section_keeps_its_corners(executor):
+    # A hexagonal bar along a straight path (at a polyline's sharp corners the sweep mitres the section).
+    part = PartCalls("bar", [call("create_polygon", name=N("section"), sides=6, radius=0.06),
+                             call("create_curve", name=N(), profile_name=N("section"),
+                                  control_points=[[-0.4, -0.2, 0.1], [0.4, 0.25, -0.1]], points_radius=[1.0, 1.0],
+                                  handle_type=[1] * 4, thickness=0.0, fill_caps="both")])
+    gt = ground_truth(executor, part, normalise=False)
+    best = best_proposal(executor, gt, translation.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    assert best is not None and "polygon section" in best.proposal.note and best.iou > 0.85
+    profile = next(c for c in best.proposal.code.splitlines() if c.startswith("create_curve(name='part_section'"))
+    corners = np.array(_calls(profile)["create_curve"]["control_points"])[:, :2]
+    assert len(corners) == 6
+    # a regular hexagon: the corners at the polygon's radius, 60 degrees apart
+    assert np.abs(np.linalg.norm(corners - corners.mean(axis=0), axis=1) / 0.06 - 1).max() < 0.08
+    turns = np.diff(np.unwrap(np.arctan2(*(corners - corners.mean(axis=0)).T[::-1])))
+    assert np.abs(np.abs(np.degrees(turns)) - 60).max() < 6
+
+
+def test_section_calls_find_polygons_not_circles():
+    rng = np.random.default_rng(3)
+    for sides in (3, 4, 5, 7):
+        a = 2 * np.pi * np.arange(sides) / sides + 0.3
+        v = 0.1 * np.stack([np.cos(a), np.sin(a)], axis=1)
+        k, t = rng.integers(0, sides, 2000), rng.random(2000)
+        q = v[k] + (np.roll(v, -1, axis=0)[k] - v[k]) * t[:, None]
+        corners = translation.polygon_corners(translation._outline(q, np.linalg.norm(q, axis=1),
+                                                                   np.arctan2(q[:, 1], q[:, 0]), 48), q)
+        assert corners is not None and len(corners) == sides
+        assert np.linalg.norm(corners[:, None] - v[None], axis=2).min(axis=1).max() < 0.004
+    angle = rng.random(2000) * 2 * np.pi
+    circle = 0.1 * np.stack([np.cos(angle), np.sin(angle)], axis=1)
+    assert translation.section_calls(circle)[0][1] == "circle"
