@@ -399,12 +399,12 @@ def arc_section(q: np.ndarray) -> tuple[float, str, str] | None:
     return None if arc is None else (arc.err, "arc", arc.call())
 
 
-def profiles(shape: np.ndarray) -> list[tuple[str, str, float]]:
-    """(kind, profile call, sweep thickness) of the best two sections of the 2D section points ``shape``;
+def profiles(shape: np.ndarray, best: int = 2) -> list[tuple[str, str, float]]:
+    """(kind, profile call, sweep thickness) of the ``best`` sections of the 2D section points ``shape``;
     an arc whose points spread across it may be a solidified strip: then also with its thickness, the arc on
     either face (the side solidify grows to follows the surface's normals)."""
     out = []
-    for _, kind, call in section_calls(shape)[:2]:
+    for _, kind, call in section_calls(shape)[:best]:
         out.append((kind, call, 0.0))  # also for a strip: a sheet thinner than the data resolves is one
         arc = fit_arc(shape) if kind == "arc" else None
         if arc is not None and STRIP * arc.radius * arc.span < arc.thickness < MAX_STRIP * arc.radius:
@@ -494,7 +494,7 @@ def _sweeps(p: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
         out += [Proposal(FAMILY, sweep_code(call, knots, radii, codes, sk.closed, kind.startswith("arc"), thick),
                          f"{source} path, {kind} section, {len(knots)} {'VECTOR' if corners else 'AUTO'} "
                          f"knots{' closed' if sk.closed else ''}")
-                for kind, call, thick in profiles(shape)]
+                for kind, call, thick in profiles(shape, 2 if corners else 1)]  # a smooth path: its best only
     ends = None if sk.closed else arc_path(sk.curve, size)
     if ends is not None:
         path = arc_skeleton(ends)
