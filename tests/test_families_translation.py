@@ -164,8 +164,7 @@ def test_section_calls_find_polygons_not_circles():
         v = 0.1 * np.stack([np.cos(a), np.sin(a)], axis=1)
         k, t = rng.integers(0, sides, 2000), rng.random(2000)
         q = v[k] + (np.roll(v, -1, axis=0)[k] - v[k]) * t[:, None]
-        corners = translation.polygon_corners(translation._outline(q, np.linalg.norm(q, axis=1),
-                                                                   np.arctan2(q[:, 1], q[:, 0]), 48), q)
+        corners = translation.polygon_corners(translation._outline(q, 48), q)
         assert corners is not None and len(corners) == sides
         assert np.linalg.norm(corners[:, None] - v[None], axis=2).min(axis=1).max() < 0.004
     angle = rng.random(2000) * 2 * np.pi

@@ -11,11 +11,12 @@ import numpy as np
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, vec
+from inference.reconstruct.families.skeleton import sector_edges
 from inference.reconstruct.families.translation import Skeleton, recentre, section_points, skeletons
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each
-LOOPS = (3, 5)
+LOOPS = (5,)
 KNOTS = 8
 CUTS = 8
 DENSE_LOOPS = 9
@@ -32,20 +33,9 @@ FEW_NORMALS = 300
 def loop_outline(q: np.ndarray, knots: int, edge: float = 95) -> np.ndarray:
     """Polar outline of 2D section points: the far edge (the ``edge`` percentile of the distance) of each
     of ``knots`` sectors from profile +X (the 90th percentile of all where a sector has too few points)."""
-    ang = np.mod(np.arctan2(q[:, 1], q[:, 0]) + np.pi / knots, 2 * np.pi)
-    r = np.linalg.norm(q, axis=1)
-    bins = np.minimum((ang / (2 * np.pi) * knots).astype(int), knots - 1)
-    fallback = float(np.percentile(r, 90)) if len(r) else 0.0
-    # every sector's percentile at once (linear interpolation, as np.percentile): sorted by sector, then distance
-    rs = r[np.lexsort((r, bins))]
-    counts = np.bincount(bins, minlength=knots)
-    pos = np.concatenate([[0], np.cumsum(counts)[:-1]]) + np.maximum(counts - 1, 0) * edge / 100
-    lo = np.minimum(np.floor(pos).astype(int), max(len(rs) - 1, 0))
-    hi = np.minimum(lo + 1, max(len(rs) - 1, 0))
-    rr = np.full(knots, fallback)
-    ok = counts >= MIN_SECTOR
-    rr[ok] = rs[lo[ok]] + (pos[ok] - lo[ok]) * (rs[hi[ok]] - rs[lo[ok]])
-    a = np.arange(knots) * 2 * np.pi / knots
+    a, rr, counts = sector_edges(q, knots, edge)
+    fallback = float(np.percentile(np.linalg.norm(q, axis=1), 90)) if len(q) else 0.0
+    rr = np.where(counts >= MIN_SECTOR, rr, fallback)
     return np.stack([rr * np.cos(a), rr * np.sin(a)], axis=1)
 
 
@@ -139,7 +129,7 @@ class Style:
         return self.count > max(LOOPS)
 
 
-# A few smooth loops (the loops of a hand-made bridge) and many thin slices, smooth or with corners.
+# Few smooth loops (the loops of a hand-made bridge) and many thin slices, smooth or with corners.
 STYLES = tuple(Style(c) for c in LOOPS) + (Style(DENSE_LOOPS, 12, DENSE_EDGE),
                                           Style(DENSE_LOOPS, 24, DENSE_EDGE, corners=True))
 

@@ -119,6 +119,24 @@ def point_to_polyline(q: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndar
     return d, arc_length(dense)[i]
 
 
+def sector_edges(q: np.ndarray, sectors: int, edge: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Polar sectors of 2D points ``q`` (sector k centred on angle 2 pi k / ``sectors`` from +X): each one's
+    middle angle, the ``edge`` percentile of its points' distances from the origin (linear interpolation,
+    as np.percentile; 0 where it is empty) and its number of points."""
+    ang = np.mod(np.arctan2(q[:, 1], q[:, 0]) + np.pi / sectors, 2 * np.pi)
+    r = np.linalg.norm(q, axis=1)
+    bins = np.minimum((ang / (2 * np.pi) * sectors).astype(int), sectors - 1)
+    counts = np.bincount(bins, minlength=sectors)
+    if not len(r):
+        return np.arange(sectors) * 2 * np.pi / sectors, np.zeros(sectors), counts
+    rs = r[np.lexsort((r, bins))]  # by sector, then distance
+    pos = np.concatenate([[0], np.cumsum(counts)[:-1]]) + np.maximum(counts - 1, 0) * edge / 100
+    lo = np.minimum(np.floor(pos).astype(int), len(rs) - 1)
+    hi = np.minimum(lo + 1, len(rs) - 1)
+    radii = np.where(counts > 0, rs[lo] + (pos - lo) * (rs[hi] - rs[lo]), 0.0)
+    return np.arange(sectors) * 2 * np.pi / sectors, radii, counts
+
+
 MAX_TARGETS = 1000
 
 

@@ -22,6 +22,7 @@ from inference.reconstruct.families.skeleton import (
     ordered_curve,
     point_to_polyline,
     resample,
+    sector_edges,
     smooth,
 )
 from inference.reconstruct.shapes import fit_circle
@@ -267,7 +268,7 @@ def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     out.append((float(np.mean(np.abs(r - np.interp(ang, mids, rr, period=2 * np.pi)))), "outline",
                 f"create_curve(name='part_section', control_points={vec(pts)}, "
                 f"handle_type={[0] * (2 * OUTLINE_KNOTS)}, closed=True, center='MEDIAN')"))
-    corners = polygon_corners(_outline(q, r, ang, POLYGON_SECTORS), q[:: max(1, len(q) // 600)])
+    corners = polygon_corners(_outline(q, POLYGON_SECTORS), q[:: max(1, len(q) // 600)])
     if corners is not None:
         pts = np.column_stack([corners, np.zeros(len(corners))])
         out.append((_polygon_error(q, corners), "polygon",
@@ -279,15 +280,12 @@ def section_calls(q: np.ndarray) -> list[tuple[float, str, str]]:
     return sorted(out, key=lambda t: t[0])
 
 
-def _outline(q: np.ndarray, r: np.ndarray, ang: np.ndarray, sectors: int) -> np.ndarray:
+def _outline(q: np.ndarray, sectors: int) -> np.ndarray:
     """The 95th-percentile distance of each of ``sectors`` polar sectors as 2D points (the sector's middle
-    angle; sectors without points left out)."""
-    edges = np.linspace(-np.pi, np.pi, sectors + 1)
-    bins = np.clip(np.searchsorted(edges, ang, side="right") - 1, 0, sectors - 1)
-    mids = (edges[:-1] + edges[1:]) / 2
-    keep = [b for b in range(sectors) if (bins == b).sum() >= 3]
-    rr = np.array([np.percentile(r[bins == b], 95) for b in keep])
-    return np.stack([rr * np.cos(mids[keep]), rr * np.sin(mids[keep])], axis=1)
+    angle; sectors with fewer than 3 points left out)."""
+    a, rr, counts = sector_edges(q, sectors, 95)
+    keep = counts >= 3
+    return np.stack([rr[keep] * np.cos(a[keep]), rr[keep] * np.sin(a[keep])], axis=1)
 
 
 def polygon_corners(outline: np.ndarray, q: np.ndarray) -> np.ndarray | None:
