@@ -16,6 +16,12 @@ from shape_api.executor.protocol import SCRIPT_FILENAME
 from shape_api.executor.result import Part, Result, ScriptError
 from shape_api.script_limits import MAX_SCRIPT_CHARS, nesting_as_syntax_error, parse_script
 
+# CPython 3.11 keeps the AST constructor's recursion depth in per-interpreter state: two threads building or
+# compiling ASTs at once (an ExecutorPool's) can raise "SystemError: AST constructor recursion depth mismatch"
+# (python/cpython#106905). The host-side parse and compile of each run take this lock; the GIL serialises them
+# anyway.
+_AST_LOCK = threading.Lock()
+
 
 class Executor:
     """A Blender worker process and the policy around it.
@@ -63,9 +69,11 @@ class Executor:
 
     def _run(self, script: str) -> Result:
         try:
-            tree = parse_script(script, SCRIPT_FILENAME, self.max_script_chars)
+            with _AST_LOCK:
+                tree = parse_script(script, SCRIPT_FILENAME, self.max_script_chars)
+                with nesting_as_syntax_error():
+                    compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True)
             with nesting_as_syntax_error():
-                compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True)
                 if not self.trusted:
                     sandbox.check_script(tree, script)
                 analysis = analyse(tree, script) if self.incremental else None
