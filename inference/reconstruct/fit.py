@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import threading
 import time
+import zlib
 from collections.abc import Iterable
 
 import numpy as np
@@ -52,14 +53,16 @@ def check_method(method: str) -> str:
 
 
 def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[str], method: str,
-            rng: np.random.Generator, warnings: list[str], box: bool = True,
+            seed: int, warnings: list[str], box: bool = True,
             model: bool = True) -> list[tuple[Proposal, str]]:
     """(proposal, source) pairs: the fallback box first (with ``box``), then the proposers' and (with
-    ``model``) the part model's."""
+    ``model``) the part model's. Each proposer draws from a random stream of its own (the seed and its name),
+    so a change in how one proposer samples leaves the others' proposals as they were."""
     out = [(fallback_box(points), "box")] if box else []
     if method in ("fit", "hybrid"):
         for name in families:
             try:
+                rng = np.random.default_rng([seed, zlib.crc32(name.encode())])
                 out += [(p, "fit") for p in PROPOSERS[name](points, normals, rng)]
             except Exception as exc:  # noqa: BLE001 - one failing proposer must not stop the part
                 warnings.append(f"{name} proposer failed: {type(exc).__name__}: {exc}")
@@ -91,12 +94,11 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
     scorer = Scorer(points, pool, seed=seed)
-    rng = np.random.default_rng(seed)
     first, rest = stages(families_for(family))
     entries: list[tuple[str, str, Scored]] = []
     explained = False
     for names in (first, rest):
-        proposals = propose(points, normals, names, method, rng, warnings, box=not entries, model=names is rest)
+        proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=names is rest)
         scored = scorer.run([p.code for p, _ in proposals])
         entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=True)]
         explained = near_perfect(entries, scorer)
