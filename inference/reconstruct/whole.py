@@ -170,7 +170,7 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     core = revolved_core(points, normals, spacing)
     if core is None:
         return None
-    proposals = revolution.propose(points[core], normals[core], np.random.default_rng(seed))
+    proposals = revolution.propose(points[core], normals[core], np.random.default_rng(seed), max_asymmetry=np.inf)
     if not proposals:
         return None
     scorer = Scorer(points[core], pool, seed=seed)

@@ -4,6 +4,8 @@ few knots, and the wall thickness of shells (bowls, vases) or a closed profile f
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -18,6 +20,12 @@ SECTORS = 12
 # (2,000 points) measure 0.001-0.0027, boxes 0.0056-0.0084, bridged loops 0.006-0.01. Above it: no revolution.
 MAX_ASYMMETRY = 0.004
 SYMMETRY_POINTS = 800
+LINE_ROUNDS = 3  # refits of the normal-line axis on its nearest lines
+LINE_KEEP = 0.8  # share of the normal lines kept in each refit
+LINE_PARALLEL = 0.2  # a normal line this close to parallel with the axis (sine) meets it at infinity
+CONCENTRIC_ROUNDS = 3
+CONCENTRIC_SLICE = 0.02  # slice height for the concentric-circle axis fit, relative to the size
+CONCENTRIC_KEEP = 0.8  # share of the points (best fitting) the next round of that fit uses
 AXIS_SNAP = 0.2       # an end of the profile this close to the axis (relative to the largest radius) closes it,
 AXIS_REACH = 0.08     # ... when the points at its height come this close to the axis
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
@@ -37,6 +45,23 @@ def _line_geometry_axis(p: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.nd
     if norm < 1e-6:
         return None
     return c + np.cross(d, moment) / norm ** 2, d / norm
+
+
+def _trimmed_line_axis(p: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """The normal-line axis refitted on the normal lines that pass nearest it (a handle's normals meet
+    elsewhere and tilt the plain fit); lines along the axis (a cap's) meet it at infinity and are kept."""
+    found = _line_geometry_axis(p, n)
+    for _ in range(LINE_ROUNDS):
+        if found is None:
+            return None
+        origin, axis = found
+        across = np.cross(n, axis)
+        sine = np.linalg.norm(across, axis=1)
+        miss = np.abs(np.einsum("ij,ij->i", p - origin, across)) / np.maximum(sine, 1e-9)
+        miss[sine < LINE_PARALLEL] = 0.0
+        keep = miss <= np.quantile(miss, LINE_KEEP)
+        found = _line_geometry_axis(p[keep], n[keep])
+    return found
 
 
 def _cylindrical(p: np.ndarray, origin: np.ndarray, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -63,16 +88,38 @@ def _split_distance(hr: np.ndarray, side: np.ndarray) -> float:
 
 def _best_axis(p: np.ndarray, n: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray, float]:
     """The most rotationally symmetric candidate axis and its asymmetry, scaled to what it would be on
-    SYMMETRY_POINTS points (sparser clouds have larger neighbour distances)."""
+    SYMMETRY_POINTS points (sparser clouds have larger neighbour distances). Candidates: the principal axes
+    through the centroid, the normal-line axis (plain and trimmed), and each of them moved onto the centres
+    of the circles the points make."""
     c, axes, _ = principal_axes(p)
     candidates = [(c, a) for a in axes]
-    found = _line_geometry_axis(p, n)
-    if found is not None:
-        candidates.append(found)
+    candidates += [found for found in (_line_geometry_axis(p, n), _trimmed_line_axis(p, n)) if found is not None]
+    candidates += [(_concentric(p, o, a, size), a) for o, a in candidates]
     few = p[:: max(1, len(p) // SYMMETRY_POINTS)]
     scored = [(_asymmetry(few, o, a, size), o, a) for o, a in candidates]
     err, origin, axis = min(scored, key=lambda t: t[0])
     return origin, axis, err * np.sqrt(min(len(few), SYMMETRY_POINTS) / SYMMETRY_POINTS)
+
+
+def _concentric(p: np.ndarray, origin: np.ndarray, axis: np.ndarray, size: float) -> np.ndarray:
+    """The point where the axis direction passes through the centres of the circles the points make at every
+    height: per slice across the axis x² + y² = 2 a x + 2 b y + c_slice (linear least squares; the centre
+    (a, b) is shared, each slice has its own radius term), with the worst-fitting points (a handle's root)
+    trimmed each round. A centroid or a normal-line axis is pulled off the centres by whatever is not
+    revolved; this fit only by what is not round."""
+    m = frame_with_z(axis)
+    x, y, h = ((p - origin) @ m).T
+    slices = np.unique(np.floor((h - h.min()) / (CONCENTRIC_SLICE * size)).astype(int), return_inverse=True)[1]
+    a = np.zeros((len(p), 2 + slices.max() + 1))
+    a[:, 0], a[:, 1] = 2 * x, 2 * y
+    a[np.arange(len(p)), 2 + slices] = 1.0
+    b = x ** 2 + y ** 2
+    keep = np.ones(len(p), dtype=bool)
+    for _ in range(CONCENTRIC_ROUNDS):
+        sol, *_ = np.linalg.lstsq(a[keep], b[keep], rcond=None)
+        miss = np.abs(a @ sol - b)
+        keep = miss <= np.quantile(miss, CONCENTRIC_KEEP)
+    return origin + m[:, :2] @ sol[:2]
 
 
 def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -120,16 +167,18 @@ def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.nd
             f"rotation={quat(frame_with_z(axis))}, thickness={num(thickness)})\n")
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
+            max_asymmetry: float = MAX_ASYMMETRY) -> list[Proposal]:
     """``bezier_rotation`` proposals (two knot counts, wall offset inwards/outwards) or [] when the points are
-    not rotationally symmetric about any candidate axis."""
-    return guarded(_fit, points, normals, rng, MAX_POINTS)
+    not rotationally symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the
+    caller verifies the symmetry itself)."""
+    return guarded(functools.partial(_fit, max_asymmetry=max_asymmetry), points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: float) -> list[Proposal]:
     size = float(np.ptp(p, axis=0).max())
     origin, axis, err = _best_axis(p, n, size)
-    if err > MAX_ASYMMETRY:
+    if err > max_asymmetry:
         return []
     h, r, theta = _cylindrical(p, origin, axis)
     hr = np.stack([r, h], axis=1)
