@@ -81,7 +81,8 @@ class _Job:
     to_caller: Similarity | None
     warnings: list[str] = field(default_factory=list)
     category: str | None = None
-    verified: set[int] = field(default_factory=set)  # part ids a whole-object candidate explained: not split
+    # part id -> the executed whole-object program that explained it (a candidate of its own; the part is not split)
+    verified: dict[int, str] = field(default_factory=dict)
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -182,8 +183,8 @@ def _whole_or_geometric(job: _Job) -> np.ndarray:
 
 
 def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
-    """Part ids when one executed revolution explains most of the object (part 0; what it leaves, such as a
-    handle, decomposed into the next parts), else None. ``stop`` is set once the revolution is kept."""
+    """Part ids when one executed revolution explains most of the object (part 0; each connected piece it
+    leaves, such as a handle, the next parts), else None. ``stop`` is set once the revolution is kept."""
     work = job.work
     spacing = job.spacing
     whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
@@ -191,12 +192,13 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
         return None
     stop.set()
     ids = np.zeros(len(work.points), dtype=int)
-    job.verified.add(0)
+    job.verified[0] = whole.code
     rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
     pieces = _connected(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
-    rest = np.concatenate(pieces) if pieces else rest[:0]  # scattered stragglers stay with the revolution
-    if len(rest):
-        ids[rest] = 1 + decompose(work.points[rest], work.normals[rest], seed=job.seed, cancel=job.cancel)
+    # each connected leftover (a handle) is one part: the part solver's sweeps follow a bent rod, which the
+    # primitive-driven merge would cut into pieces, and it splits off whatever that part's program leaves
+    for k, piece in enumerate(pieces, start=1):  # scattered stragglers stay with the revolution
+        ids[piece] = k
     job.report("decomposition", 0.5, f"one revolution explains {whole.share:.0%} of the points")
     return ids
 
@@ -221,6 +223,9 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             runs = solve(pts, nrm, pool=job.pool, budget_s=0.0 if late else share, method=job.method,
                          seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals,
                          warnings=job.warnings)
+            whole = job.verified.get(int(ids[index[0]]))
+            if whole is not None:
+                runs = _with_whole(runs, whole, pts, job.pool, job.seed + k)
         if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.verified:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
@@ -298,6 +303,18 @@ def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(index), len(index)))
     count, labels = connected_components(graph, directed=False)
     return [index[labels == c] for c in range(count) if np.count_nonzero(labels == c) >= RESIDUAL_MIN]
+
+
+def _with_whole(runs: list[tuple[Candidate, Scored]], code: str, points: np.ndarray, pool,
+                seed: int) -> list[tuple[Candidate, Scored]]:
+    """The part's candidates with the whole-object program that explained its points, first when its CD on
+    them is the lowest (the per-part proposers see only this part and may miss what the whole stage found)."""
+    scorer = Scorer(points, pool, seed=seed)
+    scored = scorer.run([code])[0]
+    if scored.mesh is None or not scored.cd < runs[0][0].cd:
+        return runs
+    whole = Candidate("revolution", code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "fit")
+    return [(whole, scored), *runs]
 
 
 def _box_only(points: np.ndarray, pool, seed: int) -> list[tuple[Candidate, Scored]]:

@@ -31,6 +31,11 @@ AXIS_REACH = 0.08     # ... when the points at its height come this close to the
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
 KNOTS = (5, 9)
+WALL_NEIGHBOURS = 8  # opposite-facing neighbours searched for the point across the wall
+WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
+MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
+# below this (a handle's root beside the wall) are left out of the profile
+MIN_PROFILE = 20  # points a profile is fitted on
 SOLID_WALL = 0.15  # a median distance across the wall above this (relative to the size): a solid, not a shell
 
 
@@ -123,8 +128,10 @@ def _concentric(p: np.ndarray, origin: np.ndarray, axis: np.ndarray, size: float
 
 
 def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Each point's distance to the nearest point facing the opposite way (across the wall) and the midpoint."""
+    """Each point's distance to the nearest point facing the opposite way across the wall (along its own
+    inward normal, so a stray point beside it with an odd normal does not count) and the midpoint."""
     ang = np.floor((np.arctan2(n2[:, 1], n2[:, 0]) + np.pi) / (2 * np.pi) * 8).astype(int) % 8
+    inward = -n2 / np.maximum(np.linalg.norm(n2, axis=1, keepdims=True), 1e-12)
     dist = np.full(len(hr), np.inf)
     mid = hr.copy()
     for b in range(8):
@@ -132,9 +139,15 @@ def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         other = np.flatnonzero(np.isin(ang, [(b + 3) % 8, (b + 4) % 8, (b + 5) % 8]))
         if len(mine) == 0 or len(other) == 0:
             continue
-        d, j = cKDTree(hr[other]).query(hr[mine])
-        dist[mine] = d
-        mid[mine] = (hr[mine] + hr[other[j]]) / 2
+        k = min(WALL_NEIGHBOURS, len(other))
+        d, j = cKDTree(hr[other]).query(hr[mine], k)
+        d, j = d.reshape(len(mine), k), j.reshape(len(mine), k)
+        offset = hr[other[j]] - hr[mine, None]
+        d = np.where(np.einsum("mkc,mc->mk", offset, inward[mine]) >= WALL_ACROSS * d, d, np.inf)
+        pick = np.argmin(d, axis=1)
+        rows = np.arange(len(mine))
+        dist[mine] = d[rows, pick]
+        mid[mine] = (hr[mine] + hr[other[j[rows, pick]]]) / 2
     return dist, mid
 
 
@@ -185,6 +198,9 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
     m = frame_with_z(axis)
     radial = np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], axis=1) @ m.T
     n2 = np.stack([np.einsum("ij,ij->i", n, radial), n @ axis], axis=1)
+    meridian = np.linalg.norm(n2, axis=1) >= MERIDIAN
+    if meridian.sum() >= MIN_PROFILE:
+        hr, n2 = hr[meridian], n2[meridian]
     dist, mid = _wall(hr, n2)
     thickness = float(np.median(dist[np.isfinite(dist)])) if np.isfinite(dist).any() else 0.0
     solid = thickness > SOLID_WALL * size
@@ -192,7 +208,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         thickness, profile_points = 0.0, hr
     else:
         profile_points = mid[dist < 2 * thickness + 1e-9]
-    if len(profile_points) < 20:
+    if len(profile_points) < MIN_PROFILE:
         return []
     sub = profile_points[rng.choice(len(profile_points), min(800, len(profile_points)), replace=False)]
     curve = ordered_curve(sub, n=80, window=7)
