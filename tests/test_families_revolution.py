@@ -76,3 +76,22 @@ def test_solids_of_revolution(executor, kind):
     best = best_proposal(executor, gt, props)
     # Measured: IoU 0.92 / 0.89, CD 3.9e-4 / 2.1e-4.
     assert best is not None and best.iou > 0.85 and best.cd < 6e-4
+
+
+def test_a_handle_does_not_pull_the_axis_off_the_body(executor):
+    """A cup's body with a handle's stubs beside its wall (a fifth of the points, on one side): the axis goes
+    through the body's centres, not through the centroid or the plain normal-line fit the stubs tilt."""
+    body = PartCalls("body", [call("create_curve", name=N("curve"), control_points=[[0, 0, 0], [0.3, 0, 0],
+                                                                                  [0.34, 0.7, 0]],
+                                   handle_type=[1] * 6),
+                              call("bezier_rotation", name=N(), profile_name=N("curve"), location=[0.0, -0.35, 0.0],
+                                   rotation=[0.7071, -0.7071, 0.0, 0.0], thickness=0.03)])
+    gt = ground_truth(executor, body, normalise=False)
+    rng = np.random.default_rng(0)
+    stubs = rng.uniform([0.34, -0.25, -0.05], [0.42, 0.25, 0.05], (len(gt.points) // 4, 3))
+    stub_normals = np.tile([0.0, 0.0, 1.0], (len(stubs), 1)) * rng.choice([-1.0, 1.0], (len(stubs), 1))
+    p, n = np.vstack([gt.points, stubs]), np.vstack([gt.normals, stub_normals])
+    origin, axis, _ = revolution._best_axis(p, n, float(np.ptp(p, axis=0).max()))
+    assert abs(float(axis[1])) > np.cos(np.radians(1))
+    off = origin - origin[1] * axis / axis[1]  # where the axis crosses y = 0
+    assert np.hypot(off[0], off[2]) < 0.005

@@ -84,3 +84,28 @@ def test_boxes_have_no_revolved_core(pool):
     points, normals = _cloud(pool, BOXES, 8192)
     work = prepare(points, normals)
     assert revolved_core(work.points, work.normals, _spacing(work.points)) is None
+
+
+def _mug(pool) -> tuple[np.ndarray, np.ndarray, int]:
+    """A mug's body with its handle (the handle's ends hidden in the wall dropped), and the body's point count."""
+    body, body_n = _cloud(pool, BODY, 12000)
+    handle, handle_n = _cloud(pool, HANDLE, 6000, seed=1)
+    inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.313 + 0.0492
+    return np.vstack([body, handle[~inside]]), np.vstack([body_n, handle_n[~inside]]), len(body)
+
+
+def test_mug_is_a_revolved_body_and_a_handle(pool):
+    """The body comes back as one revolution about the body's own axis (the handle does not pull it off),
+    the handle as a part of its own, not a dozen primitives."""
+    points, normals, _ = _mug(pool)
+    result = reconstruct(points, normals, budget_s=8.0, pool=pool)
+    assert result.parts[0].family == "revolution"
+    assert 2 <= len(result.parts) <= 3
+    body = result.parts[0]
+    assert np.all(np.hypot(points[body.point_indices, 0] + 0.137, points[body.point_indices, 2]) < 0.37)
+    assert result.iou >= 0.7
+    run = pool.map([HEADER + body.code])[0]
+    assert run.ok, run.error
+    vertices = merged_mesh(run.parts).vertices
+    centre = (vertices.min(axis=0) + vertices.max(axis=0)) / 2
+    assert abs(centre[0] + 0.137) < 0.01 and abs(centre[2]) < 0.01  # about the body's own axis

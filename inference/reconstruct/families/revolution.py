@@ -31,7 +31,7 @@ AXIS_REACH = 0.08     # ... when the points at its height come this close to the
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
 KNOTS = (5, 9)
-WALL_NEIGHBOURS = 8  # opposite-facing neighbours searched for the point across the wall
+WALL_NEIGHBOURS = 16  # opposite-facing neighbours searched for the point across the wall
 WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
 MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
 # below this (a handle's root beside the wall) are left out of the profile
@@ -202,8 +202,9 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
     if meridian.sum() >= MIN_PROFILE:
         hr, n2 = hr[meridian], n2[meridian]
     dist, mid = _wall(hr, n2)
-    thickness = float(np.median(dist[np.isfinite(dist)])) if np.isfinite(dist).any() else 0.0
-    solid = thickness > SOLID_WALL * size
+    # no point across within reach (inf) counts as a thick wall: most points without one make a solid
+    thickness = float(np.median(dist))
+    solid = not thickness <= SOLID_WALL * size
     if solid:
         thickness, profile_points = 0.0, hr
     else:
