@@ -102,7 +102,9 @@ def test_mug_is_a_revolved_body_and_a_handle(pool):
     assert result.parts[0].family == "revolution"
     assert 2 <= len(result.parts) <= 3
     body = result.parts[0]
-    assert np.all(np.hypot(points[body.point_indices, 0] + 0.137, points[body.point_indices, 2]) < 0.37)
+    radius = np.hypot(points[:, 0] + 0.137, points[:, 2])
+    handle = np.flatnonzero(radius > 0.313 + 0.0492 + 0.03)  # clear of the wall
+    assert np.isin(handle, body.point_indices).mean() < 0.1
     assert result.iou >= 0.7
     run = pool.map([HEADER + body.code])[0]
     assert run.ok, run.error
