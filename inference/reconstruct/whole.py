@@ -4,7 +4,7 @@ A vessel (bowl, vase, bottle, a mug's body) is one ``bezier_rotation``, which th
 reaches: it cuts a thin shell into patches. So the revolved core is tried first: about each principal axis,
 the (height, radius) cells whose points go all round the axis (a handle, a spout or a box's flat face covers
 a few angles only); the revolution proposer fits that core; its programs are executed, and the best one is
-kept when it explains its core (and so most of the object's points). The points it leaves unexplained (a handle) are
+kept when it explains most of the object's points. The points it leaves unexplained (a handle) are
 decomposed as usual. Decided by the executed surface, so it holds for any up axis and any units.
 """
 
@@ -33,8 +33,7 @@ TRIM_ROUNDS = 3
 TRIM_KEEP = 0.7  # share of the side-wall normal lines kept in each round of the meeting point
 MIN_CORE = 0.2  # share of the points a core needs to refine an axis on
 EXPLAIN_FAR = 4.0  # spacings from the executed surface within which a point is explained
-EXPLAINED_SHARE = 0.85  # the revolution must explain this share of its core's points to be kept (and with
-# them at least CORE_SHARE of all the points)
+EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's points to be kept
 SURFACE_SAMPLES = 8192
 
 
@@ -166,9 +165,9 @@ def _covered(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, cell: flo
 
 
 def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, spacing: float) -> Whole | None:
-    """The executed revolution of the object's revolved core that explains at least EXPLAINED_SHARE of the
-    core's points and CORE_SHARE of all ``points`` (within EXPLAIN_FAR ``spacing`` of its surface), or None.
-    What it leaves (a handle, however large) is for the decomposition."""
+    """The executed revolution of the object's revolved core that explains at least EXPLAINED_SHARE of
+    ``points`` (within EXPLAIN_FAR ``spacing`` of its surface), or None. (Explaining its core alone is not
+    enough: a floor lamp's shade and pole about one axis leave a tripod the revolution must not own.)"""
     core = revolved_core(points, normals, spacing)
     if core is None:
         return None
@@ -182,9 +181,8 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     best = min(runs, key=lambda s: s.cd)
     samples, _ = sample_surface(best.mesh.vertices, best.mesh.faces, SURFACE_SAMPLES, seed=seed, normals=False)
     dist, _ = cKDTree(samples).query(points)
-    near = dist <= EXPLAIN_FAR * spacing
-    explained = np.flatnonzero(near)
+    explained = np.flatnonzero(dist <= EXPLAIN_FAR * spacing)
     share = len(explained) / len(points)
-    if np.mean(near[core]) < EXPLAINED_SHARE or share < CORE_SHARE:
+    if share < EXPLAINED_SHARE:
         return None
     return Whole(explained, best.code, best.cd, share)
