@@ -108,23 +108,25 @@ def _best_axis(p: np.ndarray, n: np.ndarray, size: float) -> tuple[np.ndarray, n
 
 def _concentric(p: np.ndarray, origin: np.ndarray, axis: np.ndarray, size: float) -> np.ndarray:
     """The point where the axis direction passes through the centres of the circles the points make at every
-    height: per slice across the axis x² + y² = 2 a x + 2 b y + c_slice (linear least squares; the centre
-    (a, b) is shared, each slice has its own radius term), with the worst-fitting points (a handle's root)
-    trimmed each round. A centroid or a normal-line axis is pulled off the centres by whatever is not
-    revolved; this fit only by what is not round."""
+    height: per slice across the axis x² + y² = 2 a x + 2 b y + c_slice (least squares; the centre (a, b) is
+    shared, each slice has its own radius term, eliminated by centring within the slice), with the
+    worst-fitting points (a handle's root) trimmed each round. A centroid or a normal-line axis is pulled off
+    the centres by whatever is not revolved; this fit only by what is not round."""
     m = frame_with_z(axis)
     x, y, h = ((p - origin) @ m).T
     slices = np.unique(np.floor((h - h.min()) / (CONCENTRIC_SLICE * size)).astype(int), return_inverse=True)[1]
-    a = np.zeros((len(p), 2 + slices.max() + 1))
-    a[:, 0], a[:, 1] = 2 * x, 2 * y
-    a[np.arange(len(p)), 2 + slices] = 1.0
-    b = x ** 2 + y ** 2
+    columns = np.stack([2 * x, 2 * y, x ** 2 + y ** 2], axis=1)
     keep = np.ones(len(p), dtype=bool)
+    centre = np.zeros(2)
     for _ in range(CONCENTRIC_ROUNDS):
-        sol, *_ = np.linalg.lstsq(a[keep], b[keep], rcond=None)
-        miss = np.abs(a @ sol - b)
+        count = np.bincount(slices[keep], minlength=slices.max() + 1)
+        means = np.stack([np.bincount(slices[keep], columns[keep, j], minlength=len(count)) for j in range(3)], 1)
+        centred = columns - means[slices] / np.maximum(count[slices], 1)[:, None]
+        a, b = centred[keep, :2], centred[keep, 2]
+        centre = np.linalg.lstsq(a, b, rcond=None)[0]
+        miss = np.abs(centred[:, :2] @ centre - centred[:, 2])
         keep = miss <= np.quantile(miss, CONCENTRIC_KEEP)
-    return origin + m[:, :2] @ sol[:2]
+    return origin + m[:, :2] @ centre
 
 
 def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
