@@ -26,6 +26,12 @@ create_curve(name='curve_1', control_points=[[0.0, 0.0, 0.0], [0.313, 0.0, 0.0],
 bezier_rotation(name='body', profile_name='curve_1', location=[-0.137, -0.241, 0.0], rotation=[0.707, -0.707, 0.0, \
 0.0], thickness=0.0492)
 """
+BELLIED = """\
+create_curve(name='curve_1', control_points=[[0.0, 0.0, 0.0], [0.26, 0.0, 0.0], [0.35, 0.25, 0.0], \
+[0.3, 0.532, 0.0]], handle_type=[1, 1, 1, 1, 0, 0, 1, 1])
+bezier_rotation(name='body', profile_name='curve_1', location=[-0.137, -0.241, 0.0], rotation=[0.707, -0.707, 0.0, \
+0.0], thickness=0.0492)
+"""
 HANDLE = """\
 create_circle(name='circle_2', radius=0.0694, center='MEDIAN')
 create_curve(name='handle', profile_name='circle_2', control_points=[[0.16, 0.202, 0.0], [0.451, 0.202, 0.0], \
@@ -87,10 +93,11 @@ def test_boxes_have_no_revolved_core(pool):
 
 
 def _mug(pool) -> tuple[np.ndarray, np.ndarray, int]:
-    """A mug's body with its handle (the handle's ends hidden in the wall dropped), and the body's point count."""
-    body, body_n = _cloud(pool, BODY, 12000)
-    handle, handle_n = _cloud(pool, HANDLE, 6000, seed=1)
-    inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.313 + 0.0492
+    """A bellied mug's body with its handle (about a tenth of the points; the handle's ends hidden in the wall
+    dropped), and the body's point count."""
+    body, body_n = _cloud(pool, BELLIED, 12000)
+    handle, handle_n = _cloud(pool, HANDLE, 2000, seed=1)
+    inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.35 + 0.0492
     return np.vstack([body, handle[~inside]]), np.vstack([body_n, handle_n[~inside]]), len(body)
 
 
@@ -103,7 +110,7 @@ def test_mug_is_a_revolved_body_and_a_handle(pool):
     assert 2 <= len(result.parts) <= 3
     body = result.parts[0]
     radius = np.hypot(points[:, 0] + 0.137, points[:, 2])
-    handle = np.flatnonzero(radius > 0.313 + 0.0492 + 0.03)  # clear of the wall
+    handle = np.flatnonzero(radius > 0.35 + 0.0492 + 0.03)  # clear of the wall
     assert np.isin(handle, body.point_indices).mean() < 0.1
     assert result.iou >= 0.7
     run = pool.map([HEADER + body.code])[0]
