@@ -223,6 +223,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         level = np.abs(hr[:, 1] - curve[end, 1]) < 0.03 * size
         if curve[end, 0] < AXIS_SNAP * rmax and level.any() and hr[level, 0].min() < AXIS_REACH * rmax:
             curve[end, 0] = 0.0
+    if solid:  # a solid's profile runs from the axis back to the axis, or its surface is an open tube
+        if curve[0, 0] > 0:
+            curve = np.vstack([[0.0, curve[0, 1]], curve])
+        if curve[-1, 0] > 0:
+            curve = np.vstack([curve, [0.0, curve[-1, 1]]])
     # The profile starts at its bottom: base the heights there.
     base = origin + axis * float(curve[:, 1].min())
     curve = curve - np.array([0.0, curve[:, 1].min()])
