@@ -166,11 +166,12 @@ def _covered(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, cell: flo
 
 def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, spacing: float) -> Whole | None:
     """The executed revolution of the object's revolved core that explains at least EXPLAINED_SHARE of
-    ``points`` (within EXPLAIN_FAR ``spacing`` of its surface), or None."""
+    ``points`` (within EXPLAIN_FAR ``spacing`` of its surface), or None. (Explaining its core alone is not
+    enough: a floor lamp's shade and pole about one axis leave a tripod the revolution must not own.)"""
     core = revolved_core(points, normals, spacing)
     if core is None:
         return None
-    proposals = revolution.propose(points[core], normals[core], np.random.default_rng(seed))
+    proposals = revolution.propose(points[core], normals[core], np.random.default_rng(seed), max_asymmetry=np.inf)
     if not proposals:
         return None
     scorer = Scorer(points[core], pool, seed=seed)

@@ -4,6 +4,8 @@ few knots, and the wall thickness of shells (bowls, vases) or a closed profile f
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -18,11 +20,22 @@ SECTORS = 12
 # (2,000 points) measure 0.001-0.0027, boxes 0.0056-0.0084, bridged loops 0.006-0.01. Above it: no revolution.
 MAX_ASYMMETRY = 0.004
 SYMMETRY_POINTS = 800
+LINE_ROUNDS = 3  # refits of the normal-line axis on its nearest lines
+LINE_KEEP = 0.8  # share of the normal lines kept in each refit
+LINE_PARALLEL = 0.2  # a normal line this close to parallel with the axis (sine) meets it at infinity
+CONCENTRIC_ROUNDS = 3
+CONCENTRIC_SLICE = 0.02  # slice height for the concentric-circle axis fit, relative to the size
+CONCENTRIC_KEEP = 0.8  # share of the points (best fitting) the next round of that fit uses
 AXIS_SNAP = 0.2       # an end of the profile this close to the axis (relative to the largest radius) closes it,
 AXIS_REACH = 0.08     # ... when the points at its height come this close to the axis
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
 KNOTS = (5, 9)
+WALL_NEIGHBOURS = 16  # opposite-facing neighbours searched for the point across the wall
+WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
+MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
+# below this (a handle's root beside the wall) are left out of the profile
+MIN_PROFILE = 20  # points a profile is fitted on
 SOLID_WALL = 0.15  # a median distance across the wall above this (relative to the size): a solid, not a shell
 
 
@@ -37,6 +50,23 @@ def _line_geometry_axis(p: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.nd
     if norm < 1e-6:
         return None
     return c + np.cross(d, moment) / norm ** 2, d / norm
+
+
+def _trimmed_line_axis(p: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """The normal-line axis refitted on the normal lines that pass nearest it (a handle's normals meet
+    elsewhere and tilt the plain fit); lines along the axis (a cap's) meet it at infinity and are kept."""
+    found = _line_geometry_axis(p, n)
+    for _ in range(LINE_ROUNDS):
+        if found is None:
+            return None
+        origin, axis = found
+        across = np.cross(n, axis)
+        sine = np.linalg.norm(across, axis=1)
+        miss = np.abs(np.einsum("ij,ij->i", p - origin, across)) / np.maximum(sine, 1e-9)
+        miss[sine < LINE_PARALLEL] = 0.0
+        keep = miss <= np.quantile(miss, LINE_KEEP)
+        found = _line_geometry_axis(p[keep], n[keep])
+    return found
 
 
 def _cylindrical(p: np.ndarray, origin: np.ndarray, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -63,21 +93,47 @@ def _split_distance(hr: np.ndarray, side: np.ndarray) -> float:
 
 def _best_axis(p: np.ndarray, n: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray, float]:
     """The most rotationally symmetric candidate axis and its asymmetry, scaled to what it would be on
-    SYMMETRY_POINTS points (sparser clouds have larger neighbour distances)."""
+    SYMMETRY_POINTS points (sparser clouds have larger neighbour distances). Candidates: the principal axes
+    through the centroid, the normal-line axis (plain and trimmed), and each of them moved onto the centres
+    of the circles the points make."""
     c, axes, _ = principal_axes(p)
     candidates = [(c, a) for a in axes]
-    found = _line_geometry_axis(p, n)
-    if found is not None:
-        candidates.append(found)
+    candidates += [found for found in (_line_geometry_axis(p, n), _trimmed_line_axis(p, n)) if found is not None]
+    candidates += [(_concentric(p, o, a, size), a) for o, a in candidates]
     few = p[:: max(1, len(p) // SYMMETRY_POINTS)]
     scored = [(_asymmetry(few, o, a, size), o, a) for o, a in candidates]
     err, origin, axis = min(scored, key=lambda t: t[0])
     return origin, axis, err * np.sqrt(min(len(few), SYMMETRY_POINTS) / SYMMETRY_POINTS)
 
 
+def _concentric(p: np.ndarray, origin: np.ndarray, axis: np.ndarray, size: float) -> np.ndarray:
+    """The point where the axis direction passes through the centres of the circles the points make at every
+    height: per slice across the axis x² + y² = 2 a x + 2 b y + c_slice (least squares; the centre (a, b) is
+    shared, each slice has its own radius term, eliminated by centring within the slice), with the
+    worst-fitting points (a handle's root) trimmed each round. A centroid or a normal-line axis is pulled off
+    the centres by whatever is not revolved; this fit only by what is not round."""
+    m = frame_with_z(axis)
+    x, y, h = ((p - origin) @ m).T
+    slices = np.unique(np.floor((h - h.min()) / (CONCENTRIC_SLICE * size)).astype(int), return_inverse=True)[1]
+    columns = np.stack([2 * x, 2 * y, x ** 2 + y ** 2], axis=1)
+    keep = np.ones(len(p), dtype=bool)
+    centre = np.zeros(2)
+    for _ in range(CONCENTRIC_ROUNDS):
+        count = np.bincount(slices[keep], minlength=slices.max() + 1)
+        means = np.stack([np.bincount(slices[keep], columns[keep, j], minlength=len(count)) for j in range(3)], 1)
+        centred = columns - means[slices] / np.maximum(count[slices], 1)[:, None]
+        a, b = centred[keep, :2], centred[keep, 2]
+        centre = np.linalg.lstsq(a, b, rcond=None)[0]
+        miss = np.abs(centred[:, :2] @ centre - centred[:, 2])
+        keep = miss <= np.quantile(miss, CONCENTRIC_KEEP)
+    return origin + m[:, :2] @ centre
+
+
 def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Each point's distance to the nearest point facing the opposite way (across the wall) and the midpoint."""
+    """Each point's distance to the nearest point facing the opposite way across the wall (along its own
+    inward normal, so a stray point beside it with an odd normal does not count) and the midpoint."""
     ang = np.floor((np.arctan2(n2[:, 1], n2[:, 0]) + np.pi) / (2 * np.pi) * 8).astype(int) % 8
+    inward = -n2 / np.maximum(np.linalg.norm(n2, axis=1, keepdims=True), 1e-12)
     dist = np.full(len(hr), np.inf)
     mid = hr.copy()
     for b in range(8):
@@ -85,9 +141,15 @@ def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         other = np.flatnonzero(np.isin(ang, [(b + 3) % 8, (b + 4) % 8, (b + 5) % 8]))
         if len(mine) == 0 or len(other) == 0:
             continue
-        d, j = cKDTree(hr[other]).query(hr[mine])
-        dist[mine] = d
-        mid[mine] = (hr[mine] + hr[other[j]]) / 2
+        k = min(WALL_NEIGHBOURS, len(other))
+        d, j = cKDTree(hr[other]).query(hr[mine], k)
+        d, j = d.reshape(len(mine), k), j.reshape(len(mine), k)
+        offset = hr[other[j]] - hr[mine, None]
+        d = np.where(np.einsum("mkc,mc->mk", offset, inward[mine]) >= WALL_ACROSS * d, d, np.inf)
+        pick = np.argmin(d, axis=1)
+        rows = np.arange(len(mine))
+        dist[mine] = d[rows, pick]
+        mid[mine] = (hr[mine] + hr[other[j[rows, pick]]]) / 2
     return dist, mid
 
 
@@ -120,30 +182,36 @@ def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.nd
             f"rotation={quat(frame_with_z(axis))}, thickness={num(thickness)})\n")
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
+            max_asymmetry: float = MAX_ASYMMETRY) -> list[Proposal]:
     """``bezier_rotation`` proposals (two knot counts, wall offset inwards/outwards) or [] when the points are
-    not rotationally symmetric about any candidate axis."""
-    return guarded(_fit, points, normals, rng, MAX_POINTS)
+    not rotationally symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the
+    caller verifies the symmetry itself)."""
+    return guarded(functools.partial(_fit, max_asymmetry=max_asymmetry), points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: float) -> list[Proposal]:
     size = float(np.ptp(p, axis=0).max())
     origin, axis, err = _best_axis(p, n, size)
-    if err > MAX_ASYMMETRY:
+    if err > max_asymmetry:
         return []
     h, r, theta = _cylindrical(p, origin, axis)
     hr = np.stack([r, h], axis=1)
     m = frame_with_z(axis)
     radial = np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], axis=1) @ m.T
     n2 = np.stack([np.einsum("ij,ij->i", n, radial), n @ axis], axis=1)
+    meridian = np.linalg.norm(n2, axis=1) >= MERIDIAN
+    if meridian.sum() >= MIN_PROFILE:
+        hr, n2 = hr[meridian], n2[meridian]
     dist, mid = _wall(hr, n2)
-    thickness = float(np.median(dist[np.isfinite(dist)])) if np.isfinite(dist).any() else 0.0
-    solid = thickness > SOLID_WALL * size
+    # no point across within reach (inf) counts as a thick wall: most points without one make a solid
+    thickness = float(np.median(dist))
+    solid = not thickness <= SOLID_WALL * size
     if solid:
         thickness, profile_points = 0.0, hr
     else:
         profile_points = mid[dist < 2 * thickness + 1e-9]
-    if len(profile_points) < 20:
+    if len(profile_points) < MIN_PROFILE:
         return []
     sub = profile_points[rng.choice(len(profile_points), min(800, len(profile_points)), replace=False)]
     curve = ordered_curve(sub, n=80, window=7)
@@ -155,6 +223,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         level = np.abs(hr[:, 1] - curve[end, 1]) < 0.03 * size
         if curve[end, 0] < AXIS_SNAP * rmax and level.any() and hr[level, 0].min() < AXIS_REACH * rmax:
             curve[end, 0] = 0.0
+    if solid:  # a solid's profile runs from the axis back to the axis, or its surface is an open tube
+        if curve[0, 0] > 0:
+            curve = np.vstack([[0.0, curve[0, 1]], curve])
+        if curve[-1, 0] > 0:
+            curve = np.vstack([curve, [0.0, curve[-1, 1]]])
     # The profile starts at its bottom: base the heights there.
     base = origin + axis * float(curve[:, 1].min())
     curve = curve - np.array([0.0, curve[:, 1].min()])
