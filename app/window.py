@@ -36,6 +36,7 @@ from app.edit_controller import EditController
 from app.editor import CodeEditor
 from app.file_controller import FileController
 from app.find_bar import FindBar
+from app.main_thread_gc import MainThreadCollector
 from app.overlay import OverlayController
 from app.parts_panel import PartsPanel
 from app.progress import JobStatus
@@ -77,6 +78,7 @@ class StudioWindow(QMainWindow):
 
     def __init__(self, executor_factory: Callable[[], Any] | None = None, store: RecoveryStore | None = None) -> None:
         super().__init__()
+        self.collector = MainThreadCollector(self)
         self.settings = files.settings()
         self.store = store or RecoveryStore()
         self.session = Session()
@@ -453,4 +455,5 @@ class StudioWindow(QMainWindow):
         self.runner.close()
         self.store.end_session()
         self.views.close()
+        self.collector.stop()
         event.accept()
