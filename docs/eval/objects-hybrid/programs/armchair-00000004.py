@@ -6,101 +6,88 @@ delete_all()
 
 # object name: armchair
 # part_1: back cushion
-create_circle(name='part_section_1', radius=0.1122, center='MEDIAN')
-create_curve(name='back cushion_1', profile_name='part_section_1', control_points=[[0.05706, -0.36565, -0.3669], [0.09682, -0.098, -0.3091], [0.3028, 0.35535, -0.3739], [-0.03923, 0.17115, -0.3569], [-0.3233, 0.33595, -0.3778], [-0.1346, -0.06712, -0.3051], [-0.2501, -0.24105, -0.3434], [-0.4351, -0.29875, -0.2607]], points_radius=[0.955, 1.032, 0.88, 1.061, 0.858, 1.137, 1.332, 1.25], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='both')
+create_primitive(name='back cushion_1', primitive_type='cube', location=[-0.05822, -0.000916005, -0.3566], scale=[0.07184, 0.3659, 0.4101], rotation=[0.707767, 0.000836, -0.706442, 0.002047])
+create_primitive(name='part_add1_1', primitive_type='cube', location=[0.0301, -0.07591, -0.1998], scale=[0.05474, 0.04898, 0.001813], rotation=[0.443199, -0.454927, 0.553123, 0.53914])
+boolean_operation(name1='back cushion_1', name2='part_add1_1', operation='UNION')
+create_primitive(name='part_cut2_1', primitive_type='cube', location=[-0.1425, -0.16505, -0.3561], scale=[0.2916, 0.05192, 0.03341], rotation=[0.002201, -0.002092, -0.706578, -0.707628])
+boolean_operation(name1='back cushion_1', name2='part_cut2_1', operation='DIFFERENCE')
 
-# part_2: ring
-create_primitive(name='ring_2', primitive_type='torus', location=[-0.4893, -0.32595, -0.2579], scale=[0.055, 0.055, 0.0951], rotation=[0.606508, 0.506807, -0.392805, -0.470106])
+# part_2: armrest
+create_curve(name='part_section_2', control_points=[[-0.0007172, -0.02934, 0.0], [0.05238, -0.2181, 0.0], [0.09523, 0.1836, 0.0], [-0.019, 0.1811, 0.0], [-0.09943, -0.128, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='armrest_2', profile_name='part_section_2', control_points=[[-0.4097, 0.01759, -0.4347], [-0.414, -0.02085, -0.202], [-0.4322, -0.15385, -0.05218], [-0.41, -0.10065, 0.2496], [-0.3703, -0.18265, 0.4646]], points_radius=[0.827, 1.015, 1.183, 1.2, 0.648], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
-# part_3: tube
-create_arc_by_3Dpoints(name='part_section_3', control_points=[[-0.05024, -0.05911, 0.0], [0.02827, -0.005664, 0.0], [-0.05715, 0.03586, 0.0]])
-create_curve(name='tube_3', profile_name='part_section_3', control_points=[[-0.5029, -0.29075, -0.2056], [-0.4216, -0.36075, -0.01968], [-0.4913, -0.31415, 0.09405], [-0.5039, -0.29395, 0.386], [-0.4002, -0.29135, 0.457]], points_radius=[0.93, 1.145, 0.989, 0.714, 1.035], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
+# part_3: panel
+create_curve(name='panel_3', control_points=[[-0.3993, -0.36725, -0.1874], [-0.3264, -0.36745, -0.03158], [-0.3546, -0.36735, 0.04803], [-0.4427, -0.36725, 0.1038], [-0.4663, -0.36715, 0.07208], [-0.4691, -0.36715, -0.1572]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=True)
+fill_grid(name='panel_3')
 
 # part_4: base
-create_arc_by_3Dpoints(name='part_section_4', control_points=[[-0.02562, 0.2281, 0.0], [-0.005362, -0.03135, 0.0], [0.08152, -0.2766, 0.0]])
-create_curve(name='base_4', profile_name='part_section_4', control_points=[[0.4593, -0.33095, -0.4297], [0.2907, -0.37005, -0.1581], [0.4281, -0.32535, 0.2152], [0.2179, -0.34205, 0.2251], [0.1418, -0.36685, 0.03464], [-0.04598, -0.36735, 0.003418], [-0.09617, -0.36755, 0.2175], [-0.5002, -0.36215, 0.3371]], points_radius=[0.682, 0.933, 1.432, 1.131, 0.751, 1.075, 1.037, 0.711], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
+create_arc_by_3Dpoints(name='part_section_4', control_points=[[-0.0369, 0.2215, 0.0], [-0.00739, -0.0181, 0.0], [0.108, -0.2302, 0.0]])
+create_curve(name='base_4', profile_name='part_section_4', control_points=[[0.4515, -0.33265, -0.4309], [0.294, -0.36635, -0.1579], [0.396, -0.33895, 0.1363], [0.349, -0.32175, 0.2292], [0.2642, -0.33715, 0.2293], [-0.01446, -0.37485, -0.09222], [-0.09782, -0.36745, 0.2287], [-0.5038, -0.36075, 0.3291]], points_radius=[0.556, 1.025, 1.275, 1.525, 1.328, 0.882, 1.118, 1.069], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
 
-# part_5: base
-create_curve(name='part_loop1_5', control_points=[[-0.2955, -0.44255, -0.2386], [-0.3368, -0.42055, -0.2052], [-0.358, -0.36735, -0.1881], [-0.3368, -0.31425, -0.2052], [-0.2955, -0.29225, -0.2386], [-0.2542, -0.31425, -0.272], [-0.233, -0.36735, -0.2891], [-0.2542, -0.42055, -0.272]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop2_5', control_points=[[-0.1786, -0.23755, 0.1573], [-0.2195, -0.21225, 0.1068], [-0.239, -0.20605, 0.05691], [-0.2344, -0.22305, -0.0001325], [-0.1924, -0.26545, -0.02135], [-0.1468, -0.30035, 0.005149], [-0.1243, -0.30715, 0.06383], [-0.1087, -0.30025, 0.1567]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop3_5', control_points=[[-0.2343, -0.06945, 0.1002], [-0.2192, -0.06768, 0.1716], [-0.2937, -0.07645, 0.2826], [-0.3515, -0.08325, 0.1585], [-0.4404, -0.09372, 0.09241], [-0.3722, -0.08569, 0.005556], [-0.2794, -0.07477, -0.1018], [-0.2416, -0.07031, 0.05589]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-rebase_object('part_loop1_5', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop2_5', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop3_5', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-transform_object(['part_loop1_5', 'part_loop2_5', 'part_loop3_5'], location=[0.0, -0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-bridge_edge_loops(name='base_5', profile_name=['part_loop1_5', 'part_loop2_5', 'part_loop3_5'], number_cuts=8, smoothness=0.5, interpolation='PATH', fill_caps='both')
-transform_object('base_5', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+# part_5: tube
+create_curve(name='part_section_5', control_points=[[0.01318, 8.087e-05, 0.0], [0.007054, 0.037, 0.0], [-0.01255, 0.04537, 0.0], [0.01152, -0.04183, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='tube_5', profile_name='part_section_5', control_points=[[-0.4947, -0.08183, 0.3826], [-0.4954, -0.21495, 0.3779], [-0.4856, -0.26645, 0.3785], [-0.4925, -0.29705, 0.3618], [-0.4887, -0.32745, 0.3637], [-0.4778, -0.34065, 0.3875], [-0.4583, -0.34115, 0.4071], [-0.3596, -0.36255, 0.4317]], points_radius=[1.0, 0.959, 0.944, 1.2, 1.097, 1.423, 1.079, 1.0], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
-# part_6: bar
-create_primitive(name='bar_6', primitive_type='cube', location=[0.0223, -0.29855, 0.4287], scale=[0.0621, 0.3223, 0.0018], rotation=[0.703991, 0.00909988, 0.00919988, -0.710091])
+# part_6: base
+create_curve(name='part_section_6', control_points=[[-0.1101, 0.09684, 0.0], [-0.001365, -0.1129, 0.0], [0.1125, -0.02046, 0.0], [-0.007698, 0.1001, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='base_6', profile_name='part_section_6', control_points=[[-0.2955, -0.36735, -0.2386], [-0.2279, -0.37475, 0.04125], [-0.239, -0.32105, 0.07792], [-0.1767, -0.23855, 0.05902], [-0.2264, -0.14005, 0.01149], [-0.2472, -0.10375, 0.06044], [-0.2538, -0.13815, 0.1364], [-0.2145, -0.05403, 0.2393]], points_radius=[0.58, 0.534, 0.623, 0.754, 0.995, 1.05, 1.074, 0.707], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
-# part_7: tube
-create_arc_by_3Dpoints(name='part_section_7', control_points=[[0.02307, -0.01573, 0.0], [0.006904, 0.01843, 0.0], [-0.02102, -0.007033, 0.0]])
-create_curve(name='tube_7', profile_name='part_section_7', control_points=[[-0.03863, -0.12865, -0.4325], [-0.08764, -0.31855, -0.444], [-0.1055, -0.36045, -0.4107], [-0.1391, -0.39735, -0.3355]], points_radius=[1.0, 0.985, 1.212, 1.0], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
+# part_7: base
+create_primitive(name='base_7', primitive_type='cone', location=[0.1131, -0.21355, 0.3249], scale=[0.1561, 0.3862, 0.1041], rotation=[0.0, 0.689902, 0.723902, 0.0])
 
 # part_8: base
-create_curve(name='part_loop1_8', control_points=[[0.2373, -0.43965, -0.4133], [0.3371, -0.45795, -0.4057], [0.3632, -0.36375, -0.4208], [0.4571, -0.29915, -0.4278], [0.3838, -0.21995, -0.4447], [0.284, -0.20155, -0.4523], [0.1997, -0.25835, -0.4462], [0.1659, -0.35995, -0.4302]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop2_8', control_points=[[0.3697, -0.38645, -0.4253], [0.3999, -0.34655, -0.3657], [0.385, -0.29115, -0.3262], [0.3373, -0.24435, -0.3196], [0.2796, -0.23065, -0.3509], [0.2456, -0.25805, -0.4019], [0.255, -0.31055, -0.4429], [0.3042, -0.35315, -0.4447]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop3_8', control_points=[[0.2908, -0.06219, -0.3664], [0.3338, -0.09892, -0.3205], [0.3278, -0.16655, -0.2923], [0.2799, -0.21985, -0.2986], [0.2305, -0.20395, -0.3389], [0.1854, -0.18875, -0.376], [0.1664, -0.12255, -0.42], [0.2297, -0.07318, -0.4016]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop4_8', control_points=[[0.2808, -0.06662, -0.1991], [0.2852, -0.09129, -0.2751], [0.2788, -0.17175, -0.263], [0.2715, -0.21245, -0.2069], [0.2658, -0.21965, -0.1423], [0.2647, -0.17515, -0.09045], [0.2692, -0.10585, -0.08785], [0.276, -0.06998, -0.1417]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop5_8', control_points=[[0.2315, -0.05604, -0.2859], [0.3103, -0.07272, -0.2859], [0.3222, -0.16205, -0.2859], [0.253, -0.21695, -0.2859], [0.186, -0.18075, -0.2859], [0.1212, -0.16085, -0.2859], [0.06374, -0.06779, -0.2859], [0.1747, -0.04891, -0.2859]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-rebase_object('part_loop1_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop2_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop3_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop4_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop5_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-transform_object(['part_loop1_8', 'part_loop2_8', 'part_loop3_8', 'part_loop4_8', 'part_loop5_8'], location=[0.0, -0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-bridge_edge_loops(name='base_8', profile_name=['part_loop1_8', 'part_loop2_8', 'part_loop3_8', 'part_loop4_8', 'part_loop5_8'], number_cuts=8, smoothness=0.5, interpolation='PATH', fill_caps='both')
-transform_object('base_8', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+create_curve(name='part_section_8', control_points=[[0.07616, -0.00862, 0.0], [0.04447, 0.08438, 0.0], [-0.1337, -0.03115, 0.0], [0.02633, -0.04603, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='base_8', profile_name='part_section_8', control_points=[[0.235, -0.34335, -0.3406], [0.3074, -0.30595, -0.4524], [0.343, -0.18735, -0.3747], [0.1384, -0.14595, -0.3574], [0.2863, -0.13855, -0.2344], [0.218, -0.14325, -0.06167], [0.1401, -0.13765, -0.1038], [0.05462, -0.14035, -0.3816]], points_radius=[1.445, 0.927, 0.772, 0.919, 1.063, 1.161, 1.141, 1.0], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
 # part_9: armrest
-create_curve(name='part_loop1_9', control_points=[[0.3722, -0.20465, -0.4376], [0.3165, -0.09768, -0.4451], [0.3993, -0.03204, -0.4339], [0.3848, 0.07364, -0.4359], [0.4834, 0.07308, -0.4225], [0.5543, 0.004163, -0.4129], [0.496, -0.07144, -0.4208], [0.4976, -0.19455, -0.4206]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop2_9', control_points=[[0.3788, -0.20315, -0.2001], [0.3316, -0.11065, -0.2047], [0.3368, -0.01862, -0.2124], [0.3887, 0.10215, -0.2252], [0.5273, 0.08352, -0.232], [0.5161, -0.05275, -0.2204], [0.5249, -0.11645, -0.2158], [0.5128, -0.28695, -0.2013]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop3_9', control_points=[[0.3383, -0.27855, -0.1179], [0.337, -0.17535, -0.01976], [0.2691, -0.08012, 0.04903], [0.3766, -0.03285, 0.1293], [0.5143, -0.06595, 0.1425], [0.5026, -0.16575, 0.04338], [0.5377, -0.23205, -0.008473], [0.4839, -0.31855, -0.1087]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop4_9', control_points=[[0.3381, -0.12765, 0.265], [0.3507, -0.03084, 0.1907], [0.3057, 0.06674, 0.1151], [0.4255, 0.13145, 0.06655], [0.5498, 0.07949, 0.1079], [0.5092, -0.01714, 0.1819], [0.5289, -0.07609, 0.2275], [0.4627, -0.15645, 0.2886]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-create_curve(name='part_loop5_9', control_points=[[0.3801, -0.0623, 0.429], [0.3617, 0.000174265, 0.429], [0.3742, 0.06163, 0.429], [0.4333, 0.08069, 0.429], [0.4844, 0.05876, 0.429], [0.5286, 0.0126, 0.429], [0.4958, -0.04318, 0.429], [0.4513, -0.16105, 0.429]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
-rebase_object('part_loop1_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop2_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop3_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop4_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-rebase_object('part_loop5_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-transform_object(['part_loop1_9', 'part_loop2_9', 'part_loop3_9', 'part_loop4_9', 'part_loop5_9'], location=[0.0, -0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
-bridge_edge_loops(name='armrest_9', profile_name=['part_loop1_9', 'part_loop2_9', 'part_loop3_9', 'part_loop4_9', 'part_loop5_9'], number_cuts=8, smoothness=0.5, interpolation='PATH', fill_caps='both')
-transform_object('armrest_9', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+create_curve(name='part_section_9', control_points=[[0.06498, -0.09768, 0.0], [0.1435, -0.212, 0.0], [0.1232, -0.03991, 0.0], [0.03987, 0.0935, 0.0], [-0.1009, 0.1636, 0.0], [-0.1445, 0.01358, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='armrest_9', profile_name='part_section_9', control_points=[[0.3656, -0.01756, -0.4583], [0.4557, -0.07664, -0.2474], [0.4539, -0.07492, -0.053], [0.4122, -0.18765, 0.07247], [0.4533, -0.01342, 0.1923], [0.4573, 0.01863, 0.4404]], points_radius=[0.948, 1.096, 1.031, 0.994, 0.938, 0.806], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
 # part_10: base
-create_primitive(name='base_10', primitive_type='cube', location=[0.1132, -0.13875, 0.3228], scale=[0.385, 0.1062, 0.066], rotation=[0.706155, 0.708054, -0.0014999, -0.0014999])
+create_curve(name='part_loop1_10', control_points=[[0.3791, -0.06119, 0.3303], [0.3346, -0.06357, 0.369], [0.2886, -0.09223, 0.3922], [0.2533, -0.13945, 0.3937], [0.2486, -0.18915, 0.3661], [0.2815, -0.20585, 0.3257], [0.3034, -0.21235, 0.3017], [0.3256, -0.21575, 0.2795], [0.359, -0.21375, 0.2506], [0.3925, -0.18035, 0.2417], [0.3884, -0.14125, 0.2706], [0.4101, -0.08573, 0.2866]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop2_10', control_points=[[0.2586, -0.07485, 0.1999], [0.2417, -0.0579, 0.2036], [0.2155, -0.05703, 0.198], [0.1635, -0.0567, 0.1864], [0.07191, -0.09803, 0.1471], [0.1565, -0.14935, 0.1434], [0.2052, -0.17485, 0.143], [0.253, -0.19225, 0.1461], [0.3075, -0.18965, 0.1596], [0.3764, -0.16925, 0.1844], [0.39, -0.10145, 0.2178], [0.2825, -0.07919, 0.2033]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop3_10', control_points=[[0.2664, 0.12735, -0.05628], [0.1952, 0.15155, 0.03696], [0.135, 0.11485, 0.1338], [0.2297, -0.07073, 0.05812], [0.2244, -0.07687, 0.06757], [0.143, -0.20025, 0.2218], [0.2061, -0.27885, 0.1571], [0.2591, -0.20205, 0.05791], [0.3028, -0.20105, -0.00439], [0.3373, -0.15315, -0.06833], [0.3082, -0.06891, -0.05371], [0.3123, 0.02574, -0.08928]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop4_10', control_points=[[0.08038, -0.07929, 0.06587], [0.09113, -0.0754, 0.1027], [0.09974, -0.07254, 0.1321], [0.1114, -0.07332, 0.1712], [0.1319, -0.09477, 0.2357], [0.1468, -0.16945, 0.2712], [0.1249, -0.20455, 0.191], [0.1092, -0.20675, 0.1382], [0.09765, -0.20695, 0.09923], [0.08217, -0.20765, 0.04719], [0.06324, -0.17045, -0.009145], [0.05893, -0.09939, -0.009931]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop5_10', control_points=[[0.07937, -0.02154, 0.027], [-0.01054, -0.07466, 0.05016], [-0.04584, -0.07351, 0.05874], [-0.09816, -0.07357, 0.07148], [-0.1938, -0.10545, 0.09553], [-0.1405, -0.18155, 0.08435], [-0.07797, -0.20495, 0.06968], [-0.03475, -0.19915, 0.05901], [-0.004584, -0.19915, 0.05166], [0.03169, -0.19165, 0.04265], [0.1294, -0.17375, 0.01843], [0.1241, -0.09088, 0.01774]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop6_10', control_points=[[0.0279, -0.07794, -0.1479], [-0.006481, -0.06885, -0.1109], [-0.03412, -0.07285, -0.08048], [-0.09134, -0.03923, -0.0201], [-0.1167, -0.10365, 0.01171], [-0.1162, -0.17975, 0.01605], [-0.0516, -0.19195, -0.05378], [-0.02919, -0.19715, -0.07793], [-0.01049, -0.20015, -0.09818], [0.01798, -0.20535, -0.129], [0.06564, -0.18585, -0.1823], [0.07555, -0.11445, -0.1977]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop7_10', control_points=[[-0.1192, -0.08057, -0.2155], [-0.1278, 0.03322, -0.2045], [-0.1692, -0.0733, -0.1437], [-0.2013, -0.06597, -0.09766], [-0.2352, -0.10275, -0.04851], [-0.2538, -0.18025, -0.02086], [-0.1991, -0.20745, -0.0991], [-0.1698, -0.19945, -0.1413], [-0.1534, -0.19755, -0.1648], [-0.1339, -0.19565, -0.1929], [-0.1002, -0.17945, -0.2416], [-0.05521, -0.10655, -0.307]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop8_10', control_points=[[-0.138, -0.11925, -0.303], [-0.161, -0.0948, -0.3209], [-0.1942, -0.12455, -0.3173], [-0.2199, -0.12765, -0.3236], [-0.2266, -0.15175, -0.3147], [-0.2493, -0.17695, -0.3102], [-0.2294, -0.19675, -0.2953], [-0.2015, -0.19375, -0.2884], [-0.1834, -0.19625, -0.2818], [-0.1581, -0.19555, -0.2746], [-0.112, -0.18285, -0.2666], [-0.1558, -0.15415, -0.2926]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+create_curve(name='part_loop9_10', control_points=[[-0.1457, -0.18355, -0.4547], [-0.1504, -0.13845, -0.4609], [-0.19, -0.13055, -0.4526], [-0.2062, -0.17405, -0.4415], [-0.202, -0.19895, -0.4384], [-0.224, -0.21165, -0.431], [-0.218, -0.23395, -0.4288], [-0.1953, -0.23865, -0.4335], [-0.1778, -0.24985, -0.4359], [-0.1684, -0.22845, -0.4418], [-0.1598, -0.21975, -0.4453], [-0.1367, -0.20585, -0.4532]], handle_type=[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], closed=True)
+rebase_object('part_loop1_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop2_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop3_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop4_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop5_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop6_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop7_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop8_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+rebase_object('part_loop9_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+transform_object(['part_loop1_10', 'part_loop2_10', 'part_loop3_10', 'part_loop4_10', 'part_loop5_10', 'part_loop6_10', 'part_loop7_10', 'part_loop8_10', 'part_loop9_10'], location=[0.0, -0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
+bridge_edge_loops(name='base_10', profile_name=['part_loop1_10', 'part_loop2_10', 'part_loop3_10', 'part_loop4_10', 'part_loop5_10', 'part_loop6_10', 'part_loop7_10', 'part_loop8_10', 'part_loop9_10'], number_cuts=1, smoothness=0.0, interpolation='LINEAR', fill_caps='both')
+transform_object('base_10', location=[0.0, 0.000149995, 0.0], rotation=[1.0, 0.0, 0.0, 0.0], scale=1.0)
 
-# part_11: plate
-create_primitive(name='plate_11', primitive_type='cube', location=[-0.3439, -0.19775, -0.3346], scale=[0.1044, 0.0804, 0.0034], rotation=[0.562578, 0.557479, 0.424284, -0.438983])
+# part_11: tube
+create_arc_by_3Dpoints(name='part_section_11', control_points=[[0.004903, 0.03541, 0.0], [-0.00552, -0.002251, 0.0], [0.005396, -0.03977, 0.0]])
+create_curve(name='tube_11', profile_name='part_section_11', control_points=[[-0.2931, -0.19425, -0.2622], [-0.3306, -0.18845, -0.1524], [-0.3167, -0.19635, -0.06444], [-0.2845, -0.19745, -0.01037]], points_radius=[1.0, 1.084, 0.852, 1.0], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
 
-# part_12: armrest
-create_primitive(name='armrest_12', primitive_type='cylinder', location=[-0.427, -0.0979, -0.001881], scale=[0.07771, 0.3075, 0.4271], rotation=[0.012117, -0.999873, 0.010385, -0.000457])
-create_primitive(name='part_add1_12', primitive_type='cone', location=[-0.292, -0.15895, 0.3823], scale=[0.09967, 0.1523, 0.06515], rotation=[0.466115, 0.069121, -0.378059, 0.796888])
-boolean_operation(name1='armrest_12', name2='part_add1_12', operation='UNION')
-create_primitive(name='part_cut2_12', primitive_type='cube', location=[-0.2943, -0.04848, 0.08577], scale=[1.316, 0.1497, 1.2069], rotation=[0.681329, 0.001266, -0.731975, 0.00154])
-boolean_operation(name1='armrest_12', name2='part_cut2_12', operation='INTERSECT')
+# part_12: cone
+create_primitive(name='cone_12', primitive_type='cone', location=[-0.0252, -0.19835, 0.255], scale=[0.1391, 0.0002, 0.0559], rotation=[0.960433, 0.0, -0.27851, 0.0])
 
-# part_13: base
-create_primitive(name='base_13', primitive_type='cube', location=[0.028, -0.13605, -0.0041], scale=[0.4014, 0.2923, 0.0633], rotation=[0.683513, 0.682513, -0.184803, 0.181203])
+# part_13: panel
+create_curve(name='panel_13', control_points=[[0.1135, -0.19875, -0.1418], [0.1521, -0.19875, 0.02507], [0.2101, -0.19875, 0.05717], [0.2924, -0.19855, -0.06648]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True)
+fill_grid(name='panel_13', thickness=0.001038)
 
-# part_14: bar
-create_primitive(name='bar_14', primitive_type='cube', location=[0.4399, -0.19905, -0.09], scale=[0.2969, 0.0663, 0.002], rotation=[0.473003, -0.482403, -0.516703, -0.525903])
+# part_14: plate
+create_primitive(name='plate_14', primitive_type='cube', location=[0.3529, -0.09745, -0.1264], scale=[0.0705, 0.0893, 0.0009], rotation=[0.680195, 0.193599, -0.680095, -0.193199])
 
 # part_15: tube
-create_arc_by_3Dpoints(name='part_section_15', control_points=[[-0.05051, 0.01199, 0.0], [-0.003209, -0.006253, 0.0], [0.04101, 0.01855, 0.0]])
-create_curve(name='tube_15', profile_name='part_section_15', control_points=[[0.2163, 0.13225, -0.2881], [0.1086, -0.0328, -0.2854], [0.08648, -0.08767, -0.2677], [0.06174, -0.10895, -0.2763], [0.0754, -0.17575, -0.2802], [0.07331, -0.19935, -0.3], [0.06458, -0.20325, -0.3769], [0.05851, -0.21485, -0.3938]], points_radius=[1.0, 0.901, 1.177, 1.113, 1.032, 1.171, 1.173, 1.199], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='none')
+create_curve(name='part_section_15', control_points=[[-0.0162, 0.02964, 0.0], [-0.02141, -0.01174, 0.0], [-0.007587, -0.01838, 0.0], [-0.01215, 0.04096, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_curve(name='tube_15', profile_name='part_section_15', control_points=[[0.4377, -0.18965, -0.05682], [0.3914, -0.18825, 0.0369], [0.384, -0.17225, 0.08553], [0.3936, -0.17135, 0.1115], [0.4413, -0.20175, 0.1964]], points_radius=[1.0, 0.946, 1.26, 1.243, 1.0], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='both')
 
 # part_16: tube
-create_arc_by_3Dpoints(name='part_section_16', control_points=[[0.06544, -0.01131, 0.0], [0.00658, -0.0008841, 0.0], [-0.05273, -0.00828, 0.0]])
-create_curve(name='tube_16', profile_name='part_section_16', control_points=[[-0.06803, -0.12715, -0.2864], [-0.1308, -0.07529, -0.2759], [-0.1926, -0.0557, -0.2838], [-0.2021, -0.03535, -0.2848], [-0.205, 0.05243, -0.2852], [-0.2839, 0.15055, -0.2854]], points_radius=[0.942, 0.979, 1.152, 1.212, 1.232, 1.0], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1], closed=False, thickness=0.0, fill_caps='none')
+create_curve(name='part_section_16', control_points=[[-0.009245, -0.0233, 0.0], [0.008395, -0.01999, 0.0], [-0.00607, 0.01681, 0.0], [-0.006689, -0.02112, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_arc_by_3Dpoints(name='tube_16', profile_name='part_section_16', control_points=[[0.3571, 0.08598, -0.355], [0.3556, -0.02378, -0.3842], [0.3858, -0.12225, -0.432]], points_radius=[1.0, 1.745], thickness=0.0, fill_caps='both')
 
-# part_17: plate
-create_primitive(name='plate_17', primitive_type='cube', location=[0.4215, 0.10095, 0.1965], scale=[0.0609, 0.1093, 0.0005], rotation=[0.0093003, -0.0031001, -0.707123, -0.707023])
-
-# part_18: tube
-create_arc_by_3Dpoints(name='part_section_18', control_points=[[-0.004718, 2.001e-18, 0.0], [0.01162, -0.01634, 0.0], [0.02797, -4.003e-18, 0.0]])
-create_curve(name='tube_18', profile_name='part_section_18', control_points=[[0.1649, 0.24025, -0.4286], [-0.06795, 0.16795, -0.4286], [-0.2221, 0.27075, -0.4286]], points_radius=[1.0, 0.866, 1.0], handle_type=[1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='none')
-
-# part_19: plate
-create_primitive(name='plate_19', primitive_type='cube', location=[-0.042, 0.36755, -0.3538], scale=[0.0585, 0.1443, 0.0016], rotation=[0.491125, 0.504426, 0.508826, -0.495425])
+# part_17: panel
+create_curve(name='panel_17', control_points=[[-0.1446, -0.07381, 0.1558], [-0.06289, -0.07381, 0.1802], [0.1234, -0.07381, 0.2623], [0.08767, -0.07382, 0.3137], [0.0417, -0.07383, 0.3418], [-0.01882, -0.07383, 0.3373], [-0.159, -0.07382, 0.2252], [-0.1646, -0.07381, 0.1956]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], closed=True)
+fill_grid(name='panel_17')

@@ -6,6 +6,6 @@ delete_all()
 
 # object name: bottle
 # part_1: bottle body
-create_curve(name='part_profile_1', control_points=[[0.04343, -0.001132, 0.0], [0.03533, 0.02644, 0.0], [0.05243, 0.09515, 0.0], [0.1428, 0.2333, 0.0], [0.1685, 0.355, 0.0], [0.1757, 0.4936, 0.0], [0.1387, 0.9383, 0.0], [0.1369, 0.9463, 0.0], [0.02602, 0.9473, 0.0]], handle_type=[1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1])
-bezier_rotation(name='bottle body_1', profile_name='part_profile_1', location=[-0.000934, 0.4553, 0.0003754], rotation=[0.706776, 0.707437, 0.000533, 0.000534], thickness=0.007769)
+create_curve(name='part_profile_1', control_points=[[0.0, 0.003906, 0.0], [0.1349, 0.004835, 0.0], [0.1381, 0.01079, 0.0], [0.1743, 0.4121, 0.0], [0.1743, 0.5366, 0.0], [0.1576, 0.66, 0.0], [0.1306, 0.7521, 0.0], [0.0492, 0.8641, 0.0], [0.04383, 0.9481, 0.0]], handle_type=[1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1])
+bezier_rotation(name='bottle body_1', profile_name='part_profile_1', location=[-8.802e-05, -0.4958, -0.0003891], rotation=[0.707439, -0.706774, 8.7e-05, -8.7e-05], thickness=0.007812)
 transform_object('bottle body_1', location=[0.000158049, -0.00343598, 1.54153e-05], rotation=[1.0, 0.0, 0.0, 0.0], scale=0.992998)
