@@ -265,15 +265,22 @@ def test_train_and_generate_commands(data, tmp_path, capsys):
 
 def test_torchrun_runs_the_same_command_with_ddp(data, tmp_path):
     import os
+    import signal
     import subprocess
     import sys
 
     env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(Path(__file__).parents[1])}
     run = tmp_path / "ddp"
-    proc = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2", "-m", "app.cli",
-                           "train", "tiny", "--data", str(data), "--out", str(run), "--steps", "3"],
-                          env=env, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr[-2000:]
+    proc = subprocess.Popen([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2", "-m", "app.cli",
+                             "train", "tiny", "--data", str(data), "--out", str(run), "--steps", "3"],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        _, stderr = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:  # a hung rank must not outlive the test
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 0, stderr[-2000:]
     records = [json.loads(line) for line in (run / "metrics.jsonl").read_text().splitlines()]
     assert records[0]["world"] == 2 and records[-1]["step"] == 3
     assert json.loads((run / "last" / "state.json").read_text())["step"] == 3

@@ -202,6 +202,10 @@ def train(config: str | Path, data: Sequence[str | Path], out: str | Path, steps
                     ckpt.save_model_folder(out / "best", net, tok, {"score.json": json.dumps(record, indent=1)})
             if step % t.ckpt_every == 0 or step == end:
                 ckpt.save_checkpoint(out, net, tok, optimizer, {**state, "step": step})
+        if world > 1:
+            # Ranks leave together: rank 0 validates and saves alone at the end, and a gloo group torn down
+            # while a peer is still working can hang the rank that tore it down.
+            torch.distributed.barrier()
     finally:
         bar.close()
         if executor is not None:
