@@ -94,11 +94,12 @@ def point_to_mesh_distance(points: np.ndarray, vertices: np.ndarray, faces: np.n
 def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float, str]:
     """Voxel IoU of two shapes on one grid over their joint bounding box, and the occupancy mode used.
 
-    The longest side of the joint box is split into ``resolution`` cubic cells. Mode ``"solid"`` (voxel
-    centres inside the shape) is used when both inputs are watertight meshes, each connected component
-    filled on its own so overlapping parts union; otherwise ``"surface"`` (voxels the surface passes
-    through, from dense area-uniform samples). Solid falls back to surface when a shape is too thin to
-    hold any voxel centre.
+    The longest side of the joint box is split into ``resolution`` cubic cells. Mode ``"solid"`` is used
+    when both inputs are watertight meshes: the voxels the surface passes through plus those whose centre
+    is inside (a filled voxelisation, as binvox makes), each connected component filled on its own so
+    overlapping parts union. The surface voxels keep a wall or plate thinner than a cell from aliasing
+    (with centres alone, it holds a layer of centres or none, by where it falls on the grid). Otherwise
+    ``"surface"``: the voxels the surface passes through, from dense area-uniform samples.
     """
     if int(resolution) != resolution or resolution < 1:
         raise ValueError(f"voxel_iou(): argument 'resolution' must be a positive int, got {resolution!r}")
@@ -111,9 +112,7 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
     dims = tuple(int(d) for d in np.maximum(np.ceil((high - low) / cell - 1e-9), 1))
     grid = (low, cell, dims)
     if all(f is not None and _is_watertight(v, f) for v, f in shapes):
-        occupied = [_solid_occupancy(v, f, grid) for v, f in shapes]
-        if all(o.any() for o in occupied):
-            return _iou(*occupied), "solid"
+        return _iou(*(_solid_occupancy(v, f, grid) for v, f in shapes)), "solid"
     return _iou(*(_surface_occupancy(v, f, grid) for v, f in shapes)), "surface"
 
 
@@ -233,9 +232,10 @@ _RAY_JITTER = np.array([1e-3 * np.sqrt(2.0), 1e-3 * np.sqrt(3.0)])
 
 
 def _solid_occupancy(vertices: np.ndarray, faces: np.ndarray, grid: tuple) -> np.ndarray:
-    """Voxels whose centre is inside the closed mesh: ray parity along +Z per (x, y) column and component."""
+    """Surface voxels, and voxels whose centre is inside the closed mesh (ray parity along +Z per (x, y)
+    column and component)."""
     low, cell, dims = grid
-    occupied = np.zeros(dims, dtype=bool)
+    occupied = _surface_occupancy(vertices, faces, grid)
     for component in _components(vertices, faces):
         occupied |= _parity_fill(vertices[faces[component]], low, cell, dims)
     return occupied

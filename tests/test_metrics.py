@@ -129,12 +129,13 @@ def test_point_to_mesh_distance_bad_faces():
 # ---------------------------------------------------------------------------------------- voxel IoU
 
 def test_iou_cube_and_shifted_cube_exact():
-    # The joint box is 1.6 long, so 32 cells of 0.05 put every face of both cubes on a cell boundary:
-    # overlap 0.4 of a union 1.6 long -> exactly 1/4.
+    # The joint box is 1.5 long: cells of 1.5/32. Cube a spans cells 0..21 along x (its face at x = 1 lies
+    # inside cell 21, a surface voxel; centres up to cell 20 are inside), cube b cells 10..31: 12 of 32.
     a = _box([0, 0, 0], [1, 1, 1])
-    b = _box([0.6, 0, 0], [1.6, 1, 1])
-    assert voxel_iou(a, b) == (0.25, "solid")
-    assert voxel_iou((a.vertices, a.faces), (b.vertices, b.faces), resolution=64) == (0.25, "solid")
+    b = _box([0.5, 0, 0], [1.5, 1, 1])
+    assert voxel_iou(a, b) == (12 / 32, "solid")
+    # Cells of 1.5/64: a spans 0..42, b 21..63.
+    assert voxel_iou((a.vertices, a.faces), (b.vertices, b.faces), resolution=64) == (22 / 64, "solid")
     assert voxel_iou(a, a) == (1.0, "solid")
 
 
@@ -142,13 +143,18 @@ def test_iou_disjoint_cubes_is_zero():
     assert voxel_iou(_box([0, 0, 0], [1, 1, 1]), _box([2, 0, 0], [3, 1, 1])) == (0.0, "solid")
 
 
-def test_iou_sphere_in_cube_close_to_pi_over_6():
+def test_iou_sphere_in_cube_tends_to_pi_over_6():
+    # A filled voxelisation holds the cells the surface touches: the sphere is about half a cell too big,
+    # and the excess shrinks with the cell.
     sphere = trimesh.creation.icosphere(subdivisions=4, radius=0.5)
     cube = _box([-0.5, -0.5, -0.5], [0.5, 0.5, 0.5])
-    iou, mode = voxel_iou(sphere, cube)
-    assert mode == "solid"
-    assert iou == pytest.approx(sphere.volume / cube.volume, abs=0.01)
-    assert iou == pytest.approx(np.pi / 6, abs=0.01)
+    excess = []
+    for resolution in (32, 64, 128):
+        iou, mode = voxel_iou(sphere, cube, resolution=resolution)
+        assert mode == "solid"
+        excess.append(iou - np.pi / 6)
+    assert 0 < excess[2] < excess[1] < excess[0] < 0.08
+    assert excess[2] < 0.02
 
 
 def test_iou_fills_overlapping_components_as_union():
@@ -182,10 +188,15 @@ def test_iou_point_clouds_use_surface_occupancy():
     assert 0.35 < iou_half < 0.65
 
 
-def test_iou_thin_plate_falls_back_to_surface():
-    plate = _box([0, 0, 0], [1, 0.001, 1])  # closed, but thinner than a voxel: no voxel centre inside
-    iou, mode = voxel_iou(plate, plate)
-    assert (iou, mode) == (1.0, "surface")
+def test_iou_thin_plate_counts_wherever_it_falls_on_the_grid():
+    # A plate 0.01 thick (a fifth of a cell) holds no voxel centre here: it must still count, and moving it
+    # by less than its thickness inside its layer of cells must not change the score.
+    cube = _box([0, 0, 0], [1, 1, 1])
+    plate = trimesh.util.concatenate([cube, _box([0, 1.5, 0], [1, 1.51, 1])])
+    moved = trimesh.util.concatenate([cube, _box([0, 1.506, 0], [1, 1.516, 1])])
+    assert voxel_iou(plate, moved) == (1.0, "solid")
+    iou, mode = voxel_iou(plate, cube)
+    assert mode == "solid" and iou == pytest.approx(22 ** 3 / (22 ** 3 + 22 * 22), abs=0.01)
 
 
 def test_iou_bad_arguments():
