@@ -364,20 +364,21 @@ class StudioWindow(QMainWindow):
     # results
     def _on_result(self, result: Any, script: str) -> None:
         # The part blocks are not parsed here: a parse still pending runs a moment later (blocks_changed), off the
-        # path from an edit to its pixels; a number edit leaves the blocks as they are.
-        self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
+        # path from an edit to its pixels; a number edit leaves the blocks as they are. The new frame goes to the
+        # display before any other widget changes: a frame is composed with whatever else waits to be painted.
         if self.session.take_result(result, script):
+            self._show_parts()
             self.editor.clear_error()
             tris = sum(len(p.faces) for p in result.parts.values())
             self.status_parts.setText(f"{len(result.parts)} part{'' if len(result.parts) == 1 else 's'}")
             self.status_triangles.setText(f"{tris:,} triangles")
             self.message(f"Ran OK ({result.mode} run).")
-            self._show_parts()
         else:
             summary, text = error_status(result)
             self.editor.show_error(result.error.line, text)
             self.message(summary)
             self.status_message.setToolTip(text)
+        self.status_time.setText(f"{result.seconds * 1000:.0f} ms")
         self.run_finished.emit(result)
 
     def _show_parts(self) -> None:
@@ -385,8 +386,9 @@ class StudioWindow(QMainWindow):
         if session.parts:
             self.part_stack.setCurrentWidget(self.part_view)
         self.views.show_parts(session.meshes(), session.colors, session.hidden)
-        self._list_parts()
+        self.part_view.highlight(session.parts_at_line(self.editor.current_line())[1], render=False)
         self.part_view.render_quick()
+        self._list_parts()
         if self.overlay.enabled:
             self.overlay.refresh()
         self.views.refresh_segmentation()

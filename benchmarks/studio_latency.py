@@ -75,7 +75,7 @@ def studio_latencies(script: str, count: int) -> tuple[list[float], list[float],
             mark("shown")
             loop.quit()
 
-    win.scene_updated.connect(lambda: mark("rendered"))
+    win.part_view.frame_rendered.connect(lambda: mark("rendered"))
     win.part_view.frameSwapped.connect(on_swapped)
     jobs: list = []
     win.runner.jobs.started.connect(jobs.append)

@@ -275,13 +275,13 @@ def test_an_edit_s_frame_is_on_screen_when_the_view_says_so(window, qapp, qtbot)
     def on_rendered() -> None:
         seen.append("rendered")
 
-    window.scene_updated.connect(on_rendered)
+    window.part_view.frame_rendered.connect(on_rendered)
     window.part_view.frameSwapped.connect(on_swapped)
     try:
         editor.replace_range(start, start + len("0.25"), "0.4")
         qtbot.waitUntil(lambda: len(seen) == 2, timeout=RUN_TIMEOUT_MS)
     finally:
-        window.scene_updated.disconnect(on_rendered)
+        window.part_view.frame_rendered.disconnect(on_rendered)
         window.part_view.frameSwapped.disconnect(on_swapped)
     shown, frame = seen[1]
     rows, cols = shown.shape[:2]  # the part of the view inside the display

@@ -6,21 +6,25 @@ import numpy as np
 import pyvista as pv
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QCursor
+from PySide6.QtOpenGLWidgets import QOpenGLWidget
 from PySide6.QtWidgets import QToolTip, QWidget
 from pyvistaqt import QtInteractor
 from vtkmodules.vtkRenderingCore import vtkPropPicker
 
 from viewer.colors import BACKGROUND
+from viewer.static_layer import StaticLayer
 
 _CLICK_SLOP = 4  # pixels the mouse may move between press and release for a click
 SETTLE_MS = 500  # after a quick (not anti-aliased) frame, the anti-aliased one follows once this long is quiet
 
 
 class View3D(QtInteractor):
-    """Base of the point and part views. ``actor_clicked``/``actor_hovered`` carry the picked actor's name."""
+    """Base of the point and part views. ``actor_clicked``/``actor_hovered`` carry the picked actor's name;
+    ``frame_rendered`` fires when :meth:`render_quick` has rendered, before the frame is put on the display."""
 
     actor_clicked = Signal(str)
     actor_hovered = Signal(str)
+    frame_rendered = Signal()
 
     def __init__(self, parent=None) -> None:
         # No periodic re-render timer: every change renders once itself, and VTK renders on interaction.
@@ -43,7 +47,9 @@ class View3D(QtInteractor):
         self.iren.add_observer("MouseMoveEvent", lambda *_: self._hover_timer.start())
         self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
         self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
-        self.renderer.AddObserver("StartEvent", lambda *_: self._clip_to_linked())
+        self.layers = StaticLayer(self.renderer, self.render_window)
+        self.renderer.AddObserver("StartEvent", lambda *_: self._on_render_start())
+        self.renderer.AddObserver("EndEvent", lambda *_: self.layers.end())
 
     # camera
     up_axis = "y"  # which axis the views show as up: scripts are Y-up, scans are often Z-up
@@ -94,20 +100,42 @@ class View3D(QtInteractor):
         if bounds is not None:
             self.renderer.ResetCameraClippingRange(*bounds)
 
+    def _on_render_start(self) -> None:
+        if not self.layers.building:  # the image of the unchanged props is drawn with the frame's clipping range
+            self._clip_to_linked()
+        self.layers.begin()
+
     def _render_linked(self) -> None:
         if self._linked is not None:
             self._linked.render()
 
     def render_quick(self) -> None:
-        """Render now without anti-aliasing, and with it once nothing changed for ``SETTLE_MS``: on a software
-        renderer FXAA is about a third of a frame, so an edit's new pixels come that much sooner."""
+        """Render what changed now and put it on the display at once; anti-aliased once nothing changed for
+        ``SETTLE_MS``.
+
+        On a software renderer FXAA is about a third of a frame, and the frame's cost goes with the triangles
+        drawn: the props that did not change come from an image of them (``viewer.static_layer``), drawn once
+        after a change to other props. The frame is composed and swapped here, not in a later paint event, which
+        would first paint every other widget the result touched (status bar, part list)."""
         self.renderer.SetUseFXAA(False)
+        self._clip_to_linked()
+        self.layers.prepare(self.render)
         self.render()
+        self.frame_rendered.emit()
+        if self.isVisible():
+            QOpenGLWidget.repaint(self)  # the frame is fresh: the paint only blits it (not pyvistaqt's repaint)
         self._settle_timer.start()
 
     def _settle(self) -> None:
         self.renderer.SetUseFXAA(True)
         self.render()
+
+    def _cleanup_context(self) -> None:
+        """Before the GL context goes: the kept image's framebuffer first, with the context current."""
+        if self._ctx is not None and self._surface is not None:
+            self._ctx.makeCurrent(self._surface)
+            self.layers.forget()
+        super()._cleanup_context()
 
     # picking
     def register_pickable(self, actor, name: str) -> None:
