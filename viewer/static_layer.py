@@ -19,8 +19,9 @@ from __future__ import annotations
 from typing import Any
 
 from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonDataModel import vtkDataSet
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
-from vtkmodules.vtkRenderingCore import vtkProp3D, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLFramebufferObject, vtkOpenGLRenderWindow
 
 GL_COLOR_BUFFER_BIT = 0x4000
@@ -37,25 +38,25 @@ def _key(prop: Any) -> str:
 
 
 def _cells(prop: Any) -> int:
-    mapper = prop.GetMapper() if hasattr(prop, "GetMapper") else None
-    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
-    return data.GetNumberOfCells() if data is not None and hasattr(data, "GetNumberOfCells") else 0
+    data = prop.GetMapper().GetInputDataObject(0, 0)
+    return data.GetNumberOfCells() if isinstance(data, vtkDataSet) else 0
 
 
 def _cacheable(prop: Any) -> bool:
-    """A 3D prop whose mapper draws a data set given to it (not a pipeline's output): its image can be kept."""
-    if not isinstance(prop, vtkProp3D) or not hasattr(prop, "GetMapper") or prop.GetMapper() is None:
+    """An actor whose mapper draws a data set given to it (not a pipeline's output): its image can be kept."""
+    if not isinstance(prop, vtkActor) or prop.GetMapper() is None:
         return False
     mapper = prop.GetMapper()
     return mapper.GetNumberOfInputConnections(0) == 0 or isinstance(mapper.GetInputAlgorithm(), vtkTrivialProducer)
 
 
 def _signature(prop: Any) -> tuple:
-    """What the prop's pixels depend on besides the camera: its own, its mapper's and its data's modification
+    """What the actor's pixels depend on besides the camera: its own, its mapper's and its data's modification
     times (a property, a colour map, moved points all count) and its visibility."""
     mapper = prop.GetMapper()
-    data = mapper.GetInputDataObject(0, 0)
-    return prop.GetMTime(), prop.GetVisibility(), mapper.GetMTime(), data.GetMTime() if data is not None else 0
+    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+    return (prop.GetMTime(), prop.GetVisibility(), mapper.GetMTime() if mapper is not None else 0,
+            data.GetMTime() if data is not None else 0)
 
 
 class StaticLayer:
@@ -69,10 +70,11 @@ class StaticLayer:
         self._fbo: vtkOpenGLFramebufferObject | None = None
         self._image: dict[str, tuple] = {}  # the props in the image -> their signatures when it was drawn
         self._scene: tuple | None = None  # camera, lights, window and renderer settings of the image
-        self._last: dict[str, tuple] = {}  # the cacheable props' signatures at the end of the last frame
+        self._last: dict[str, tuple] = {}  # the actors' signatures at the end of the last frame
         self._hidden: list[Any] = []  # the image's props, hidden while this frame draws the rest
         self.building = False
         self.split_frames = 0  # frames drawn from the image plus the changed props (for tests and benchmarks)
+        self.images_drawn = 0
 
     def _props(self) -> list[Any]:
         props = self.renderer.GetViewProps()
@@ -114,6 +116,7 @@ class StaticLayer:
         for prop in live:
             prop.SetVisibility(False)
         self.building = True
+        self.images_drawn += 1
         try:
             render()
         finally:
@@ -152,7 +155,7 @@ class StaticLayer:
                 prop.SetVisibility(True)
             self._image.update({_key(p): _signature(p) for p in self._hidden})  # showing them touched them
             self._hidden = []
-        self._last = {_key(p): _signature(p) for p in self._props() if _cacheable(p)}
+        self._last = {_key(p): _signature(p) for p in self._props() if isinstance(p, vtkActor)}
 
     def forget(self) -> None:
         """Drop the image (its GL resources with it): before the GL context goes."""
