@@ -71,8 +71,11 @@ class StaticLayer:
         self._image: dict[str, tuple] = {}  # the props in the image -> their signatures when it was drawn
         self._scene: tuple | None = None  # camera, lights, window and renderer settings of the image
         self._last: dict[str, tuple] = {}  # the actors' signatures at the end of the last frame
+        # The actors' data sets, held: VTK then hands back the same Python objects when asked for them, where
+        # pyvista would build (and tear down) a wrapper of its own on every look-up, most of a check's time.
+        self._data: dict[str, Any] = {}
         self._hidden: list[Any] = []  # the image's props, hidden while this frame draws the rest
-        self.building = False
+        self._building = False
         self.split_frames = 0  # frames drawn from the image plus the changed props (for tests and benchmarks)
         self.images_drawn = 0
 
@@ -115,12 +118,12 @@ class StaticLayer:
             return
         for prop in live:
             prop.SetVisibility(False)
-        self.building = True
+        self._building = True
         self.images_drawn += 1
         try:
             render()
         finally:
-            self.building = False
+            self._building = False
             for prop in live:
                 prop.SetVisibility(True)
             self._image = {_key(p): _signature(p) for p in kept}
@@ -128,7 +131,7 @@ class StaticLayer:
     # the renderer's start and end
     def begin(self) -> None:
         """Start of the renderer's frame: restore the image and hide its props when it is valid."""
-        if self.building or self.renderer.GetSelector() is not None:
+        if self._building or self.renderer.GetSelector() is not None:
             return
         props = self._props()
         if not self._image_valid(props):
@@ -144,7 +147,7 @@ class StaticLayer:
 
     def end(self) -> None:
         """End of the renderer's frame: keep the image when one was drawn, show the hidden props again."""
-        if self.building:
+        if self._building:
             self._ensure_fbo()
             self._copy(to_frame=False)
             self._scene = self._scene_key()
@@ -155,7 +158,9 @@ class StaticLayer:
                 prop.SetVisibility(True)
             self._image.update({_key(p): _signature(p) for p in self._hidden})  # showing them touched them
             self._hidden = []
-        self._last = {_key(p): _signature(p) for p in self._props() if isinstance(p, vtkActor)}
+        actors = [p for p in self._props() if isinstance(p, vtkActor)]
+        self._last = {_key(p): _signature(p) for p in actors}
+        self._data = {_key(p): p.GetMapper().GetInputDataObject(0, 0) for p in actors if p.GetMapper() is not None}
 
     def forget(self) -> None:
         """Drop the image (its GL resources with it): before the GL context goes."""

@@ -48,6 +48,7 @@ class View3D(QtInteractor):
         self.iren.add_observer("EndInteractionEvent", lambda *_: self._render_linked())
         self.iren.add_observer("InteractionEvent", lambda *_: self._render_linked())
         self.layers = StaticLayer(self.renderer, self.render_window)
+        self._clipped = False  # the clipping range is set for the frame being drawn
         self.renderer.AddObserver("StartEvent", lambda *_: self._on_render_start())
         self.renderer.AddObserver("EndEvent", lambda *_: self.layers.end())
 
@@ -101,7 +102,7 @@ class View3D(QtInteractor):
             self.renderer.ResetCameraClippingRange(*bounds)
 
     def _on_render_start(self) -> None:
-        if not self.layers.building:  # the image of the unchanged props is drawn with the frame's clipping range
+        if not self._clipped:
             self._clip_to_linked()
         self.layers.begin()
 
@@ -118,9 +119,13 @@ class View3D(QtInteractor):
         after a change to other props. The frame is composed and swapped here, not in a later paint event, which
         would first paint every other widget the result touched (status bar, part list)."""
         self.renderer.SetUseFXAA(False)
-        self._clip_to_linked()
-        self.layers.prepare(self.render)
-        self.render()
+        self._clip_to_linked()  # once, for the frame and for an image of the unchanged props drawn before it
+        self._clipped = True
+        try:
+            self.layers.prepare(self.render)
+            self.render()
+        finally:
+            self._clipped = False
         self.frame_rendered.emit()
         if self.isVisible():
             QOpenGLWidget.repaint(self)  # the frame is fresh: the paint only blits it (not pyvistaqt's repaint)
