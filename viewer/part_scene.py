@@ -20,7 +20,7 @@ class _Outline:
     Which triangles share an edge is worked out once per triangulation (a number edit moves the points and keeps
     the triangles); which side each triangle faces, on each change of the camera or the points. VTK's silhouette
     filter rebuilt its edge table whenever the camera was touched, every frame: 15 ms of CPU per frame for the
-    armchair's 20,028-triangle armrest; this takes about 1 ms."""
+    armchair's 20,028-triangle armrest, against about 7 ms here (the faces' sides, the lines and drawing them)."""
 
     def __init__(self, renderer) -> None:
         self.renderer = renderer
