@@ -16,6 +16,7 @@ translucent prop in it is never split.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
@@ -101,7 +102,7 @@ class StaticLayer:
         return all(k in current and _signature(current[k]) == sig for k, sig in self._image.items())
 
     # the frame after a change
-    def prepare(self, render: Any) -> None:
+    def prepare(self, render: Callable[[], None]) -> None:
         """Before a frame that may follow a change: when the props that changed since the last frame are a small
         part of the scene and the image does not hold them as they are now, draw the image anew without them
         (``render()`` draws a frame; the image is kept from the renderer's end)."""
