@@ -7,8 +7,11 @@ import numpy as np
 import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
-from inference.reconstruct.families import revolution
+from inference.metrics import point_to_mesh_distance
+from inference.pointcloud import sample_surface
+from inference.reconstruct.families import bezier_profile, revolution
 from inference.synthesis.codegen import N, PartCalls, call
+from shape_api.program import HEADER
 
 # Measured (benchmarks/proposers.py, seeds 0-3): IoU 0.62-0.87, CD 3.9e-4-6.8e-4 (thin walls make the 32³ IoU
 # move a lot; the CD sits near the sampling floor).
@@ -95,3 +98,86 @@ def test_a_handle_does_not_pull_the_axis_off_the_body(executor):
     assert abs(float(axis[1])) > np.cos(np.radians(1))
     off = origin - origin[1] * axis / axis[1]  # where the axis crosses y = 0
     assert np.hypot(off[0], off[2]) < 0.005
+
+
+# A vase-like wall: a flat bottom from the axis (VECTOR corners), then smooth (AUTO) to an open rim.
+WALL_KNOTS = np.array([[0.0, 0.0], [0.25, 0.0], [0.34, 0.3], [0.16, 0.7], [0.22, 0.95]])
+WALL_CODES = [1, 1, 1, 1, 0, 0, 0, 0, 0, 0]
+
+
+def _wall_points(knots: np.ndarray, codes: list[int], thickness: float, n: int, rng: np.random.Generator):
+    """(radius, height) points on both faces of the wall ``bezier_rotation`` makes of the profile: the curve
+    and its offset to the right (the side solidify grows to), with a little noise."""
+    line = bezier_profile.sample(knots, codes)
+    seg = np.diff(line, axis=0)
+    pick = rng.choice(len(seg), n, p=np.linalg.norm(seg, axis=1) / np.linalg.norm(seg, axis=1).sum())
+    on = line[pick] + rng.random((n, 1)) * seg[pick]
+    unit = seg[pick] / np.linalg.norm(seg[pick], axis=1, keepdims=True)
+    right = np.stack([unit[:, 1], -unit[:, 0]], axis=1)
+    face = rng.random(n) < 0.5
+    return on + face[:, None] * thickness * right + rng.normal(0, 2e-4, (n, 2))
+
+
+def test_bezier_stand_in_is_the_executed_profile(executor):
+    """The numpy profile (AUTO, VECTOR and mixed knots) is the one Blender revolves: every vertex of the
+    executed surface lies on it (to the 2.7e-4 by which Blender's Bezier circle path is not round)."""
+    codes = [1, 1, 1, 0, 0, 0, 1, 1, 0, 0]
+    knots = np.array([[0.0, 0.0], [0.5, 0.0], [0.6, 0.5], [0.3, 0.8], [0.35, 1.0]])
+    code = (f"{HEADER}\ncreate_curve(name='c', control_points={np.c_[knots, np.zeros(5)].tolist()}, "
+            f"handle_type={codes})\nbezier_rotation(name='p', profile_name='c', rotation=[1, 0, 0, 0])\n")
+    result = executor.run(code)
+    assert result.ok, result.error
+    v = np.asarray(result.parts["p"].vertices, dtype=float)
+    rz = np.stack([np.hypot(v[:, 0], v[:, 1]), v[:, 2]], axis=1)
+    assert np.abs(bezier_profile.wall_residual(rz, knots, codes, 0.0)).max() < 5e-4
+    # and a thickness is a wall to the profile's right
+    code = code.replace("rotation=[1, 0, 0, 0])", "rotation=[1, 0, 0, 0], thickness=0.05)")
+    v = np.asarray(executor.run(code).parts["p"].vertices, dtype=float)
+    rz = np.stack([np.hypot(v[:, 0], v[:, 1]), v[:, 2]], axis=1)
+    assert np.quantile(bezier_profile.wall_residual(rz, knots, codes, 0.05), 0.95) < 2e-3
+
+
+def test_profile_fit_recovers_knots_and_wall_thickness():
+    """From knots 0.02 off and a wall 40 % too thick, the fit puts the knots back within 0.004 and the
+    thickness within 5 %."""
+    rng = np.random.default_rng(0)
+    hr = _wall_points(WALL_KNOTS, WALL_CODES, 0.012, 3000, rng)
+    start = WALL_KNOTS + rng.uniform(-0.02, 0.02, WALL_KNOTS.shape) * (WALL_KNOTS[:, :1] > 0)
+    fitted = bezier_profile.fit(hr, start, WALL_CODES, 0.012 * 1.4, 0.003, rng)
+    assert np.abs(fitted.knots - WALL_KNOTS).max() < 4e-3
+    assert abs(fitted.thickness - 0.012) < 0.05 * 0.012
+    assert fitted.knots[0, 0] == 0.0  # the knot on the axis stays there
+    assert fitted.miss < 1e-3
+
+
+def test_a_false_corner_is_made_smooth():
+    """A VECTOR knot on a smooth bend (as a few-knot polyline suggests) becomes AUTO, and the fit closes in."""
+    rng = np.random.default_rng(1)
+    hr = _wall_points(WALL_KNOTS, WALL_CODES, 0.01, 3000, rng)
+    cornered = list(WALL_CODES)
+    cornered[4:6] = [1, 1]
+    start = bezier_profile.fit(hr, WALL_KNOTS, cornered, 0.01, 0.003, rng)
+    smooth = bezier_profile.smoothed(hr, start, 0.003, rng)
+    assert smooth.codes[4:6] == [0, 0] and smooth.codes[2:4] == [1, 1]
+    assert smooth.miss < 0.5 * start.miss
+
+
+def test_thin_wall_thickness_and_profile(executor):
+    """A thin-walled bottle (wall 1 % of its height, as a glass bottle's): the best proposal's wall is within
+    10 % of the true thickness and its surface within a fifth of the wall of the true one."""
+    outline = [[0.0, 0.0, 0.0], [0.16, 0.0, 0.0], [0.16, 0.55, 0.0], [0.05, 0.8, 0.0], [0.045, 0.95, 0.0]]
+    part = PartCalls("bottle", [call("create_curve", name=N("curve"), control_points=outline,
+                                     handle_type=[1, 1, 1, 1, 0, 0, 0, 0, 0, 0]),
+                                call("bezier_rotation", name=N(), profile_name=N("curve"), location=[0.0, -0.45, 0.0],
+                                     rotation=[0.7071, -0.7071, 0.0, 0.0], thickness=0.01)])
+    gt = ground_truth(executor, part, normalise=False)
+    props = revolution.propose(gt.points, gt.normals, np.random.default_rng(0))
+    best = best_proposal(executor, gt, props)
+    assert best is not None
+    wall = float(best.proposal.code.split("thickness=")[1].split(")")[0])
+    assert abs(wall - 0.01) < 0.1 * 0.01
+    d = point_to_mesh_distance(sample_surface(best.vertices, best.faces, 2000, seed=0, normals=False)[0],
+                               gt.vertices, gt.faces)
+    assert np.median(d) < 0.2 * 0.01
+    # Measured: IoU 0.96 (0.95 unfitted), CD 2.2e-4 (the sampling floor); wall 0.0098.
+    assert best.iou > 0.9

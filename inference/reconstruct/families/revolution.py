@@ -9,6 +9,7 @@ import functools
 import numpy as np
 from scipy.spatial import cKDTree
 
+from inference.reconstruct.families import bezier_profile
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import frame_with_z, guarded, num, principal_axes, quat, vec
 from inference.reconstruct.families.skeleton import greedy_knots, ordered_curve
@@ -36,6 +37,7 @@ WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
 MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
 # below this (a handle's root beside the wall) are left out of the profile
 MIN_PROFILE = 20  # points a profile is fitted on
+FIT_SCALE = 0.003  # residual scale of the profile's least-squares fit (soft L1), relative to the size
 SOLID_WALL = 0.15  # a median distance across the wall above this (relative to the size): a solid, not a shell
 
 
@@ -229,14 +231,20 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         if curve[-1, 0] > 0:
             curve = np.vstack([curve, [0.0, curve[-1, 1]]])
     # The profile starts at its bottom: base the heights there.
-    base = origin + axis * float(curve[:, 1].min())
-    curve = curve - np.array([0.0, curve[:, 1].min()])
+    bottom = np.array([0.0, curve[:, 1].min()])
+    base = origin + axis * bottom[1]
+    curve = curve - bottom
     out = []
     for count in KNOTS:
         knots = curve[greedy_knots(curve, count)]
         codes = _knot_codes(knots, corners=True)
-        for side in ((0.0,) if solid else (1.0, -1.0)):
-            prof = _offset(knots, side * thickness / 2)
-            out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
-                                f"{count} knots, wall {thickness:.3g} {'left' if side > 0 else 'right'}"))
+        # the wall grows to the right of the profile: the profile runs along the mid-line's left face
+        prof = _offset(knots, thickness / 2)
+        scale = FIT_SCALE * size
+        fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale,
+                                                                          rng), scale, rng)
+        out.append(Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
+                            f"{count} knots, wall {fitted.thickness:.3g} fitted, median miss {fitted.miss:.2g}"))
+        out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
+                            f"{count} knots, wall {thickness:.3g} as measured"))
     return out
