@@ -11,7 +11,7 @@ from inference.reconstruct import reconstruct
 from inference.reconstruct.inputs import prepare
 from inference.reconstruct.pools import make_pool
 from inference.reconstruct.scoring import merged_mesh
-from inference.reconstruct.whole import revolved_core
+from inference.reconstruct.whole import revolved_core, whole_revolution
 from shape_api.program import HEADER
 
 VASE = """\
@@ -118,3 +118,27 @@ def test_mug_is_a_revolved_body_and_a_handle(pool):
     vertices = merged_mesh(run.parts).vertices
     centre = (vertices.min(axis=0) + vertices.max(axis=0)) / 2
     assert abs(centre[0] + 0.137) < 0.01 and abs(centre[2]) < 0.01  # about the body's own axis
+
+
+LAMP = """\
+create_primitive(name='base', primitive_type='cylinder', location=[0.0, -0.491, 0.0], scale=[0.0691, 0.0691, 0.00857], \
+rotation=[0.707, -0.707, 0.0, 0.0])
+create_circle(name='circle_2', radius=0.00694, center='MEDIAN')
+create_curve(name='pole', profile_name='circle_2', control_points=[[0.0, -0.483, 0.0], [0.0, 0.445, 0.0]], \
+handle_type=[1, 1, 1, 1], thickness=0.0, fill_caps='both')
+create_curve(name='curve_3', control_points=[[0.131, 0.138, 0.0], [0.138, 0.0, 0.0]], handle_type=[1, 1, 1, 1])
+bezier_rotation(name='shade', profile_name='curve_3', location=[0.0, 0.362, 0.0], rotation=[0.707, -0.707, 0.0, 0.0], \
+thickness=0.00264)
+"""
+
+
+def test_a_floor_lamp_is_not_one_revolution(pool):
+    """A base, a pole and a shade about one axis: a profile traced through all three spans surface where
+    there are no points (under SURFACE_SHARE of it near them), so no whole revolution is kept; a vase's is."""
+    for code, kept in ((LAMP, False), (VASE, True)):
+        points, normals = _cloud(pool, code, 16384)
+        work = prepare(points, normals)
+        found = whole_revolution(work.points, work.normals, pool, 0, _spacing(work.points))
+        assert (found is not None) == kept
+        if kept:
+            assert found.share > 0.95

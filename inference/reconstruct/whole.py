@@ -34,6 +34,10 @@ TRIM_KEEP = 0.7  # share of the side-wall normal lines kept in each round of the
 MIN_CORE = 0.2  # share of the points a core needs to refine an axis on
 EXPLAIN_FAR = 4.0  # spacings from the executed surface within which a point is explained
 EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's points to be kept
+# ... and this share of its executed surface must lie as near the points: a profile traced through a lamp's
+# shade, pole and base at once spans a cone where there are no points (measured on training objects: vessels
+# 0.975-1.0, lamps 0.41-0.87)
+SURFACE_SHARE = 0.93
 SURFACE_SAMPLES = 8192
 
 
@@ -166,7 +170,8 @@ def _covered(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, cell: flo
 
 def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, spacing: float) -> Whole | None:
     """The executed revolution of the object's revolved core that explains at least EXPLAINED_SHARE of
-    ``points`` (within EXPLAIN_FAR ``spacing`` of its surface), or None. (Explaining its core alone is not
+    ``points`` (within EXPLAIN_FAR ``spacing`` of its surface) and whose surface lies that near them for
+    SURFACE_SHARE of it, or None. (Explaining its core alone is not
     enough: a floor lamp's shade and pole about one axis leave a tripod the revolution must not own.)"""
     core = revolved_core(points, normals, spacing)
     if core is None:
@@ -184,5 +189,8 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     explained = np.flatnonzero(dist <= EXPLAIN_FAR * spacing)
     share = len(explained) / len(points)
     if share < EXPLAINED_SHARE:
+        return None
+    seen, _ = cKDTree(points).query(samples)
+    if np.mean(seen <= EXPLAIN_FAR * spacing) < SURFACE_SHARE:
         return None
     return Whole(explained, best.code, best.cd, share)
