@@ -39,6 +39,9 @@ EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's
 # 0.975-1.0, lamps 0.41-0.87)
 SURFACE_SHARE = 0.93
 SURFACE_SAMPLES = 8192
+# points the proposals are told apart on: the fitted profiles differ by less than the sampling floor of
+# the per-part scorer's 1,024
+SCORE_POINTS = 8192
 
 
 @dataclass
@@ -179,7 +182,7 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     proposals = revolution.propose(points[core], normals[core], np.random.default_rng(seed), max_asymmetry=np.inf)
     if not proposals:
         return None
-    scorer = Scorer(points[core], pool, seed=seed)
+    scorer = Scorer(points[core], pool, seed=seed, n=SCORE_POINTS)
     runs = [s for s in scorer.run([p.code for p in proposals]) if s.mesh is not None]
     if not runs:
         return None

@@ -20,8 +20,9 @@ RESOLUTION = 12  # Blender's parameter steps per Bezier segment of a new curve (
 AUTO_LENGTH = 2.5614  # Blender's AUTO handle length divisor (calchandleNurb_intern)
 AUTO_CLAMP = 5.0  # ... and its bound on the ratio of the two neighbour distances
 VECTOR = 1
-FIT_POINTS = 1200
-ROUNDS = 25  # Levenberg-Marquardt rounds
+FIT_POINTS = 700
+ROUNDS = 20  # Levenberg-Marquardt rounds
+SMOOTH_ROUNDS = 8  # ... of each refit with a corner made smooth (from the fitted knots)
 DAMPING = 1e-3
 DAMPING_TRIES = 6
 STEP = 1e-5  # finite-difference step of the curve's derivative in its knots, relative to the size
@@ -121,7 +122,7 @@ class Fitted:
 
 
 def fit(hr: np.ndarray, knots: np.ndarray, codes: list[int], thickness: float, scale: float,
-        rng: np.random.Generator) -> Fitted:
+        rng: np.random.Generator, rounds: int = ROUNDS) -> Fitted:
     """Knots (those on the axis stay on it) and thickness (a shell's; 0 stays 0) that bring the executed wall
     onto the (radius, height) points ``hr`` and keep it near them: Levenberg-Marquardt on each point's
     distance to its nearer wall face and, both ways like the Chamfer distance, on each curve sample's distance
@@ -174,7 +175,7 @@ def fit(hr: np.ndarray, knots: np.ndarray, codes: list[int], thickness: float, s
     x = np.concatenate([knots[free, 0], knots[:, 1], [thickness] if shell else []])
     r, state = residual(x)
     now, damping = cost(r), DAMPING
-    for _ in range(ROUNDS):
+    for _ in range(rounds):
         jac = jacobian(x, state)
         weight = np.where(np.abs(r) < scale, 1.0, scale / np.maximum(np.abs(r), 1e-18))
         a = jac.T @ (weight[:, None] * jac)
@@ -207,7 +208,7 @@ def smoothed(hr: np.ndarray, start: Fitted, scale: float, rng: np.random.Generat
             continue
         codes = list(best.codes)
         codes[2 * i:2 * i + 2] = [0, 0]
-        trial = fit(hr, best.knots, codes, best.thickness, scale, rng)
+        trial = fit(hr, best.knots, codes, best.thickness, scale, rng, SMOOTH_ROUNDS)
         if trial.cost < SMOOTHER * best.cost:
             best = trial
     return best

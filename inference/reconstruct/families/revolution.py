@@ -1,6 +1,7 @@
 """Surfaces of revolution -> ``bezier_rotation``: the axis (normal lines meet it; PCA axes through the centroid
 as alternatives, the most rotationally symmetric wins), the (radius, height) profile as an ordered curve with
-few knots, and the wall thickness of shells (bowls, vases) or a closed profile for solids."""
+few knots, and the wall thickness of shells (bowls, vases) or a closed profile for solids; then the knots and
+the thickness least-squares fitted to the points (``bezier_profile``), so the executed wall lies on them."""
 
 from __future__ import annotations
 
@@ -31,7 +32,7 @@ AXIS_SNAP = 0.2       # an end of the profile this close to the axis (relative t
 AXIS_REACH = 0.08     # ... when the points at its height come this close to the axis
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
-KNOTS = (5, 9)
+KNOTS = (5, 7, 9)
 WALL_NEIGHBOURS = 16  # opposite-facing neighbours searched for the point across the wall
 WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
 MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
@@ -186,9 +187,10 @@ def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.nd
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
             max_asymmetry: float = MAX_ASYMMETRY) -> list[Proposal]:
-    """``bezier_rotation`` proposals (two knot counts, wall offset inwards/outwards) or [] when the points are
-    not rotationally symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the
-    caller verifies the symmetry itself)."""
+    """``bezier_rotation`` proposals (one per knot count in KNOTS, the knots and the wall thickness fitted to
+    the points through the numpy stand-in of the executed profile) or [] when the points are not rotationally
+    symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the caller verifies
+    the symmetry itself)."""
     return guarded(functools.partial(_fit, max_asymmetry=max_asymmetry), points, normals, rng, MAX_POINTS)
 
 
@@ -245,6 +247,4 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
                                                                           rng), scale, rng)
         out.append(Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
                             f"{count} knots, wall {fitted.thickness:.3g} fitted, median miss {fitted.miss:.2g}"))
-        out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
-                            f"{count} knots, wall {thickness:.3g} as measured"))
     return out
