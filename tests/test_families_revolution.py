@@ -138,13 +138,17 @@ def test_bezier_stand_in_is_the_executed_profile(executor):
 
 
 def test_profile_fit_recovers_knots_and_wall_thickness():
-    """From knots 0.02 off and a wall 40 % too thick, the fit puts the knots back within 0.004 and the
-    thickness within 5 %."""
+    """From knots 0.02 off and a wall 40 % too thick, the fit puts the curve back within 0.002 of the true one
+    (a smooth knot may slide along it; the rim's end within 0.006) and the thickness within 5 %."""
     rng = np.random.default_rng(0)
     hr = _wall_points(WALL_KNOTS, WALL_CODES, 0.012, 3000, rng)
     start = WALL_KNOTS + rng.uniform(-0.02, 0.02, WALL_KNOTS.shape) * (WALL_KNOTS[:, :1] > 0)
-    fitted = bezier_profile.fit(hr, start, WALL_CODES, 0.012 * 1.4, 0.003, rng)
-    assert np.abs(fitted.knots - WALL_KNOTS).max() < 4e-3
+    fitted = bezier_profile.fit(hr, start, WALL_CODES, 0.012 * 1.4, 0.003)
+    true, found = bezier_profile.sample(WALL_KNOTS, WALL_CODES), bezier_profile.sample(fitted.knots, WALL_CODES)
+    assert bezier_profile.wall_residual(true, fitted.knots, WALL_CODES, 0.0).max() < 2e-3
+    back = bezier_profile.wall_residual(found, WALL_KNOTS, WALL_CODES, 0.0)
+    # measured: 90 % within 1e-3, the rim's end 4.5e-3 past the true one (a rim's few points hold it loosely)
+    assert np.quantile(back, 0.9) < 1.5e-3 and back.max() < 6e-3
     assert abs(fitted.thickness - 0.012) < 0.05 * 0.012
     assert fitted.knots[0, 0] == 0.0  # the knot on the axis stays there
     assert fitted.miss < 1e-3
@@ -156,8 +160,8 @@ def test_a_false_corner_is_made_smooth():
     hr = _wall_points(WALL_KNOTS, WALL_CODES, 0.01, 3000, rng)
     cornered = list(WALL_CODES)
     cornered[4:6] = [1, 1]
-    start = bezier_profile.fit(hr, WALL_KNOTS, cornered, 0.01, 0.003, rng)
-    smooth = bezier_profile.smoothed(hr, start, 0.003, rng)
+    start = bezier_profile.fit(hr, WALL_KNOTS, cornered, 0.01, 0.003)
+    smooth = bezier_profile.smoothed(hr, start, 0.003)
     assert smooth.codes[4:6] == [0, 0] and smooth.codes[2:4] == [1, 1]
     assert smooth.miss < 0.5 * start.miss
 

@@ -122,14 +122,15 @@ class Fitted:
 
 
 def fit(hr: np.ndarray, knots: np.ndarray, codes: list[int], thickness: float, scale: float,
-        rng: np.random.Generator, rounds: int = ROUNDS) -> Fitted:
+        rounds: int = ROUNDS) -> Fitted:
     """Knots (those on the axis stay on it) and thickness (a shell's; 0 stays 0) that bring the executed wall
     onto the (radius, height) points ``hr`` and keep it near them: Levenberg-Marquardt on each point's
     distance to its nearer wall face and, both ways like the Chamfer distance, on each curve sample's distance
     to its nearest point beyond ``scale`` (weighted by the arc length it stands for; without it an end may run
     on past the points); the feet found again every round, Huber weights at ``scale`` (the points' spread) so a stray
     point does not pull the curve."""
-    q = hr[rng.choice(len(hr), min(FIT_POINTS, len(hr)), replace=False)]
+    # evenly through the points (no random draw: the proposers after this one see the caller's stream as it was)
+    q = hr[np.unique(np.linspace(0, len(hr) - 1, min(FIT_POINTS, len(hr))).astype(int))]
     tree = cKDTree(q)
     free = knots[:, 0] > 0  # a knot on the axis keeps its zero radius
     shell = thickness > 0
@@ -198,7 +199,7 @@ def fit(hr: np.ndarray, knots: np.ndarray, codes: list[int], thickness: float, s
                   float(np.median(np.abs(r[:len(q)]))), now)
 
 
-def smoothed(hr: np.ndarray, start: Fitted, scale: float, rng: np.random.Generator) -> Fitted:
+def smoothed(hr: np.ndarray, start: Fitted, scale: float) -> Fitted:
     """``start`` with each inner corner (VECTOR knot) made smooth (AUTO) and refitted where that lowers the
     fit's cost by SMOOTHER: a polyline through few knots turns sharply at every knot, so the corners found
     on it are often bends of a smooth wall."""
@@ -208,7 +209,7 @@ def smoothed(hr: np.ndarray, start: Fitted, scale: float, rng: np.random.Generat
             continue
         codes = list(best.codes)
         codes[2 * i:2 * i + 2] = [0, 0]
-        trial = fit(hr, best.knots, codes, best.thickness, scale, rng, SMOOTH_ROUNDS)
+        trial = fit(hr, best.knots, codes, best.thickness, scale, SMOOTH_ROUNDS)
         if trial.cost < SMOOTHER * best.cost:
             best = trial
     return best

@@ -243,8 +243,8 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         # the wall grows to the right of the profile: the profile runs along the mid-line's left face
         prof = _offset(knots, thickness / 2)
         scale = FIT_SCALE * size
-        fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale,
-                                                                          rng), scale, rng)
+        fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
+                                         scale)
         out.append(Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
                             f"{count} knots, wall {fitted.thickness:.3g} fitted, median miss {fitted.miss:.2g}"))
     return out
