@@ -185,3 +185,11 @@ def test_thin_wall_thickness_and_profile(executor):
     assert np.median(d) < 0.2 * 0.01
     # Measured: IoU 0.96 (0.95 unfitted), CD 2.2e-4 (the sampling floor); wall 0.0098.
     assert best.iou > 0.9
+
+
+def test_a_hooked_profile_folds():
+    """A rim end hooked back along the wall (turning more than FOLD) is a fold; a square corner is not."""
+    hooked = np.array([[0.0, 0.24], [0.38, 0.2], [0.49, 0.1], [0.5, -0.046], [0.46, 0.019]])
+    assert bezier_profile.folds(hooked, [1, 1, 0, 0, 0, 0, 1, 1, 1, 1])
+    assert not bezier_profile.folds(np.array([[0.0, 0.0], [0.5, 0.0], [0.5, 1.0]]), [1] * 6)
+    assert not bezier_profile.folds(WALL_KNOTS, WALL_CODES)

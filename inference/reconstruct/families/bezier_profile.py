@@ -29,6 +29,7 @@ STEP = 1e-5  # finite-difference step of the curve's derivative in its knots, re
 REVERSE = 0.5  # weight of the curve-to-points term against the points-to-wall one
 TOLERANCE = 1e-6  # a round that moves no knot further than this (relative to the size) ends the fit
 SMOOTHER = 0.95  # a corner made smooth must lower the fit's cost at least this much
+FOLD = np.radians(120)
 MIN_THICKNESS = 1e-4  # relative to the profile's size
 
 
@@ -102,6 +103,15 @@ def _wall(q: np.ndarray, line: np.ndarray, thickness: float) -> tuple[np.ndarray
         s[past], residual[past] = across, gap
         u[past] = miss / np.maximum(gap, 1e-12)[:, None]
     return residual, j, w, u, s, n
+
+
+def folds(knots: np.ndarray, codes: list[int]) -> bool:
+    """Whether the profile turns back on itself somewhere (a hairpin: consecutive steps more than FOLD apart),
+    as a fit that hooks a rim's loosely held end back along the wall does; a wall does not."""
+    step = np.diff(sample(knots, codes), axis=0)
+    step = step[np.linalg.norm(step, axis=1) > 1e-12]
+    unit = step / np.linalg.norm(step, axis=1, keepdims=True)
+    return bool(np.any(np.einsum("ij,ij->i", unit[:-1], unit[1:]) < np.cos(FOLD)))
 
 
 def wall_residual(q: np.ndarray, knots: np.ndarray, codes: list[int], thickness: float) -> np.ndarray:

@@ -245,6 +245,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         scale = FIT_SCALE * size
         fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
                                          scale)
+        if bezier_profile.folds(fitted.knots, fitted.codes) and not bezier_profile.folds(prof, codes):
+            # the fit hooked an end back along the wall: the profile as traced stands
+            out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
+                                f"{count} knots, wall {thickness:.3g} as measured"))
+            continue
         out.append(Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
                             f"{count} knots, wall {fitted.thickness:.3g} fitted, median miss {fitted.miss:.2g}"))
     return out
