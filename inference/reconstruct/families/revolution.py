@@ -246,10 +246,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
                                          scale)
         if bezier_profile.folds(fitted.knots, fitted.codes) and not bezier_profile.folds(prof, codes):
-            # the fit hooked an end back along the wall: the profile as traced stands
-            out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
-                                f"{count} knots, wall {thickness:.3g} as measured"))
-            continue
-        out.append(Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
-                            f"{count} knots, wall {fitted.thickness:.3g} fitted, median miss {fitted.miss:.2g}"))
-    return out
+            fitted = bezier_profile.Fitted(prof, codes, thickness, np.inf, np.inf)  # the profile as traced stands
+        out.append((bezier_profile.folds(fitted.knots, fitted.codes),
+                    Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
+                             f"{count} knots, wall {fitted.thickness:.3g} "
+                             + ("as traced" if np.isinf(fitted.miss) else f"fitted, median miss {fitted.miss:.2g}"))))
+    # A profile folding back on itself (a rim's loosely held end hooked back along the wall, as traced or as
+    # fitted) is proposed only when every knot count's does.
+    return [p for folded, p in out if not folded] or [p for _, p in out]
