@@ -193,3 +193,13 @@ def test_a_hooked_profile_folds():
     assert bezier_profile.folds(hooked, [1, 1, 0, 0, 0, 0, 1, 1, 1, 1])
     assert not bezier_profile.folds(np.array([[0.0, 0.0], [0.5, 0.0], [0.5, 1.0]]), [1] * 6)
     assert not bezier_profile.folds(WALL_KNOTS, WALL_CODES)
+
+
+def test_a_traced_hook_is_cut_off():
+    """A traced mid-line whose last few points turn back along the wall ends at the turn; a bend well inside
+    the curve (a vase's neck) stays."""
+    t = np.linspace(0, 1, 80)
+    curve = np.stack([0.3 + 0.1 * np.sin(4 * t), t], axis=1)
+    hooked = np.vstack([curve, curve[-1] + [[-0.005, -0.01], [-0.01, -0.02], [-0.015, -0.03]]])
+    assert np.array_equal(revolution._unhooked(hooked), curve)
+    assert np.array_equal(revolution._unhooked(curve), curve)

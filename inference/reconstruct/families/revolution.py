@@ -33,6 +33,7 @@ AXIS_REACH = 0.08     # ... when the points at its height come this close to the
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
 KNOTS = (5, 7, 9)
+HOOK = 0.15  # share of the traced curve's length at either end within which a turn back is cut off
 WALL_NEIGHBOURS = 16  # opposite-facing neighbours searched for the point across the wall
 WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
 MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
@@ -156,6 +157,18 @@ def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return dist, mid
 
 
+def _unhooked(curve: np.ndarray) -> np.ndarray:
+    """The traced curve without a hook at either end: where, within HOOK of its length from an end, it turns
+    back on itself (a thick rim's mid-points trace a short way back along the wall), it ends at the turn."""
+    step = np.diff(curve, axis=0)
+    unit = step / np.maximum(np.linalg.norm(step, axis=1, keepdims=True), 1e-12)
+    turns = np.flatnonzero(np.einsum("ij,ij->i", unit[:-1], unit[1:]) < np.cos(bezier_profile.FOLD)) + 1
+    reach = max(2, int(HOOK * len(curve)))
+    low = turns[turns <= reach]
+    high = turns[turns >= len(curve) - 1 - reach]
+    return curve[(low.max() if len(low) else 0):(high.min() + 1 if len(high) else len(curve))]
+
+
 def _knot_codes(c: np.ndarray, corners: bool) -> list[int]:
     codes = []
     for i in range(len(c)):
@@ -232,6 +245,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
             curve = np.vstack([[0.0, curve[0, 1]], curve])
         if curve[-1, 0] > 0:
             curve = np.vstack([curve, [0.0, curve[-1, 1]]])
+    curve = _unhooked(curve)
     # The profile starts at its bottom: base the heights there.
     bottom = np.array([0.0, curve[:, 1].min()])
     base = origin + axis * bottom[1]
