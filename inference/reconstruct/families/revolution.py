@@ -1,6 +1,7 @@
 """Surfaces of revolution -> ``bezier_rotation``: the axis (normal lines meet it; PCA axes through the centroid
 as alternatives, the most rotationally symmetric wins), the (radius, height) profile as an ordered curve with
-few knots, and the wall thickness of shells (bowls, vases) or a closed profile for solids."""
+few knots, and the wall thickness of shells (bowls, vases) or a closed profile for solids; then the knots and
+the thickness least-squares fitted to the points (``bezier_profile``), so the executed wall lies on them."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import functools
 import numpy as np
 from scipy.spatial import cKDTree
 
+from inference.reconstruct.families import bezier_profile
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import frame_with_z, guarded, num, principal_axes, quat, vec
 from inference.reconstruct.families.skeleton import greedy_knots, ordered_curve
@@ -30,12 +32,14 @@ AXIS_SNAP = 0.2       # an end of the profile this close to the axis (relative t
 AXIS_REACH = 0.08     # ... when the points at its height come this close to the axis
 AXIS_START = 0.12     # the profile starts at its lower end, or at the end this close to the axis
 CORNER = np.radians(35)  # turn at a knot above which it is a corner (VECTOR) rather than smooth (AUTO)
-KNOTS = (5, 9)
+KNOTS = (5, 7, 9)
+HOOK = 0.15  # share of the traced curve's length at either end within which a turn back is cut off
 WALL_NEIGHBOURS = 16  # opposite-facing neighbours searched for the point across the wall
 WALL_ACROSS = 0.7  # ... which must lie within 45° of the point's inward normal
 MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points whose normal's share there is
 # below this (a handle's root beside the wall) are left out of the profile
 MIN_PROFILE = 20  # points a profile is fitted on
+FIT_SCALE = 0.003  # residual scale of the profile's least-squares fit (soft L1), relative to the size
 SOLID_WALL = 0.15  # a median distance across the wall above this (relative to the size): a solid, not a shell
 
 
@@ -153,6 +157,18 @@ def _wall(hr: np.ndarray, n2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return dist, mid
 
 
+def _unhooked(curve: np.ndarray) -> np.ndarray:
+    """The traced curve without a hook at either end: where, within HOOK of its length from an end, it turns
+    back on itself (a thick rim's mid-points trace a short way back along the wall), it ends at the turn."""
+    step = np.diff(curve, axis=0)
+    unit = step / np.maximum(np.linalg.norm(step, axis=1, keepdims=True), 1e-12)
+    turns = np.flatnonzero(np.einsum("ij,ij->i", unit[:-1], unit[1:]) < np.cos(bezier_profile.FOLD)) + 1
+    reach = max(2, int(HOOK * len(curve)))
+    low = turns[turns <= reach]
+    high = turns[turns >= len(curve) - 1 - reach]
+    return curve[(low.max() if len(low) else 0):(high.min() + 1 if len(high) else len(curve))]
+
+
 def _knot_codes(c: np.ndarray, corners: bool) -> list[int]:
     codes = []
     for i in range(len(c)):
@@ -184,9 +200,10 @@ def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.nd
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
             max_asymmetry: float = MAX_ASYMMETRY) -> list[Proposal]:
-    """``bezier_rotation`` proposals (two knot counts, wall offset inwards/outwards) or [] when the points are
-    not rotationally symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the
-    caller verifies the symmetry itself)."""
+    """``bezier_rotation`` proposals (one per knot count in KNOTS, the knots and the wall thickness fitted to
+    the points through the numpy stand-in of the executed profile) or [] when the points are not rotationally
+    symmetric about any candidate axis (asymmetry above ``max_asymmetry``; ``inf`` where the caller verifies
+    the symmetry itself)."""
     return guarded(functools.partial(_fit, max_asymmetry=max_asymmetry), points, normals, rng, MAX_POINTS)
 
 
@@ -228,15 +245,26 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
             curve = np.vstack([[0.0, curve[0, 1]], curve])
         if curve[-1, 0] > 0:
             curve = np.vstack([curve, [0.0, curve[-1, 1]]])
+    curve = _unhooked(curve)
     # The profile starts at its bottom: base the heights there.
-    base = origin + axis * float(curve[:, 1].min())
-    curve = curve - np.array([0.0, curve[:, 1].min()])
+    bottom = np.array([0.0, curve[:, 1].min()])
+    base = origin + axis * bottom[1]
+    curve = curve - bottom
     out = []
     for count in KNOTS:
         knots = curve[greedy_knots(curve, count)]
         codes = _knot_codes(knots, corners=True)
-        for side in ((0.0,) if solid else (1.0, -1.0)):
-            prof = _offset(knots, side * thickness / 2)
-            out.append(Proposal(FAMILY, _code(prof, codes, base, axis, thickness),
-                                f"{count} knots, wall {thickness:.3g} {'left' if side > 0 else 'right'}"))
-    return out
+        # the wall grows to the right of the profile: the profile runs along the mid-line's left face
+        prof = _offset(knots, thickness / 2)
+        scale = FIT_SCALE * size
+        fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
+                                         scale)
+        if bezier_profile.folds(fitted.knots, fitted.codes) and not bezier_profile.folds(prof, codes):
+            fitted = bezier_profile.Fitted(prof, codes, thickness, np.inf, np.inf)  # the profile as traced stands
+        out.append((bezier_profile.folds(fitted.knots, fitted.codes),
+                    Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
+                             f"{count} knots, wall {fitted.thickness:.3g} "
+                             + ("as traced" if np.isinf(fitted.miss) else f"fitted, median miss {fitted.miss:.2g}"))))
+    # A profile folding back on itself (a rim's loosely held end hooked back along the wall, as traced or as
+    # fitted) is proposed only when every knot count's does.
+    return [p for folded, p in out if not folded] or [p for _, p in out]
