@@ -104,12 +104,18 @@ def propose_cylinder(points: np.ndarray, normals: np.ndarray | None, rng: np.ran
     return out
 
 
-def propose_sphere(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    sphere = fit_sphere(points)
+def _extreme_box(points: np.ndarray) -> Box:
+    """The minimum-volume oriented box with the points' extreme extents (a round shape's extremes are single
+    points: percentiles would cut them)."""
     axes = obb_axes(points)
     local = points @ axes.T
-    lo, hi = local.min(axis=0), local.max(axis=0)  # an ellipsoid's extremes are single points: no percentiles
-    box = Box(((lo + hi) / 2) @ axes, axes, np.maximum((hi - lo) / 2, 1e-6))
+    lo, hi = local.min(axis=0), local.max(axis=0)
+    return Box(((lo + hi) / 2) @ axes, axes, np.maximum((hi - lo) / 2, 1e-6))
+
+
+def propose_sphere(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+    sphere = fit_sphere(points)
+    box = _extreme_box(points)
     return [Proposal("sphere", primitive_call("uv_sphere", sphere.centre, sphere.half, sphere.axes), "sphere"),
             Proposal("sphere", primitive_call("uv_sphere", box.centre, box.half, box.axes), "ellipsoid in box")]
 
@@ -129,17 +135,26 @@ def propose_cone(points: np.ndarray, normals: np.ndarray | None, rng: np.random.
 
 
 def propose_torus(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    """Axis = least-spread direction; a circle fit of the meridian section (radial distance, height)."""
+    """A round ring: axis = least-spread direction, a circle fit of the meridian section (radial distance,
+    height); and elliptic rings inscribed in the oriented box."""
     axis = pca_axes(points)[2]
     centre = points.mean(axis=0)
     t = (points - centre) @ axis
     rho = np.linalg.norm(points - centre - t[:, None] * axis, axis=1)
     (major, height), minor = fit_circle(np.column_stack([rho, t]))
-    if not (major > 0 and minor > 0):
-        return []
-    scale = [major, major, minor / TORUS_MINOR]
-    return [Proposal("torus", primitive_call("torus", centre + height * axis, scale, axis_frame(axis)),
-                     "meridian circle")]
+    out = []
+    if major > 0 and minor > 0:
+        scale = [major, major, minor / TORUS_MINOR]
+        out.append(Proposal("torus", primitive_call("torus", centre + height * axis, scale, axis_frame(axis)),
+                            "meridian circle"))
+    # a primitive's scale need not be uniform: an elliptic ring (or a flat washer) inscribed in the oriented
+    # box, its axis along each of the box's axes (Blender's torus spans 1 + 0.25 across, 0.25 along its axis)
+    box = _extreme_box(points)
+    for k in range(3):
+        axes, half = _along(box, k)
+        size = half / np.array([1 + TORUS_MINOR, 1 + TORUS_MINOR, TORUS_MINOR])
+        out.append(Proposal("torus", primitive_call("torus", box.centre, size, axes), "elliptic ring in box"))
+    return out
 
 
 PRIMITIVE_PROPOSERS = {
