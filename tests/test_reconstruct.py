@@ -125,6 +125,32 @@ def test_cylinder_fits_as_cylinder_with_radius_and_height_within_2_percent(pool)
     assert abs(2 * half - 80.0) / 80.0 < 0.02
 
 
+@pytest.mark.parametrize("scale", [[0.6, 0.3, 0.4], [0.9, 0.5, 0.004]], ids=["elliptic ring", "flat washer"])
+def test_an_elliptic_torus_fits_as_a_torus_with_its_extents(pool, scale):
+    # a primitive's scale need not be uniform: the ring is an ellipse (and a washer a few thousandths thick)
+    code = (f"create_primitive(name='t', primitive_type='torus', location=[0.2, -0.1, 0.3], scale={scale}, "
+            "rotation=[0.8, 0.4, -0.2, 0.4])")
+    mesh, points, normals = _cloud(pool, code, n=16384)
+    best = fit_part(points, normals, budget_s=2.0, pool=pool)[0]
+    assert best.family == "torus"
+    got = sorted(_scale(best.code)[:2])
+    assert np.allclose(got, sorted(scale[:2]), rtol=0.03)
+    fitted = _mesh(pool, best.code)
+    iou, _ = voxel_iou((fitted.vertices, fitted.faces), (mesh.vertices, mesh.faces))
+    assert iou > 0.85
+
+
+def test_scorer_measures_the_floor_and_each_programs_iou_once(pool):
+    code = "create_primitive(name='s', primitive_type='uv_sphere', location=[0, 0, 0], scale=[0.3, 0.3, 0.3])"
+    _, points, _ = _cloud(pool, code, n=16384)
+    scorer = Scorer(points, pool)
+    assert "floor" not in vars(scorer)  # lazy: parts that never ask for the early stop do not pay for it
+    run = scorer.run([code])[0]
+    assert 0 < scorer.floor and run.cd < 1.3 * scorer.floor
+    first = scorer.scored_iou(run)
+    assert first == run.voxel_iou == scorer.iou(run.mesh) and first > 0.8
+
+
 def test_every_candidate_is_executed_and_the_box_is_always_there(pool):
     code = "create_primitive(name='s', primitive_type='uv_sphere', location=[0, 0, 0], scale=[0.3, 0.3, 0.3])"
     _, points, normals = _cloud(pool, code, n=2048)

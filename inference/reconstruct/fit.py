@@ -80,7 +80,7 @@ def stages(families: list[str]) -> list[list[str]]:
 
 def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool:
     best = min(entries, key=lambda e: e[2].cd)[2]
-    return best.cd <= NEAR_PERFECT * scorer.floor and scorer.iou(best.mesh) >= NEAR_PERFECT_IOU
+    return best.cd <= NEAR_PERFECT * scorer.floor and scorer.scored_iou(best) >= NEAR_PERFECT_IOU
 
 
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
@@ -133,7 +133,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     if not unique:
         raise ReconstructionError("no candidate program could be executed for this part")
     elapsed = time.perf_counter() - start
-    scored_top = [(Candidate(fam, s.code, s.cd, scorer.iou(s.mesh), elapsed, source), s)
+    scored_top = [(Candidate(fam, s.code, s.cd, scorer.scored_iou(s), elapsed, source), s)
                   for fam, source, s in unique[:IOU_CHECKED]]
     # near-ties in CD (thin parts, where CD barely sees the thickness) go to the better voxel overlap
     best_cd = scored_top[0][0].cd

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -32,6 +33,7 @@ class Scored:
     mesh: Mesh | None
     seconds: float
     error: str = ""
+    voxel_iou: float | None = None  # Scorer.scored_iou's value, once measured
 
 
 def merged_mesh(parts: dict) -> Mesh | None:
@@ -61,10 +63,14 @@ class Scorer:
         self.target = self.normalise(self.points[pick])
         self.tree = cKDTree(self.target)
         self.executions = 0
-        # The sampling floor: the CD of ``n`` other points of the same cloud (what a perfect program's
-        # samples score), 0 when the cloud has too few points to tell.
-        others = np.setdiff1d(np.arange(len(self.points)), pick)
-        self.floor = self.cd(self.points[rng.choice(others, n, replace=False)]) if len(others) >= n else 0.0
+        self._pick, self._rng = pick, rng
+
+    @cached_property
+    def floor(self) -> float:
+        """The sampling floor: the CD of ``n`` other points of the same cloud (what a perfect program's
+        samples score), 0 when the cloud has too few points to tell."""
+        others = np.setdiff1d(np.arange(len(self.points)), self._pick)
+        return self.cd(self.points[self._rng.choice(others, self.n, replace=False)]) if len(others) >= self.n else 0.0
 
     def normalise(self, points: np.ndarray) -> np.ndarray:
         return (np.asarray(points, dtype=np.float64) - self.centre) * self.scale
@@ -92,6 +98,12 @@ class Scorer:
         there, _ = self.tree.query(mine)
         back, _ = cKDTree(mine).query(self.target)
         return float(np.mean(there ** 2) + np.mean(back ** 2))
+
+    def scored_iou(self, scored: Scored) -> float:
+        """:meth:`iou` of an executed program's mesh, measured once and kept on ``scored``."""
+        if scored.voxel_iou is None:
+            scored.voxel_iou = self.iou(scored.mesh)
+        return scored.voxel_iou
 
     def iou(self, mesh: Mesh) -> float:
         """Voxel IoU (32³, surface occupancy) of the mesh against all of the points."""
