@@ -28,7 +28,9 @@ MIN_BASE, MAX_BASE = 1e-3, 2.0  # a base's half-extents lie within these multipl
 COVER_SAMPLES = 600    # operand surface samples for the coverage test
 TIE = 0.03             # operand scores this close count as equal
 MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
-MIN_GROUP = 0.015      # groups smaller than this share of the points are noise
+MIN_GROUP = 0.015      # groups smaller than this share of the points are noise ...
+MIN_PIECE = 0.005      # ... unless pieces of at least this share add up to MIN_GROUP on one operand (a cut's
+                       # faces are split where they meet the base's surface)
 MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
 MAX_TRIES = 4          # groups fitted per base, at most (the largest first)
@@ -133,9 +135,10 @@ def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Ge
     minimum, link = max(8, int(MIN_GROUP * len(p))), LINK * spacing
     for outside in (True, False):
         off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
-        queue = [off[g] for g in groups(p[off], minimum, link)]
-        if len(queue) > 1:
-            joint = best_operand(np.concatenate(queue), base, p, n, outside, tree, spacing, rng)
+        pieces = [off[g] for g in groups(p[off], max(8, int(MIN_PIECE * len(p))), link)]
+        queue = [g for g in pieces if len(g) >= minimum]
+        if len(pieces) > 1 and sum(map(len, pieces)) >= minimum:
+            joint = best_operand(np.concatenate(pieces), base, p, n, outside, tree, spacing, rng)
             if joint is not None and joint[0] >= JOINT:
                 found.append(joint[1])
                 continue
