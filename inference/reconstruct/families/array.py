@@ -11,6 +11,7 @@ from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, primitive_fits, principal_axes, vec
+from inference.reconstruct.families.sdf_fit import distance
 
 FAMILY = "array"
 MAX_POINTS = 16384  # all of a part: subsampled, the gaps between close pieces close up
@@ -21,6 +22,7 @@ SPACING = 0.2         # relative tolerance on the spacing of consecutive centres
 MAX_JOINED = 24       # at most this many pieces are written out one by one
 COLLINEAR = 0.1       # centres' second spread below this share of the first: a line, not a grid
 ON_LATTICE = 0.25     # every centre within this share of a piece's size of its lattice node (else a bent row)
+JOINED_KINDS = 2      # a lattice's pieces are also proposed one by one in this many element kinds
 
 
 def pieces(p: np.ndarray) -> list[np.ndarray]:
@@ -112,18 +114,25 @@ def _fit(p: np.ndarray, _n: np.ndarray, rng: np.random.Generator) -> list[Propos
         arr = (f"array_2d(name='part', fit_type_1='FIXED_COUNT', fit_type_2='FIXED_COUNT', count_1={counts[0]}, "
                f"count_2={counts[1]}, constant_offset_1={vec(offsets[0])}, constant_offset_2={vec(offsets[1])})")
     shape = "x".join(str(c) for c in counts)
-    return [Proposal(FAMILY, f"{fit.call('part', apply=True)}\n{arr}\n", f"{shape} array of {fit.kind}")
-            for fit in primitive_fits(stacked)]
+    fits = primitive_fits(stacked)
+    out = [Proposal(FAMILY, f"{fit.call('part', apply=True)}\n{arr}\n", f"{shape} array of {fit.kind}")
+           for fit in fits]
+    # the pieces one by one too, in the elements likeliest by their distance to the stacked pieces: a row
+    # that is only nearly straight, or elements a deform (bend, curve) turned apart, are not one lattice
+    ranked = sorted(range(len(fits)), key=lambda k: float(np.mean(np.abs(distance(fits[k], stacked)))))
+    return out + joined(p, groups, ranked[:JOINED_KINDS])
 
 
-def joined(p: np.ndarray, groups: list[np.ndarray]) -> list[Proposal]:
-    """Congruent pieces off a straight line or grid (bent or curved rows): one primitive per piece, joined."""
+def joined(p: np.ndarray, groups: list[np.ndarray], which: list[int] | None = None) -> list[Proposal]:
+    """Congruent pieces off a straight line or grid (bent or curved rows): one primitive per piece, joined;
+    ``which`` picks elements by their index in ``primitive_fits`` (all by default)."""
     if len(groups) > MAX_JOINED:
         return []
     fits = [primitive_fits(p[g]) for g in groups]
     names = [f"part_piece{i + 1}" for i in range(len(groups))]
     out = []
-    for k, kind in enumerate(f.kind for f in fits[0]):
+    for k in range(len(fits[0])) if which is None else which:
+        kind = fits[0][k].kind
         calls = "\n".join(f[k].call(name, apply=True) for f, name in zip(fits, names, strict=True))
         out.append(Proposal(FAMILY, f"{calls}\njoin_obj(name='part', seq_name={names})\n",
                             f"{len(groups)} {kind} pieces off a line, joined"))

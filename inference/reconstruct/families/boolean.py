@@ -29,8 +29,7 @@ COVER_SAMPLES = 600    # operand surface samples for the coverage test
 TIE = 0.03             # operand scores this close count as equal
 MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
 MIN_GROUP = 0.015      # groups smaller than this share of the points are noise ...
-MIN_PIECE = 0.005      # ... unless pieces of at least this share add up to MIN_GROUP on one operand (a cut's
-                       # faces are split where they meet the base's surface)
+MIN_PIECE = 0.005      # ... unless no group is larger and such pieces add up to MIN_GROUP (one operand for all)
 MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
 MAX_TRIES = 4          # groups fitted per base, at most (the largest first)
@@ -137,8 +136,10 @@ def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Ge
         off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
         pieces = [off[g] for g in groups(p[off], max(8, int(MIN_PIECE * len(p))), link)]
         queue = [g for g in pieces if len(g) >= minimum]
-        if len(pieces) > 1 and sum(map(len, pieces)) >= minimum:
-            joint = best_operand(np.concatenate(pieces), base, p, n, outside, tree, spacing, rng)
+        # no group of its own size: the small pieces together (a cut's faces split by the base's surface)
+        shared = queue if queue or sum(map(len, pieces)) < minimum else pieces
+        if len(shared) > 1:
+            joint = best_operand(np.concatenate(shared), base, p, n, outside, tree, spacing, rng)
             if joint is not None and joint[0] >= JOINT:
                 found.append(joint[1])
                 continue
