@@ -94,6 +94,25 @@ def test_pieces_a_few_spacings_apart_are_still_an_array(executor):
     assert np.linalg.norm(np.abs(offset) - [0.11, 0.0, 0.0]) < 0.005
 
 
+def test_a_nearly_straight_row_is_a_lattice_and_its_pieces_one_by_one():
+    # Spheres on a flatter arc (radius 1.5, 0.11 apart): on a straight row within ON_LATTICE, but up to 0.17
+    # piece sizes off it, more than STRAY.
+    rng = np.random.default_rng(0)
+    unit = rng.normal(size=(600, 3))
+    unit = 0.04 * unit / np.linalg.norm(unit, axis=1, keepdims=True)
+    angles = np.linspace(0, 0.56 / 1.5, 6)
+    centres = np.stack([np.cos(angles), np.sin(angles), 0 * angles], axis=1) * 1.5
+    props = array.propose(np.concatenate([unit + c for c in centres]), None, np.random.default_rng(0))
+    rows = [p for p in props if "array_1d(name='part', fit_type='FIXED_COUNT', count=6," in p.code]
+    pieces = [p for p in props if "join_obj" in p.code]
+    assert rows and len(pieces) == array.JOINED_KINDS and len(rows) + len(pieces) == len(props)
+    assert all(p.code.count("create_primitive") == 6 for p in pieces)
+    assert any("uv_sphere" in p.code for p in pieces)  # the likeliest elements: the sphere among them
+    located = [np.array([float(v) for v in m.split(",")])
+               for m in re.findall(r"location=\[([^\]]+)\]", next(p for p in pieces if "uv_sphere" in p.code).code)]
+    assert np.abs(np.array(located) - centres).max() < 0.005  # each piece where its sphere is
+
+
 def test_a_bent_row_is_joined_not_forced_onto_a_straight_line():
     # Congruent spheres on a shallow arc: evenly spaced, nearly in a row, but up to 0.03 off any straight one.
     rng = np.random.default_rng(0)

@@ -22,7 +22,8 @@ SPACING = 0.2         # relative tolerance on the spacing of consecutive centres
 MAX_JOINED = 24       # at most this many pieces are written out one by one
 COLLINEAR = 0.1       # centres' second spread below this share of the first: a line, not a grid
 ON_LATTICE = 0.25     # every centre within this share of a piece's size of its lattice node (else a bent row)
-JOINED_KINDS = 2      # a lattice's pieces are also proposed one by one in this many element kinds
+STRAY = 0.1           # a centre this far from its node (piece sizes; regular rows stay under 0.07) ...
+JOINED_KINDS = 2      # ... and the pieces are also proposed one by one, in this many element kinds
 
 
 def pieces(p: np.ndarray) -> list[np.ndarray]:
@@ -63,8 +64,9 @@ def _even(levels: np.ndarray) -> bool:
     return bool(np.all(np.abs(gaps - gaps.mean()) <= SPACING * gaps.mean()))
 
 
-def lattice(centres: np.ndarray, size: float) -> tuple[np.ndarray, list[int], list[np.ndarray]] | None:
-    """(origin centre, counts, offsets) of a line or grid through ``centres``, or None when uneven."""
+def lattice(centres: np.ndarray, size: float) -> tuple[np.ndarray, list[int], list[np.ndarray], float] | None:
+    """(origin centre, counts, offsets, the farthest centre's distance from its node in piece sizes) of a line
+    or grid through ``centres``, or None when uneven."""
     c, axes, var = principal_axes(centres)
     spread = np.sqrt(np.maximum(var, 0))
     tol = 0.5 * size
@@ -82,9 +84,10 @@ def lattice(centres: np.ndarray, size: float) -> tuple[np.ndarray, list[int], li
         return None
     steps = np.stack(np.meshgrid(*[np.arange(n) for n in counts], indexing="ij"), axis=-1).reshape(-1, dims)
     nodes = start + steps @ np.array(offsets)
-    if cKDTree(nodes).query(centres)[0].max() > ON_LATTICE * size:
+    off = float(cKDTree(nodes).query(centres)[0].max()) / size
+    if off > ON_LATTICE:
         return None
-    return start, counts, offsets
+    return start, counts, offsets, off
 
 
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
@@ -102,7 +105,7 @@ def _fit(p: np.ndarray, _n: np.ndarray, rng: np.random.Generator) -> list[Propos
     found = lattice(centres, size)
     if found is None:
         return joined(p, groups)
-    start, counts, offsets = found
+    start, counts, offsets, off = found
     first = int(np.argmin(np.linalg.norm(centres - start, axis=1)))
     # The element is fitted to all pieces moved onto the first (less noise than one piece), where the first
     # piece is, so the array grows from there.
@@ -117,8 +120,10 @@ def _fit(p: np.ndarray, _n: np.ndarray, rng: np.random.Generator) -> list[Propos
     fits = primitive_fits(stacked)
     out = [Proposal(FAMILY, f"{fit.call('part', apply=True)}\n{arr}\n", f"{shape} array of {fit.kind}")
            for fit in fits]
-    # the pieces one by one too, in the elements likeliest by their distance to the stacked pieces: a row
-    # that is only nearly straight, or elements a deform (bend, curve) turned apart, are not one lattice
+    if off <= STRAY:
+        return out
+    # a row that is only nearly straight (a curve's, a bend's): the pieces one by one too, in the elements
+    # likeliest by their distance to the stacked pieces
     ranked = sorted(range(len(fits)), key=lambda k: float(np.mean(np.abs(distance(fits[k], stacked)))))
     return out + joined(p, groups, ranked[:JOINED_KINDS])
 
