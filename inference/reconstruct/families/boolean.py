@@ -7,6 +7,8 @@ result, so a cut's unseen faces are pushed out past the base (through-holes cut 
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
@@ -122,22 +124,27 @@ def best_operand(idx: np.ndarray, base: PrimitiveFit, p: np.ndarray, n: np.ndarr
     return share, chosen
 
 
-def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Operand]:
+def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Generator,
+             every_piece: bool = False) -> tuple[list[Operand], bool]:
     """An operand for each group of points off the base's surface, unions first: one operand for all the
     groups on a side when it explains JOINT of them (an intersection's cut corners), else one per group,
-    a group's leftover points getting operands of their own."""
+    a group's leftover points getting operands of their own. The groups are those of MIN_GROUP, or all the
+    pieces of MIN_PIECE when no group is that large or with ``every_piece``; also whether ``every_piece``
+    would read some side differently (it has small pieces beside a large group)."""
     d = distance(base, p)
     tree = cKDTree(p)
     spacing = float(np.median(tree.query(p[:: max(1, len(p) // 500)], 2)[0][:, 1]))
     found: list[Operand] = []
-    tries = 0
+    tries, differs = 0, False
     minimum, link = max(8, int(MIN_GROUP * len(p))), LINK * spacing
     for outside in (True, False):
         off = np.flatnonzero(d > OFF) if outside else np.flatnonzero(d < -OFF)
         pieces = [off[g] for g in groups(p[off], max(8, int(MIN_PIECE * len(p))), link)]
         queue = [g for g in pieces if len(g) >= minimum]
-        # no group of its own size: the small pieces together (a cut's faces split by the base's surface)
-        shared = queue if queue or sum(map(len, pieces)) < minimum else pieces
+        # the small pieces together (a cut's faces split by the base's surface) when no group is large
+        every = sum(map(len, pieces)) >= minimum
+        differs |= every and bool(queue) and len(pieces) > len(queue)
+        shared = pieces if every and (every_piece or not queue) else queue
         if len(shared) > 1:
             joint = best_operand(np.concatenate(shared), base, p, n, outside, tree, spacing, rng)
             if joint is not None and joint[0] >= JOINT:
@@ -152,7 +159,7 @@ def operands(base: PrimitiveFit, p: np.ndarray, n: np.ndarray, rng: np.random.Ge
             found.append(best[1])
             rest = idx[np.abs(distance(best[1][0], p[idx])) > OFF]  # a second operand in the same group
             queue = sorted(queue + [rest[g] for g in groups(p[rest], minimum, link)], key=len, reverse=True)
-    return found
+    return found, differs
 
 
 def program(base: PrimitiveFit, ops: list[tuple[PrimitiveFit, str]]) -> str:
@@ -180,16 +187,27 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue
         out.append(Proposal(PRIMITIVE_FAMILY[base.kind], base.call("part"), f"robust {base.kind}, {share:.0%} on it"))
-        found = operands(base, p, n, rng)
-        if not found:
-            continue
-        note = f"{base.kind} " + ", ".join(f"{how.lower()} {op.kind}" for op, _, how in found)
-        pushed = program(base, [(op, how) for _, op, how in found])
-        out.append(Proposal(FAMILY, pushed, note))
-        fitted = program(base, [(op, how) for op, _, how in found])
-        if fitted != pushed:
-            out.append(Proposal(FAMILY, fitted, note + " (as fitted)"))
-        if len(found) > 1:  # the first operand alone: a later one may be a misread of a trim or a seam
-            _, op, how = found[0]
-            out.append(Proposal(FAMILY, program(base, [(op, how)]), f"{base.kind} {how.lower()} {op.kind} only"))
+        again = copy.deepcopy(rng)  # the same draws for the second reading, the stream going on as before
+        found, differs = operands(base, p, n, rng)
+        out += _combined(base, found)
+        if differs:  # one operand for all of a side's pieces, small ones too: the executions decide
+            codes = {q.code for q in out}
+            every, _ = operands(base, p, n, again, every_piece=True)
+            out += [q for q in _combined(base, every)[:1] if q.code not in codes]
+    return out
+
+
+def _combined(base: PrimitiveFit, found: list[Operand]) -> list[Proposal]:
+    """The base with its operands (pushed-out cuts, and as fitted), and with the first of several alone."""
+    if not found:
+        return []
+    note = f"{base.kind} " + ", ".join(f"{how.lower()} {op.kind}" for op, _, how in found)
+    pushed = program(base, [(op, how) for _, op, how in found])
+    out = [Proposal(FAMILY, pushed, note)]
+    fitted = program(base, [(op, how) for op, _, how in found])
+    if fitted != pushed:
+        out.append(Proposal(FAMILY, fitted, note + " (as fitted)"))
+    if len(found) > 1:  # the first operand alone: a later one may be a misread of a trim or a seam
+        _, op, how = found[0]
+        out.append(Proposal(FAMILY, program(base, [(op, how)]), f"{base.kind} {how.lower()} {op.kind} only"))
     return out
