@@ -32,6 +32,7 @@ TIE = 0.03             # operand scores this close count as equal
 MAX_SCALE = 4.0        # an operand's half-extent is clipped here (a partial surface leaves it open)
 MIN_GROUP = 0.015      # groups smaller than this share of the points are noise ...
 MIN_PIECE = 0.005      # ... unless no group is larger and such pieces add up to MIN_GROUP (one operand for all)
+EVERY_SHARE = 0.8      # a base with this share of the points on it is also read with one operand for all pieces
 MIN_SHARE = 0.3        # an operand must have at least this share of its group on its surface
 MAX_OPERANDS = 3
 MAX_TRIES = 4          # groups fitted per base, at most (the largest first)
@@ -190,7 +191,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         again = copy.deepcopy(rng)  # the same draws for the second reading, the stream going on as before
         found, differs = operands(base, p, n, rng)
         out += _combined(base, found)
-        if differs:  # one operand for all of a side's pieces, small ones too: the executions decide
+        if differs and share >= EVERY_SHARE:  # one operand for all of a side's pieces: the executions decide
             codes = {q.code for q in out}
             every, _ = operands(base, p, n, again, every_piece=True)
             out += [q for q in _combined(base, every)[:1] if q.code not in codes]
