@@ -18,6 +18,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
+from inference.reconstruct.boxes import box_labels
 from inference.reconstruct.shapes import best_fit
 
 SEGMENT_POINTS = 2000
@@ -85,22 +86,31 @@ class Decomposer:
         count, labels = connected_components(graph, directed=False)
         return [index[labels == k] for k in range(count)]
 
-    def chunks(self) -> list[np.ndarray]:
-        """k-means cells of about CHUNK_POINTS points, each split into its connected pieces. The cells see
-        normals as well as positions (folded to one hemisphere, so a plate's two faces stay together), so a
-        cell does not straddle the crease where two parts meet."""
-        k = max(1, len(self.points) // CHUNK_POINTS)
-        n = self.normals
+    def chunks(self, subset: np.ndarray | None = None) -> list[np.ndarray]:
+        """k-means cells of about CHUNK_POINTS points (of ``subset``, default all), each split into its
+        connected pieces. The cells see normals as well as positions (folded to one hemisphere, so a plate's
+        two faces stay together), so a cell does not straddle the crease where two parts meet."""
+        subset = np.arange(len(self.points)) if subset is None else subset
+        if len(subset) == 0:
+            return []
+        k = max(1, len(subset) // CHUNK_POINTS)
+        n = self.normals[subset]
         big = np.argmax(np.abs(n), axis=1)
         folded = n * np.where(n[np.arange(len(n)), big] < 0, -1.0, 1.0)[:, None]
-        features = np.hstack([self.points, NORMAL_WEIGHT * self.radius * folded])
+        features = np.hstack([self.points[subset], NORMAL_WEIGHT * self.radius * folded])
         _, labels = kmeans2(features, k, minit="++", seed=self.seed, iter=10)
         out = []
         for c in range(k):
-            index = np.flatnonzero(labels == c)
+            index = subset[labels == c]
             if len(index):
                 out += self.components(index)
         return out
+
+    def boxes_then_chunks(self, box_of: np.ndarray) -> list[np.ndarray]:
+        """The whole boxes the cloud is built of (``box_of``: a box id per point, -1 for none), then chunks
+        of the rest."""
+        boxes = [np.flatnonzero(box_of == k) for k in np.unique(box_of[box_of >= 0])]
+        return [b for b in boxes if len(b)] + self.chunks(np.flatnonzero(box_of < 0))
 
     def merge(self, pieces: list[Piece]) -> list[Piece]:
         """Greedy: join the adjacent pair whose union one primitive explains best, while that pays."""
@@ -215,7 +225,7 @@ def decompose(points: np.ndarray, normals: np.ndarray, seed: int = 0, hint: np.n
         hint_ids = np.asarray(hint)[pick]
         start = [np.flatnonzero(hint_ids == k) for k in np.unique(hint_ids)]
     else:
-        start = dec.chunks()
+        start = dec.boxes_then_chunks(box_labels(points, normals, seed)[pick])
     pieces = [dec.piece(i) for i in start if len(i)]
     pieces = dec.merge(pieces)
     for _ in range(GROUP_ROUNDS):
