@@ -10,6 +10,7 @@ flush. Here the boxes are found whole instead, in the frame the cloud's normals 
 3. each hypothesis grows to the points it explains: near its surface (inside up to a rounded edge's depth)
    with the normal of the face they are near; a box must have each face covered by the points it
    explains (so no box spans a gap or stands on an open side);
+   and one that holds a surface parallel to its faces is several boxes stacked or in a row;
 4. greedy: the box explaining the most points (enough of them) is kept, its points taken, and again.
 
 What no box explains (cylinders, tilted parts, curved shells) is left to the chunk-and-merge decomposition.
@@ -35,6 +36,8 @@ SIDE_REACH = 0.5  # of a box's smallest size: how far beyond its rectangle its r
 NORMAL_AGREE = 0.6  # cos between a point's normal and the face it is near
 COVER_CELL = 2.5  # spacings: the grid cell of the face coverage test
 COVERAGE = 0.4  # share of each face's cells that explained points must reach
+INTERIOR_SHARE = 0.05  # of a box's points: parallel surface inside it that makes it a stack of two
+STACK_DEPTH = 1.0  # spacings inside a box from which a parallel surface is not one of its own faces
 MIN_BOX = 30  # points a kept box must explain
 MIN_FACET = 6  # points of a facet
 MAX_BOXES = 40
@@ -188,6 +191,13 @@ def explained(x: np.ndarray, n: np.ndarray, lo: np.ndarray, hi: np.ndarray, insi
     return near & (np.einsum("ij,ij->i", n, expected) > NORMAL_AGREE)
 
 
+def stacked(x: np.ndarray, n: np.ndarray, lo: np.ndarray, hi: np.ndarray, explains: int, depth: float) -> bool:
+    """Whether a box holds a surface parallel to its faces deeper than ``depth`` in it (a shelf between the
+    books above it and the board below, the sides of cushions in a row): then it is several boxes, not one."""
+    inside = np.all((x > lo + depth) & (x < hi - depth), axis=1) & (np.max(np.abs(n), axis=1) > FACE_COS)
+    return np.count_nonzero(inside) > INTERIOR_SHARE * explains
+
+
 def covered(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, cell: float) -> bool:
     """Whether the points explaining a box cover each of its six faces (COVERAGE of the face's grid cells)."""
     for axis in range(3):
@@ -245,7 +255,9 @@ def extract_boxes(points: np.ndarray, normals: np.ndarray, spacing: float, radiu
     grown = []
     for lo, hi, axis in hypotheses(found):
         lo, hi = with_sides(lo, hi, axis, found, spacing)
-        grown.append((lo, hi, explained(x, n, lo, hi, TOL_IN * spacing, TOL_OUT * spacing)))
+        mask = explained(x, n, lo, hi, TOL_IN * spacing, TOL_OUT * spacing)
+        if not stacked(x, n, lo, hi, int(np.count_nonzero(mask)), STACK_DEPTH * spacing):
+            grown.append((lo, hi, mask))
     free = np.ones(len(points), bool)
     boxes: list[np.ndarray] = []
     alive = np.ones(len(grown), bool)
