@@ -203,7 +203,7 @@ def covered(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, cell: float) -> bool:
     for axis in range(3):
         others = [a for a in range(3) if a != axis]
         size = np.maximum(np.ceil((hi[others] - lo[others]) / cell), 1).astype(int)
-        for side, level in ((-1, lo[axis]), (1, hi[axis])):
+        for level in (lo[axis], hi[axis]):
             on = np.abs(x[:, axis] - level) <= cell
             if not np.any(on):
                 return False
@@ -214,7 +214,8 @@ def covered(x: np.ndarray, lo: np.ndarray, hi: np.ndarray, cell: float) -> bool:
     return True
 
 
-def with_sides(lo: np.ndarray, hi: np.ndarray, axis: int, found: list[Facet], spacing: float) -> tuple[np.ndarray, np.ndarray]:
+def with_sides(lo: np.ndarray, hi: np.ndarray, axis: int, found: list[Facet],
+               spacing: float) -> tuple[np.ndarray, np.ndarray]:
     """A hypothesis's extents across its spanning axis moved to its side facets: facets facing out along
     another axis, near its rectangle's edge (a rounded box's flat sides lie beyond its flat top's rectangle,
     by up to half its smallest size) and no larger than its cross-section (a neighbour's wall is not a side)."""
@@ -262,7 +263,8 @@ def extract_boxes(points: np.ndarray, normals: np.ndarray, spacing: float, radiu
     boxes: list[np.ndarray] = []
     alive = np.ones(len(grown), bool)
     while len(boxes) < MAX_BOXES:
-        counts = np.array([np.count_nonzero(mask & free) if ok else 0 for (_, _, mask), ok in zip(grown, alive)])
+        counts = np.array([np.count_nonzero(mask & free) if ok else 0
+                           for (_, _, mask), ok in zip(grown, alive, strict=True)])
         kept = None
         for k in np.argsort(-counts, kind="stable"):
             if counts[k] < MIN_BOX:
