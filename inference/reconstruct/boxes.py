@@ -38,6 +38,7 @@ COVER_CELL = 2.5  # spacings: the grid cell of the face coverage test
 COVERAGE = 0.4  # share of each face's cells that explained points must reach
 INTERIOR_SHARE = 0.05  # of a box's points: parallel surface inside it that makes it a stack of two
 STACK_DEPTH = 1.0  # spacings inside a box from which a parallel surface is not one of its own faces
+THINNEST = 0.5  # spacings: the thinnest box (opposite faces closer are two parts' faces where they touch)
 MIN_BOX = 30  # points a kept box must explain
 MIN_FACET = 6  # points of a facet
 MAX_BOXES = 40
@@ -147,15 +148,16 @@ def _touching(points: np.ndarray, pieces: list[np.ndarray], axis: int, gap: floa
     return pieces
 
 
-def hypotheses(found: list[Facet]) -> list[tuple[np.ndarray, np.ndarray, int]]:
+def hypotheses(found: list[Facet], thinnest: float) -> list[tuple[np.ndarray, np.ndarray, int]]:
     """(lo, hi, spanning axis) boxes spanned by a facet and an opposite-facing facet on its inner side whose rectangles
-    overlap (the box: their rectangles' intersection between their levels)."""
+    overlap, at least ``thinnest`` apart (the box: their rectangles' intersection between their levels)."""
     out = []
     for top in found:
         if top.sign < 0:
             continue
         for bottom in found:
-            if bottom.axis != top.axis or bottom.sign > 0 or bottom.level >= top.level:
+            # two touching parts' faces at their contact plane face apart at one level: no box between them
+            if bottom.axis != top.axis or bottom.sign > 0 or top.level - bottom.level < thinnest:
                 continue
             lo, hi = np.maximum(top.lo, bottom.lo), np.minimum(top.hi, bottom.hi)
             others = [a for a in range(3) if a != top.axis]
@@ -254,7 +256,7 @@ def extract_boxes(points: np.ndarray, normals: np.ndarray, spacing: float, radiu
     x, n = points @ frame.T, normals @ frame.T
     found = facets(x, n, spacing, radius)
     grown = []
-    for lo, hi, axis in hypotheses(found):
+    for lo, hi, axis in hypotheses(found, THINNEST * spacing):
         lo, hi = with_sides(lo, hi, axis, found, spacing)
         mask = explained(x, n, lo, hi, TOL_IN * spacing, TOL_OUT * spacing)
         if not stacked(x, n, lo, hi, int(np.count_nonzero(mask)), STACK_DEPTH * spacing):
