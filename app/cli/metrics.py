@@ -21,7 +21,8 @@ def register(subparsers) -> None:
                     "files .pcd .xyz .txt .npy .npz) and print JSON {cd, iou, iou_mode, normalize, points}. cd is "
                     "the L2 Chamfer distance (mean squared nearest-neighbour distance both ways, summed) on N "
                     "area-uniform surface points per shape; iou is voxel IoU on a grid over both shapes' box, "
-                    "solid occupancy when both are watertight meshes, surface occupancy otherwise.")
+                    "solid occupancy (the surface's voxels plus those whose centre is inside) when both are "
+                    "watertight meshes, surface occupancy otherwise.")
     parser.add_argument("a", type=Path, metavar="A", help="first shape (the reference for --normalize)")
     parser.add_argument("b", type=Path, metavar="B", help="second shape")
     parser.add_argument("--points", type=positive_int, default=100_000, metavar="N",
