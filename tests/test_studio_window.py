@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PySide6.QtWidgets import QWidget
+from vtk_frames import last_frame
 
 from app import dialogs
 from app.demo import DEMO_SCRIPT
@@ -240,21 +241,6 @@ def _screen_pixels(qapp, view) -> np.ndarray:
     return screen[corner.y():corner.y() + view.height(), corner.x():corner.x() + view.width()].astype(int)
 
 
-def _frame_pixels(view) -> np.ndarray:
-    """The frame VTK rendered last (not rendered again), as (H, W, 3) ints."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.render_window)
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    width, height, _ = grab.GetOutput().GetDimensions()
-    pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, -1)
-    return pixels[::-1, :, :3].astype(int)
-
-
 def test_an_edit_s_frame_is_on_screen_when_the_view_says_so(window, qapp, qtbot):
     """The views compose in native windows of their own: the frame of an edit reaches the display, whole and
     at once (``frameSwapped``, where the latency benchmark stops its clock), and the other view stays shown."""
@@ -270,7 +256,7 @@ def test_an_edit_s_frame_is_on_screen_when_the_view_says_so(window, qapp, qtbot)
 
     def on_swapped() -> None:  # the first frame composed after the edit's render: what it put on the display
         if seen == ["rendered"]:
-            seen.append((_screen_pixels(qapp, window.part_view), _frame_pixels(window.part_view)))
+            seen.append((_screen_pixels(qapp, window.part_view), last_frame(window.part_view)))
 
     def on_rendered() -> None:
         seen.append("rendered")

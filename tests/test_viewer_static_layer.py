@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from vtk_frames import last_frame
 
 pytestmark = pytest.mark.gui
 
@@ -43,26 +44,12 @@ def view(qtbot):
     scene.close()
 
 
-def _frame(view) -> np.ndarray:
-    """The frame VTK drew last (not drawn again), (H, W, 3) ints."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.render_window)
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    width, height, _ = grab.GetOutput().GetDimensions()
-    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, -1)[..., :3].astype(int)
-
-
 def _full_frame(view) -> np.ndarray:
     """The same scene drawn whole (no kept image)."""
     view.layers.forget()
     view.renderer.SetUseFXAA(False)
     view.render()
-    return _frame(view)
+    return last_frame(view)
 
 
 def _edit(view, parts, name, scale) -> None:
@@ -80,7 +67,7 @@ def test_an_edit_draws_only_the_changed_part_over_the_kept_image(view):
     for k in range(3):
         _edit(scene, parts, "a", (1.1 + 0.1 * k, 1.0, 1.0))
     assert (layers.images_drawn, layers.split_frames) == (1, 3)
-    split = _frame(scene)
+    split = last_frame(scene)
     full = _full_frame(scene)
     # the same pixels as drawing every part (the box cuts into the spheres: depth against the image)
     assert np.array_equal(split, full)
@@ -89,7 +76,7 @@ def test_an_edit_draws_only_the_changed_part_over_the_kept_image(view):
     # another part changed: the image is drawn again, without it
     _edit(scene, parts, "b", (0.7, 0.7, 0.7))
     assert (layers.images_drawn, layers.split_frames) == (3, 5)
-    assert np.array_equal(_frame(scene), _full_frame(scene))
+    assert np.array_equal(last_frame(scene), _full_frame(scene))
 
 
 def test_a_change_to_the_kept_parts_or_the_camera_draws_the_whole_scene(view):
@@ -99,7 +86,7 @@ def test_a_change_to_the_kept_parts_or_the_camera_draws_the_whole_scene(view):
     splits = layers.split_frames
     scene.set_color("c", (1.0, 1.0, 0.0))  # a kept part's colour: its image is stale
     assert layers.split_frames == splits
-    shown = _frame(scene)
+    shown = last_frame(scene)
     yellow = (shown[..., 0] > 100) & (shown[..., 1] > 100) & (shown[..., 2] < 0.5 * shown[..., 0])
     assert yellow.mean() > 0.005
     assert np.array_equal(shown, _full_frame(scene))
@@ -108,7 +95,7 @@ def test_a_change_to_the_kept_parts_or_the_camera_draws_the_whole_scene(view):
     scene.camera.azimuth = 30  # a moved camera: the image is of another view
     scene.render()
     assert layers.split_frames == splits
-    before = _frame(scene)
+    before = last_frame(scene)
     assert np.array_equal(before, _full_frame(scene))
 
 
@@ -119,11 +106,11 @@ def test_the_outline_and_hidden_parts_of_a_split_frame(view):
     _edit(scene, parts, "a", (1.25, 1.0, 1.0))
     assert scene.layers.split_frames >= 1
     with_b = _full_frame(scene)
-    assert np.array_equal(_frame(scene), with_b)
+    assert np.array_equal(last_frame(scene), with_b)
     scene.set_visible("b", False)
     _edit(scene, parts, "a", (1.25, 1.0, 1.0))
     _edit(scene, parts, "a", (1.25, 1.0, 1.0))  # unchanged: nothing to draw again
-    shown = _frame(scene)
+    shown = last_frame(scene)
     assert np.array_equal(shown, _full_frame(scene))
     assert (np.abs(shown - with_b).max(axis=2) > 30).mean() > 0.01  # the hidden sphere is not in the frame
 
