@@ -21,9 +21,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
+
+from inference.reconstruct.linked import linked_sets
 
 FRAME_COS = 0.97  # normals within ~14 degrees count towards a frame direction
 FRAME_SHARE = 0.3  # share of the normals along the frame's axes needed to look for boxes at all
@@ -59,7 +59,7 @@ class Facet:
 def manhattan_frame(normals: np.ndarray, rng: np.random.Generator) -> np.ndarray | None:
     """Rows: three orthonormal directions the normals cluster along (the densest first), or None when too few
     normals lie along any such frame."""
-    folded = _fold(normals)
+    folded = fold_normals(normals)
     first = _densest(folded, np.ones(len(folded), bool), rng)
     if first is None:
         return None
@@ -74,7 +74,7 @@ def manhattan_frame(normals: np.ndarray, rng: np.random.Generator) -> np.ndarray
     return frame if along.mean() >= FRAME_SHARE else None
 
 
-def _fold(normals: np.ndarray) -> np.ndarray:
+def fold_normals(normals: np.ndarray) -> np.ndarray:
     """Normals turned onto one hemisphere (a direction and its opposite are the same axis)."""
     big = np.argmax(np.abs(normals), axis=1)
     return normals * np.where(normals[np.arange(len(normals)), big] < 0, -1.0, 1.0)[:, None]
@@ -107,7 +107,7 @@ def facets(x: np.ndarray, n: np.ndarray, spacing: float, radius: float) -> list[
             for level in np.split(order, breaks):
                 if len(level) < MIN_FACET:
                     continue
-                for piece in _touching(x[level], _connected(x[level], radius), axis, radius):
+                for piece in _touching(x[level], linked_sets(x[level], radius), axis, radius):
                     if len(piece) < MIN_FACET:
                         continue
                     pts = x[level[piece]]
@@ -116,14 +116,6 @@ def facets(x: np.ndarray, n: np.ndarray, spacing: float, radius: float) -> list[
                     lo[axis] = hi[axis] = height
                     out.append(Facet(axis, sign, height, lo, hi, len(piece)))
     return out
-
-
-def _connected(points: np.ndarray, radius: float) -> list[np.ndarray]:
-    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray").reshape(-1, 2)
-    n = len(points)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    count, labels = connected_components(graph, directed=False)
-    return [np.flatnonzero(labels == k) for k in range(count)]
 
 
 def _touching(points: np.ndarray, pieces: list[np.ndarray], axis: int, gap: float) -> list[np.ndarray]:

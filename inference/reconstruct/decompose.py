@@ -18,7 +18,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.boxes import box_labels
+from inference.reconstruct.boxes import box_labels, fold_normals
 from inference.reconstruct.shapes import best_fit
 
 SEGMENT_POINTS = 2000
@@ -94,9 +94,7 @@ class Decomposer:
         if len(subset) == 0:
             return []
         k = max(1, len(subset) // CHUNK_POINTS)
-        n = self.normals[subset]
-        big = np.argmax(np.abs(n), axis=1)
-        folded = n * np.where(n[np.arange(len(n)), big] < 0, -1.0, 1.0)[:, None]
+        folded = fold_normals(self.normals[subset])
         features = np.hstack([self.points[subset], NORMAL_WEIGHT * self.radius * folded])
         _, labels = kmeans2(features, k, minit="++", seed=self.seed, iter=10)
         out = []

@@ -12,8 +12,6 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from inference.assembly import PartCode, assemble, rename_part
@@ -23,6 +21,7 @@ from inference.reconstruct.decompose import decompose
 from inference.reconstruct.families.primitive import fallback_box
 from inference.reconstruct.fit import check_method, solve
 from inference.reconstruct.inputs import WorkCloud, check_points, prepare
+from inference.reconstruct.linked import linked_sets
 from inference.reconstruct.model_source import model_available
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
@@ -299,10 +298,7 @@ def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, se
 
 def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np.ndarray]:
     """The connected sets (points within RESIDUAL_LINK spacings) of ``index`` with RESIDUAL_MIN points or more."""
-    pairs = cKDTree(points[index]).query_pairs(RESIDUAL_LINK * spacing, output_type="ndarray").reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(index), len(index)))
-    count, labels = connected_components(graph, directed=False)
-    return [index[labels == c] for c in range(count) if np.count_nonzero(labels == c) >= RESIDUAL_MIN]
+    return [index[s] for s in linked_sets(points[index], RESIDUAL_LINK * spacing) if len(s) >= RESIDUAL_MIN]
 
 
 def _with_whole(runs: list[tuple[Candidate, Scored]], code: str, points: np.ndarray, pool,

@@ -5,13 +5,12 @@ box / cylinder / ellipsoid fitted to the first piece."""
 from __future__ import annotations
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, primitive_fits, principal_axes, vec
 from inference.reconstruct.families.sdf_fit import distance
+from inference.reconstruct.linked import linked_sets
 
 FAMILY = "array"
 MAX_POINTS = 16384  # all of a part: subsampled, the gaps between close pieces close up
@@ -31,11 +30,7 @@ def pieces(p: np.ndarray) -> list[np.ndarray]:
     tree = cKDTree(p)
     d, _ = tree.query(p, 2)
     radius = LINK * float(np.median(d[:, 1]))
-    pairs = tree.query_pairs(radius, output_type="ndarray")
-    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(p), len(p)))
-    n, labels = connected_components(g, directed=False)
-    out = [np.flatnonzero(labels == k) for k in range(n)]
-    out = [ix for ix in out if len(ix) >= MIN_SHARE * len(p)]
+    out = [ix for ix in linked_sets(p, radius) if len(ix) >= MIN_SHARE * len(p)]
     return sorted(out, key=len, reverse=True)
 
 

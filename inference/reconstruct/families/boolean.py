@@ -10,13 +10,12 @@ from __future__ import annotations
 import copy
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import PrimitiveFit, guarded
 from inference.reconstruct.families.sdf_fit import KINDS, TOL, best_fits, distance, surface_samples, unit_sdf
+from inference.reconstruct.linked import linked_sets
 
 FAMILY = "boolean"
 MAX_POINTS = 3000
@@ -49,11 +48,9 @@ def groups(points: np.ndarray, minimum: int, link: float) -> list[np.ndarray]:
     largest first."""
     if len(points) < minimum:
         return []
-    pairs = cKDTree(points).query_pairs(link, output_type="ndarray")
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(points), len(points)))
-    count, labels = connected_components(graph, directed=False)
-    sizes = np.bincount(labels, minlength=count)
-    return [np.flatnonzero(labels == k) for k in np.argsort(-sizes) if sizes[k] >= minimum]
+    sets = linked_sets(points, link)
+    sizes = np.array([len(s) for s in sets])
+    return [sets[k] for k in np.argsort(-sizes) if sizes[k] >= minimum]
 
 
 def push_unseen_faces(op: PrimitiveFit, points: np.ndarray) -> PrimitiveFit:
