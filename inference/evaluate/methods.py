@@ -6,12 +6,12 @@ that raises or returns a program that does not run is a counted failure, never a
 
 from __future__ import annotations
 
-import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from inference.evaluate.per_thread import PerThread
 from inference.oriented_box import oriented_box_code
 from shape_api.program import HEADER
 
@@ -41,31 +41,19 @@ def box_program(points: np.ndarray, single_part: bool) -> Program:
     return Program(HEADER + "\n# object name: object\n# part_1: box\n" + block + "\n", 1)
 
 
-class WarmPools:
+def _pool():
+    from inference.reconstruct.pools import make_pool
+
+    return make_pool()
+
+
+class WarmPools(PerThread):
     """One reconstruction executor pool per evaluation thread, booted on the thread's first sample and kept
     warm for its next samples (as ``meshcoder reconstruct`` keeps one pool for several inputs), all closed
     together by :meth:`close`."""
 
     def __init__(self) -> None:
-        self._local = threading.local()
-        self._all: list = []
-        self._lock = threading.Lock()
-
-    def get(self):
-        pool = getattr(self._local, "pool", None)
-        if pool is None:
-            from inference.reconstruct.pools import make_pool
-
-            pool = self._local.pool = make_pool()
-            with self._lock:
-                self._all.append(pool)
-        return pool
-
-    def close(self) -> None:
-        with self._lock:
-            pools, self._all = self._all, []
-        for pool in pools:
-            pool.close()
+        super().__init__(_pool)
 
 
 def resolve_method(name: str, level: str, budget_s: float, seed: int = 0, up: str = "y",

@@ -6,7 +6,6 @@ in a record, so a method that raises and a program that fails to execute are cou
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
@@ -15,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from inference.evaluate.methods import Method
+from inference.evaluate.per_thread import PerThread
 from inference.evaluate.protocol import CD_POINTS, VOXELS, score, surface_points
 from inference.evaluate.results import append_result
 from inference.evaluate.samples import Sample, file_name
@@ -25,28 +25,10 @@ PREVIEWS = "previews"
 PREVIEW_POINTS = 2048
 
 
-class _Executors:
-    """One executor per worker thread, started on the thread's first sample, all closed together."""
+def _executor(timeout: float):
+    from shape_api.executor import Executor
 
-    def __init__(self, timeout: float) -> None:
-        self.timeout = timeout
-        self._local = threading.local()
-        self._all: list = []
-        self._lock = threading.Lock()
-
-    def get(self):
-        executor = getattr(self._local, "executor", None)
-        if executor is None:
-            from shape_api.executor import Executor
-
-            executor = self._local.executor = Executor(timeout=self.timeout, trusted=False, incremental=False)
-            with self._lock:
-                self._all.append(executor)
-        return executor
-
-    def close(self) -> None:
-        for executor in self._all:
-            executor.close()
+    return Executor(timeout=timeout, trusted=False, incremental=False)
 
 
 def evaluate(samples: Iterable[Sample], method: Method, out_dir: str | Path, workers: int = 1,
@@ -55,7 +37,7 @@ def evaluate(samples: Iterable[Sample], method: Method, out_dir: str | Path, wor
     """Evaluate every sample into ``out_dir`` (records appended to results.jsonl as they finish, in
     completion order); ``on_result(record)`` after each. Returns the number of samples evaluated."""
     out = Path(out_dir)
-    executors = _Executors(timeout)
+    executors = PerThread(lambda: _executor(timeout))  # one executor per worker thread
     done = 0
     try:
         with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="evaluate") as threads:
