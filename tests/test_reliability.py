@@ -42,6 +42,14 @@ def _alive(procs: list[psutil.Process]) -> list[psutil.Process]:
     return alive
 
 
+def _cmdline(proc: psutil.Process) -> str:
+    """The process's command line, or "" for one that just ended (a zombie or gone: short-lived helpers do)."""
+    try:
+        return " ".join(proc.cmdline())
+    except psutil.Error:
+        return ""
+
+
 def _wait_gone(procs: list[psutil.Process], limit: float) -> tuple[list[psutil.Process], float]:
     start = time.monotonic()
     while _alive(procs) and time.monotonic() - start < limit:
@@ -83,7 +91,7 @@ def test_killing_the_cli_leaves_no_process_within_2_s(tmp_path, signum):
         assert script_child in family and len(family) >= 3  # worker, its reaper, the script's own process
         cli.send_signal(signum)
         left, seconds = _wait_gone([psutil.Process(cli.pid), *family], 2.0)  # a dead, unreaped CLI counts as gone
-        assert left == [], [p.cmdline() for p in left]
+        assert left == [], [_cmdline(p) for p in left]
         print(f"{signal.Signals(signum).name}: CLI, worker, reaper and script child gone {seconds:.3f} s after it")
         out, err = cli.communicate(timeout=10)
         if signum != signal.SIGKILL:
@@ -114,14 +122,14 @@ def test_studio_stops_its_worker_on_sigterm_and_sighup(tmp_path, signum):
         while not workers and time.monotonic() < deadline and studio.poll() is None:
             time.sleep(0.1)
             workers = [p for p in psutil.Process(studio.pid).children(recursive=True)
-                       if "shape_api.executor.worker" in " ".join(p.cmdline())]
+                       if "shape_api.executor.worker" in _cmdline(p)]
         assert workers, studio.communicate(timeout=10)
         family = psutil.Process(studio.pid).children(recursive=True)
         studio.send_signal(signum)
         _, err = studio.communicate(timeout=30)
         assert studio.returncode == 128 + signum, err
         left, _ = _wait_gone(family, 2.0)
-        assert left == [], [p.cmdline() for p in left]
+        assert left == [], [_cmdline(p) for p in left]
     finally:
         if studio.poll() is None:
             studio.kill()
