@@ -50,7 +50,7 @@ def samples(kind: str, jobs: list[tuple[str, int]], pool) -> list:
 def measure(points: np.ndarray, normals: np.ndarray | None, vertices: np.ndarray, faces: np.ndarray, pool,
             **options) -> Figures:
     """Reconstruct ``points`` and compare the executed program with the ground-truth mesh: voxel IoU 32³
-    (solid when both are watertight) and L2 CD on CD_POINTS samples, both mapped by the truth's bbox."""
+    (solid when both are closed meshes) and L2 CD on CD_POINTS samples, both mapped by the truth's bbox."""
     marks: list[tuple[str, float]] = []
     start = time.perf_counter()
     result = reconstruct(points, normals, pool=pool,

@@ -95,7 +95,8 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
     """Voxel IoU of two shapes on one grid over their joint bounding box, and the occupancy mode used.
 
     The longest side of the joint box is split into ``resolution`` cubic cells. Mode ``"solid"`` is used
-    when both inputs are watertight meshes: the voxels the surface passes through plus those whose centre
+    when both inputs are closed meshes (every edge borders an even number of faces, so parts that touch along
+    a shared edge still enclose their volume): the voxels the surface passes through plus those whose centre
     is inside (a filled voxelisation, as binvox makes), each connected component filled on its own so
     overlapping parts union. The surface voxels keep a wall or plate thinner than a cell from aliasing
     (with centres alone, it holds a layer of centres or none, by where it falls on the grid). Otherwise
@@ -111,7 +112,7 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
         raise ValueError("voxel_iou(): the two shapes together have a zero-size bounding box")
     dims = tuple(int(d) for d in np.maximum(np.ceil((high - low) / cell - 1e-9), 1))
     grid = (low, cell, dims)
-    if all(f is not None and _is_watertight(v, f) for v, f in shapes):
+    if all(f is not None and _is_closed(v, f) for v, f in shapes):
         return _iou(*(_solid_occupancy(v, f, grid) for v, f in shapes)), "solid"
     return _iou(*(_surface_occupancy(v, f, grid) for v, f in shapes)), "surface"
 
@@ -202,15 +203,17 @@ def _welded(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return inverse.reshape(-1)[faces]
 
 
-def _is_watertight(vertices: np.ndarray, faces: np.ndarray) -> bool:
-    """Every edge of the position-welded mesh borders exactly two faces."""
+def _is_closed(vertices: np.ndarray, faces: np.ndarray) -> bool:
+    """Every edge of the position-welded mesh borders an even number of faces: its boundary is empty mod 2, so
+    a ray's crossings tell inside from outside. Exactly two would call the union of two closed parts that meet
+    along an edge open (that edge borders four faces once positions are welded)."""
     welded = _welded(vertices, faces)
     edges = np.sort(welded[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
     edges = edges[edges[:, 0] != edges[:, 1]]
     if len(edges) == 0:
         return False
     _, counts = np.unique(edges, axis=0, return_counts=True)
-    return bool(np.all(counts == 2))
+    return bool(np.all(counts % 2 == 0))
 
 
 def _components(vertices: np.ndarray, faces: np.ndarray) -> list[np.ndarray]:

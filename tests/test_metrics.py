@@ -169,6 +169,15 @@ def test_iou_unwelded_triangle_soup_is_still_watertight():
     assert voxel_iou(soup, box) == (1.0, "solid")
 
 
+def test_iou_closed_parts_that_share_an_edge_stay_solid():
+    # Welded, the shared edge borders four faces: still closed, so the pair is filled, not read as a surface.
+    pair = trimesh.util.concatenate([_box([0, 0, 0], [1, 1, 1]), _box([1, 1, 0], [2, 2, 1])])
+    iou, mode = voxel_iou(pair, _box([0, 0, 0], [1, 1, 1]))
+    assert mode == "solid" and iou == pytest.approx(0.5, abs=0.03)
+    open_pair = trimesh.Trimesh(pair.vertices, pair.faces[1:], process=False)  # one triangle gone: open edges
+    assert voxel_iou(open_pair, pair)[1] == "surface"
+
+
 def test_iou_open_mesh_uses_surface_occupancy():
     box = _box([0, 0, 0], [1, 1, 1])
     open_box = trimesh.Trimesh(box.vertices, box.faces[2:], process=False)  # one side removed

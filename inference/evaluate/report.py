@@ -14,7 +14,7 @@ from inference.evaluate.summary import Summary, by_group, group_key, summarise, 
 
 REPORT = "report.md"
 PROTOCOL = ("Voxel IoU at 32³ on one grid over both shapes (solid occupancy, the surface's voxels plus "
-            "those whose centre is inside, when both are watertight meshes, surface occupancy otherwise; the "
+            "those whose centre is inside, when both are closed meshes, surface occupancy otherwise; the "
             "mode of each sample is in results.jsonl). L2 Chamfer distance: "
             "{points:,} area-uniform points on each surface, both shapes scaled by the ground truth's bounding box "
             "into [-1,1]³, mean squared nearest-neighbour distance both ways, summed. A program that does not "
