@@ -14,8 +14,9 @@ from shape_api.executor import sandbox
 from shape_api.executor.incremental import Analysis, Baseline, Plan, analyse, next_baseline, plan_update
 from shape_api.executor.process import WorkerFailure, WorkerProcess, WorkerStartError
 from shape_api.executor.protocol import SCRIPT_FILENAME
+from shape_api.executor.reparse import reparse
 from shape_api.executor.result import Part, Result, ScriptError
-from shape_api.script_limits import MAX_SCRIPT_CHARS, nesting_as_syntax_error, parse_script
+from shape_api.script_limits import MAX_SCRIPT_CHARS, check_size, nesting_as_syntax_error, parse_script
 
 # CPython 3.11 keeps the AST constructor's recursion depth in per-interpreter state: two threads building or
 # compiling ASTs at once (an ExecutorPool's) can raise "SystemError: AST constructor recursion depth mismatch"
@@ -51,6 +52,7 @@ class Executor:
         self._baseline: Baseline | None = None
         self._saved_generation: int | None = None  # worker generation whose scene holds a successful run
         self._last_parts: dict[str, tuple] = {}  # the arrays of the parts of the worker's last reply
+        self._compiled: tuple[str, ast.Module] | None = None  # the last script that parsed and compiled, its tree
         self._parts_generation: int | None = None  # the worker generation they came from
         self._closed = False
 
@@ -70,12 +72,25 @@ class Executor:
         result.seconds = time.perf_counter() - start
         return result
 
+    def _parse(self, script: str) -> ast.Module:
+        """The script's tree, compiled once to find the errors a parse lets through. After an edit inside one
+        statement of the last script that compiled, only that statement is parsed and compiled (``reparse``)."""
+        with _AST_LOCK:
+            check_size(script, self.max_script_chars)
+            edited = reparse(*self._compiled, script, SCRIPT_FILENAME) if self._compiled is not None else None
+            if edited is None:
+                tree = parse_script(script, SCRIPT_FILENAME, self.max_script_chars)
+                part = tree
+            else:
+                tree, part = edited.tree, ast.Module(body=[edited.tree.body[edited.index]], type_ignores=[])
+            with nesting_as_syntax_error():
+                compile(part, SCRIPT_FILENAME, "exec", dont_inherit=True)
+        self._compiled = (script, tree)
+        return tree
+
     def _run(self, script: str) -> Result:
         try:
-            with _AST_LOCK:
-                tree = parse_script(script, SCRIPT_FILENAME, self.max_script_chars)
-                with nesting_as_syntax_error():
-                    compile(tree, SCRIPT_FILENAME, "exec", dont_inherit=True)
+            tree = self._parse(script)
             with nesting_as_syntax_error():
                 if not self.trusted:
                     sandbox.check_script(tree, script)
