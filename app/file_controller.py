@@ -46,7 +46,9 @@ class FileController(QObject):
         self._autosave_timer = QTimer(self, interval=AUTOSAVE_MS)
         self._autosave_timer.timeout.connect(lambda: self.autosave(background=True))
         self._autosave_timer.start()
-        runner.about_to_run.connect(lambda _script: self.autosave(background=True))  # off the edit's path
+        # After each run, once its frame is on the display: a write (and its fsyncs) beside the run took the GIL and a
+        # core from the edit's path (1-2 ms of the armchair's 26-30 ms), and the timer catches a run that never ends.
+        runner.jobs.finished.connect(lambda job: job.name == "run" and self.autosave(background=True))
         self.open_points_action = self._action("Open &points or mesh…", self.open_points, "Ctrl+Shift+O")
 
     def _action(self, text: str, slot: Callable[[], object], shortcut: QKeySequence | str | None = None) -> QAction:

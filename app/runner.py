@@ -28,12 +28,10 @@ def default_executor_factory(**kwargs: Any) -> Callable[[], Any]:
 
 class Runner(QObject):
     """``result_ready(result, script)`` for the newest script; ``run_failed(message)`` when the executor itself
-    broke; ``about_to_run(script)`` as a script is handed to the worker (just after it is queued, so what listens,
-    e.g. the autosave, overlaps the run instead of delaying it)."""
+    broke; ``jobs.finished(job)`` after each run's (``job.name == "run"``) result was handled."""
 
     result_ready = Signal(object, str)
     run_failed = Signal(str)
-    about_to_run = Signal(str)
     busy_changed = Signal(bool)
 
     def __init__(self, executor_factory: Callable[[], Any] | None = None, debounce_ms: int = 200,
@@ -126,7 +124,6 @@ class Runner(QObject):
         self.jobs.submit(lambda _job: self._ensure_executor().run(script),
                          lambda result, error: self._on_done(generation, script, result, error), name="run",
                          cancellable=False)
-        self.about_to_run.emit(script)
 
     def _set_busy(self, busy: bool) -> None:
         if busy != self._busy:
