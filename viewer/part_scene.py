@@ -119,6 +119,7 @@ class PartScene(View3D):
             if name in self._outlines:
                 self.renderer.RemoveActor(self._outlines.pop(name).actor)
         self.clear_pickable()
+        touched = []  # new or rebuilt actors: the others keep their style (visibility, highlight, outline)
         for name, (vertices, faces) in parts.items():
             color = colors.get(name, (0.8, 0.8, 0.8))
             old = self._meshes.get(name)
@@ -134,13 +135,14 @@ class PartScene(View3D):
                                                        render=False, reset_camera=False, pickable=True)
                 self._meshes[name] = (vertices, faces)
                 self._rebuilt += 1
+                touched.append(name)
             if self._colors.get(name) != color:
                 self._actors[name].prop.color = color
             self._colors[name] = color
             self.register_pickable(self._actors[name], name)
         self._hidden &= set(self._actors)
         self._highlighted &= set(self._actors)
-        for name in self._actors:
+        for name in touched:
             self._style(name)
         if render:
             self.render()

@@ -3,7 +3,7 @@ depth) kept from a frame with the same camera.
 
 On a software renderer (Mesa's llvmpipe) a frame's cost goes with the triangles drawn, not the pixels: the
 armchair's 76,616 triangles take 15-20 ms of CPU per frame, its one edited cube a fraction of a millisecond. So
-when a frame is asked for after some props changed (:meth:`StaticLayer.prepare`), the other props are drawn once
+when a frame is asked for after some props changed (:meth:`StaticLayer.frame`), the other props are drawn once
 into an image of their own, and this frame and the following ones — as long as the camera, the window and every
 prop in the image stay as they were — restore that image and draw only the rest on top, with the depth test
 against the image's depth: the same pixels as drawing everything. Anything else (a moved camera, a changed prop
@@ -64,7 +64,7 @@ class StaticLayer:
     """Keeps the image of ``renderer``'s unchanged props and draws only the changed ones over it (see the module).
 
     The view calls :meth:`begin` from the renderer's start (after its clipping range is set) and :meth:`end` from
-    its end; :meth:`prepare` before a frame that follows a change."""
+    its end, and draws a frame that follows a change with :meth:`frame`."""
 
     def __init__(self, renderer: vtkRenderer, window: vtkOpenGLRenderWindow) -> None:
         self.renderer, self.window = renderer, window
@@ -77,6 +77,7 @@ class StaticLayer:
         self._data: dict[str, Any] = {}
         self._hidden: list[Any] = []  # the image's props, hidden while this frame draws the rest
         self._building = False
+        self._checked = False  # the image was found valid for the frame being drawn: begin need not check again
         self.split_frames = 0  # frames drawn from the image plus the changed props (for tests and benchmarks)
         self.images_drawn = 0
 
@@ -102,21 +103,29 @@ class StaticLayer:
         return all(k in current and _signature(current[k]) == sig for k, sig in self._image.items())
 
     # the frame after a change
-    def prepare(self, render: Callable[[], None]) -> None:
-        """Before a frame that may follow a change: when the props that changed since the last frame are a small
-        part of the scene and the image does not hold them as they are now, draw the image anew without them
-        (``render()`` draws a frame; the image is kept from the renderer's end)."""
+    def frame(self, render: Callable[[], None]) -> None:
+        """Draw a frame that may follow a change (``render()`` draws one): first, when the props that changed since
+        the last frame are a small part of the scene and the image does not hold them as they are now, the image
+        anew without them (kept from the renderer's end)."""
+        self._checked = self._prepare(render)
+        try:
+            render()
+        finally:
+            self._checked = False
+
+    def _prepare(self, render: Callable[[], None]) -> bool:
+        """Draw the image anew when it should be; whether it was valid as it was."""
         props = [p for p in self._props() if p.GetVisibility()]
         if self._image_valid(props):
-            return
+            return True
         cacheable = [p for p in props if _cacheable(p)]
         changed = [p for p in cacheable if self._last.get(_key(p)) != _signature(p)]
         kept = [p for p in cacheable if p not in changed]
         if not changed or not kept or any(p.HasTranslucentPolygonalGeometry() for p in props):
-            return
+            return False
         live = [p for p in props if p not in kept]
         if sum(map(_cells, changed)) > MAX_LIVE_SHARE * sum(map(_cells, cacheable)):
-            return
+            return False
         for prop in live:
             prop.SetVisibility(False)
         self._building = True
@@ -128,14 +137,16 @@ class StaticLayer:
             for prop in live:
                 prop.SetVisibility(True)
             self._image = {_key(p): _signature(p) for p in kept}
+        return False
 
     # the renderer's start and end
     def begin(self) -> None:
         """Start of the renderer's frame: restore the image and hide its props when it is valid."""
+        checked, self._checked = self._checked, False  # for this frame only
         if self._building or self.renderer.GetSelector() is not None:
             return
         props = self._props()
-        if not self._image_valid(props):
+        if not (checked or self._image_valid(props)):
             return
         self._copy(to_frame=True)
         image = set(self._image)
@@ -152,15 +163,15 @@ class StaticLayer:
             self._ensure_fbo()
             self._copy(to_frame=False)
             self._scene = self._scene_key()
-        elif self._hidden:
+        hidden, self._hidden = self._hidden, []
+        if hidden:
             self.renderer.SetPreserveColorBuffer(False)
             self.renderer.SetPreserveDepthBuffer(False)
-            for prop in self._hidden:
+            for prop in hidden:
                 prop.SetVisibility(True)
-            self._image.update({_key(p): _signature(p) for p in self._hidden})  # showing them touched them
-            self._hidden = []
         actors = [p for p in self._props() if isinstance(p, vtkActor)]
         self._last = {_key(p): _signature(p) for p in actors}
+        self._image.update({key: self._last[key] for key in map(_key, hidden)})  # showing them touched them
         self._data = {_key(p): p.GetMapper().GetInputDataObject(0, 0) for p in actors if p.GetMapper() is not None}
 
     def forget(self) -> None:

@@ -122,8 +122,7 @@ class View3D(QtInteractor):
         self._clip_to_linked()  # once, for the frame and for an image of the unchanged props drawn before it
         self._clipped = True
         try:
-            self.layers.prepare(self.render)
-            self.render()
+            self.layers.frame(self.render)
         finally:
             self._clipped = False
         self.frame_rendered.emit()
