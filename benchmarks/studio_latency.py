@@ -17,7 +17,11 @@ With ``--breakdown`` it also prints where an edit's time goes (medians): edit ->
 worker, mesh transfer), run end -> the render has finished (the hop back, meshes into VTK, part list, render),
 render -> the frame is on screen (blit, composition, swap).
 
-    .venv/bin/python benchmarks/studio_latency.py [--edits 50] [--breakdown]
+With ``--against CHECKOUT`` (e.g. main's worktree) it measures the studio of that checkout and this one's in
+alternating rounds (``--rounds``, each in a fresh process of its own, the studio only), under the same load, and
+prints each round, the medians over the rounds and their ratios (this / that).
+
+    .venv/bin/python benchmarks/studio_latency.py [--edits 50] [--breakdown] [--against CHECKOUT [--rounds 3]]
 
 Needs a display; without one it re-runs itself under xvfb-run.
 """
@@ -25,12 +29,14 @@ Needs a display; without one it re-runs itself under xvfb-run.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -127,13 +133,59 @@ def baseline_latencies(script: str, count: int, incremental: bool = False) -> li
     return times
 
 
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def studio_round(checkout: Path, count: int) -> dict[str, dict[str, float]]:
+    """One round of this benchmark's studio measurement on ``checkout``'s code, in a process of its own."""
+    with tempfile.TemporaryDirectory(prefix="studio_bench_") as folder:
+        out = Path(folder) / "round.json"
+        env = {**os.environ, "PYTHONPATH": str(checkout), "MESHCODER_STUDIO_HOME": folder}
+        subprocess.run([sys.executable, __file__, "--edits", str(count), "--json", str(out)], env=env, check=True,
+                       cwd=checkout, stdout=subprocess.DEVNULL)
+        return json.loads(out.read_text())
+
+
+def compare(against: Path, rounds: int, count: int) -> None:
+    """Alternating rounds of ``against``'s studio and this one's; each round, the medians and the ratios."""
+    if not (against / "app" / "window.py").is_file():
+        raise SystemExit(f"--against {against}: not a checkout of this project (no app/window.py there)")
+    figures: dict[str, list[dict]] = {"that": [], "this": []}
+    print(f"load average {os.getloadavg()[0]:.1f} at the start; that = {against}, this = {ROOT}")
+    for k in range(rounds):
+        for side, checkout in (("that", against), ("this", ROOT)):
+            figures[side].append(studio_round(checkout, count))
+            row = "  ".join(f"{label}: {v['p50']:.1f}/{v['p95']:.1f} ms, CPU {v['cpu']:.1f} ms"
+                            for label, v in figures[side][-1].items())
+            print(f"round {k + 1} {side}: {row}  (load {os.getloadavg()[0]:.1f})", flush=True)
+    print(f"\nmedians over {rounds} rounds of {count} edits (p50 / p95 / CPU per edit), this / that:")
+    for label in figures["this"][0]:
+        that, this = ([np.median([r[label][key] for r in figures[side]]) for key in ("p50", "p95", "cpu")]
+                      for side in ("that", "this"))
+        print(f"  {label:24s} that {that[0]:6.1f} / {that[1]:6.1f} / {that[2]:5.1f} ms   this {this[0]:6.1f} / "
+              f"{this[1]:6.1f} / {this[2]:5.1f} ms   ratio {this[0] / that[0]:.2f} / {this[1] / that[1]:.2f} / "
+              f"{this[2] / that[2]:.2f}")
+        for side in ("that", "this"):
+            stages = np.median([r[label]["stages"] for r in figures[side]], axis=0)
+            print(f"    {side} median ms per stage: " + ", ".join(f"{s} {m:.1f}" for s, m in zip(STAGES, stages,
+                                                                                                   strict=True)))
+    print(f"load average {os.getloadavg()[0]:.1f} at the end")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description="studio edit-to-mesh latency")
     parser.add_argument("--edits", type=int, default=50)
     parser.add_argument("--breakdown", action="store_true", help="also print where an edit's time goes")
+    parser.add_argument("--against", type=Path, metavar="CHECKOUT",
+                        help="compare with another checkout's studio (e.g. main), in alternating rounds")
+    parser.add_argument("--rounds", type=int, default=3, help="rounds of each side with --against")
+    parser.add_argument("--json", type=Path, help=argparse.SUPPRESS)  # one round's studio figures (for --against)
     args = parser.parse_args()
     if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
         sys.exit(subprocess.call(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", sys.executable, *sys.argv]))
+    if args.against is not None:
+        compare(args.against.resolve(), args.rounds, args.edits)
+        return
     os.environ.setdefault("MESHCODER_STUDIO_HOME", tempfile.mkdtemp(prefix="studio_bench_"))
     from armchair import armchair_script  # run as a script: this folder is on sys.path
     from PySide6.QtWidgets import QApplication
@@ -142,6 +194,15 @@ def main() -> None:
 
     app = QApplication.instance() or QApplication([])
     scripts = {"demo chair (14 parts)": DEMO_SCRIPT.read_text(), "armchair (22 parts)": armchair_script()}
+    if args.json is not None:
+        rounds = {}
+        for label, script in scripts.items():
+            studio, cpu, stages = (np.array(v) * 1000 for v in studio_latencies(script, args.edits))
+            rounds[label] = {"p50": float(np.percentile(studio, 50)), "p95": float(np.percentile(studio, 95)),
+                             "cpu": float(np.median(cpu)), "stages": np.median(stages, axis=0).tolist()}
+        args.json.write_text(json.dumps(rounds))
+        del app
+        return
     print(f"load average {os.getloadavg()[0]:.1f} at the start")
     print(f"{'script':24s} {'studio p50':>11s} {'p95':>8s} {'CPU/edit':>9s} {'incremental p50':>16s} {'p95':>8s} "
           f"{'full run p50':>13s} {'p95':>8s}")
