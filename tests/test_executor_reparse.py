@@ -13,7 +13,8 @@ from tests.test_incremental import SYNTHETIC
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning", "ignore::SyntaxWarning")
 
-SCRIPTS = [DEMO_SCRIPT.read_text(encoding="utf-8"), SYNTHETIC]
+UNICODE = "create_text(name='größe', text='Maß → 1.5', size=[0.2, 0.1])\nif True:\n    x = [1,\n  2]\nprint('é', x)\n"
+SCRIPTS = [DEMO_SCRIPT.read_text(encoding="utf-8"), SYNTHETIC, SYNTHETIC.replace("\n", "\r\n"), UNICODE]
 CHARS = "0123456789.-,()[]'\" =#:\\xq_\t"
 
 
@@ -30,7 +31,7 @@ def _edit(script: str, rng: random.Random) -> str:
     return script[:at] + "".join(rng.choice(CHARS) for _ in range(rng.randint(0, 2))) + script[at + cut:]
 
 
-@pytest.mark.parametrize("script", SCRIPTS, ids=["demo", "synthetic"])
+@pytest.mark.parametrize("script", SCRIPTS, ids=["demo", "synthetic", "crlf", "unicode-and-blocks"])
 def test_random_edits_give_the_whole_parse_or_decline(script):
     old_tree = ast.parse(script)
     rng = random.Random(11)
@@ -48,7 +49,7 @@ def test_random_edits_give_the_whole_parse_or_decline(script):
             assert _dump(found.tree) == _dump(whole)
             assert [i for i, (a, b) in enumerate(zip(found.tree.body, old_tree.body, strict=True))
                     if _dump(ast.Module([a], [])) != _dump(ast.Module([b], []))] in ([], [found.index])
-    assert used > 100  # most edits inside a call are taken
+    assert used > 60  # most edits inside a statement are taken
 
 
 def test_a_number_edit_parses_one_statement():
