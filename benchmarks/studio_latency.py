@@ -96,9 +96,10 @@ def studio_latencies(script: str, count: int) -> tuple[list[float], list[float],
     # The caret in the number, as when a user types it: the customizer shows its call and the part is outlined.
     win.editor.gotoPos(todo[0][1])
     for _new, start, end, text in todo:
-        marks.clear()
         guard.start(win.runner.debounce_ms + 20)  # a pause before the edit (not timed): a single edit, not typing
-        loop.exec()
+        while guard.isActive():  # the whole pause, though a frame in it (the caret's outline) ends a loop
+            loop.exec()
+        marks.clear()
         jobs.clear()
         t0, c0 = time.monotonic(), time.process_time()
         win.editor.replace_range(start, end, text)

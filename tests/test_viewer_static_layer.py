@@ -122,3 +122,19 @@ def test_picking_sees_every_part_after_a_split_frame(view):
     width, height = scene.render_window.GetSize()
     found = {scene.pick_at(x, y) for x in range(0, width, 8) for y in range(0, height, 8)}
     assert {"a", "b", "c"} <= found
+
+
+
+def test_the_part_the_caret_moved_into_is_left_out_of_the_image_before_its_first_edit(view):
+    scene, parts = view
+    layers = scene.layers
+    scene.highlight(["a"])  # the caret moved into a's block: its frame keeps an image without a (and its outline)
+    assert layers.images_drawn == 1
+    assert np.array_equal(last_frame(scene), _full_frame(scene))  # (which drops the image)
+    scene.highlight([])
+    scene.highlight(["a"])  # the image drawn without a for the first serves the second
+    assert layers.images_drawn == 2
+    drawn, splits = layers.images_drawn, layers.split_frames
+    _edit(scene, parts, "a", (1.2, 1.0, 1.0))  # its first edit draws a over that image: none on its path
+    assert (layers.images_drawn, layers.split_frames) == (drawn, splits + 1)
+    assert np.array_equal(last_frame(scene), _full_frame(scene))

@@ -180,13 +180,17 @@ class PartScene(View3D):
         return [n for n in self._actors if n not in self._hidden]
 
     def highlight(self, names: list[str], render: bool = True) -> None:
-        """Outline ``names`` (edges drawn in the highlight colour); an empty list clears it."""
+        """Outline ``names`` (edges drawn in the highlight colour); an empty list clears it.
+
+        The frame is a quick one (``render_quick``): the parts whose highlight changed are left out of the kept
+        image it draws, so the first edit of the part the caret moved into finds an image without it (on the
+        armchair, one whole frame less on that edit's path)."""
         old, self._highlighted = self._highlighted, set(names) & set(self._actors)
         changed = old ^ self._highlighted
         for name in changed:
             self._style(name)
         if render and changed:
-            self.render()
+            self.render_quick()
 
     @property
     def highlighted(self) -> set[str]:
