@@ -170,3 +170,36 @@ def test_section_calls_find_polygons_not_circles():
     angle = rng.random(2000) * 2 * np.pi
     circle = 0.1 * np.stack([np.cos(angle), np.sin(angle)], axis=1)
     assert translation.section_calls(circle)[0][1] == "circle"
+
+
+def _capped_tube(executor, caps: str):
+    part = PartCalls("tube", [call("create_circle", name=N("section"), radius=0.06, center="MEDIAN"),
+                              call("create_curve", name=N(), profile_name=N("section"), control_points=PATH,
+                                   handle_type=[1] * 8, thickness=0.0, fill_caps=caps)])
+    return ground_truth(executor, part, normalise=False)
+
+
+@pytest.mark.parametrize("caps", ["both", "none", "end"])
+def test_sweep_caps_follow_the_points(executor, caps):
+    """A closed section's sweep is capped where the input has a cap and open where it is an open tube's
+    rim; the capped end of a one-cap tube is the end the cap's points are at."""
+    gt = _capped_tube(executor, caps)
+    rng = np.random.default_rng(0)
+    p, n = prepare(gt.points, gt.normals, translation.MAX_POINTS, rng)
+    sk = translation.recentre(p, translation.skeleton(p, n, translation.medial_curve(p, n, rng)))
+    q, s = translation.section_points(p, sk)
+    readings = translation.cap_options(n, s, sk, float(np.median(np.linalg.norm(q, axis=1))))
+    assert len(readings) == 1
+    start_at_first = np.linalg.norm(sk.curve[0] - PATH[0]) < np.linalg.norm(sk.curve[-1] - PATH[0])
+    start, end = readings[0] if start_at_first else readings[0][::-1]
+    assert (start, end) == {"both": (True, True), "none": (False, False), "end": (False, True)}[caps]
+    best = best_proposal(executor, gt, translation.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    assert best is not None and best.iou > 0.8
+    args = _calls(best.proposal.code)["create_curve"]
+    if caps == "end":
+        assert args["fill_caps"] in ("start", "end")
+        knots = np.array(args["control_points"])
+        capped = knots[0] if args["fill_caps"] == "start" else knots[-1]
+        assert np.linalg.norm(capped - PATH[-1]) < 0.06
+    else:
+        assert args["fill_caps"] == caps

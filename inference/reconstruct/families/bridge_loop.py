@@ -12,7 +12,14 @@ import numpy as np
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, vec
 from inference.reconstruct.families.skeleton import sector_edges
-from inference.reconstruct.families.translation import Skeleton, recentre, section_points, skeletons
+from inference.reconstruct.families.translation import (
+    Skeleton,
+    cap_options,
+    fill_caps,
+    recentre,
+    section_points,
+    skeletons,
+)
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each
@@ -160,14 +167,15 @@ def loops(cut: Sections, style: Style) -> list[np.ndarray] | None:
     return out
 
 
-def bridge_code(rings: list[np.ndarray], style: Style) -> str:
+def bridge_code(rings: list[np.ndarray], style: Style, caps: tuple[bool, bool] = (True, True)) -> str:
+    """The loops bridged, the first and last filled per ``caps``."""
     names = [f"part_loop{k + 1}" for k in range(len(rings))]
     handles = [1 if style.corners else 0] * (2 * style.knots)
     lines = [f"create_curve(name='{n}', control_points={vec(r)}, handle_type={handles}, closed=True)"
              for n, r in zip(names, rings, strict=True)]
     bridge = ("number_cuts=1, smoothness=0.0, interpolation='LINEAR'" if style.dense
               else f"number_cuts={CUTS}, smoothness=0.5, interpolation='PATH'")
-    lines.append(f"bridge_edge_loops(name='part', profile_name={names}, {bridge}, fill_caps='both')")
+    lines.append(f"bridge_edge_loops(name='part', profile_name={names}, {bridge}, fill_caps='{fill_caps(caps)}')")
     return "\n".join(lines) + "\n"
 
 
@@ -182,11 +190,18 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     for source, found in skeletons(p, n, rng):
         if found.closed:
             continue
-        cut = sections(p, n, recentre(p, found))
+        sk = recentre(p, found)
+        cut = sections(p, n, sk)
+        q = cut.q
+        # an end with a flat cap face is capped; the others as the points near them say
+        readings = list(dict.fromkeys((a or cut.caps[0] is not None, b or cut.caps[1] is not None) for a, b in
+                                      cap_options(n, cut.s, sk, float(np.median(np.linalg.norm(q, axis=1))))))
         for style in STYLES:
             rings = loops(cut, style)
             if rings is not None:
                 kind = "polyline" if style.corners else "smooth"
-                out.append(Proposal(FAMILY, bridge_code(rings, style),
-                                    f"{style.count} {kind} loops on the {source} path"))
+                out += [Proposal(FAMILY, bridge_code(rings, style, caps),
+                                 f"{style.count} {kind} loops on the {source} path"
+                                 + (f", caps {fill_caps(caps)}" if len(readings) > 1 else ""))
+                        for caps in readings]
     return out

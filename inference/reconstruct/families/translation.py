@@ -44,6 +44,9 @@ MAX_STRIP = 0.5  # ... up to this share of its radius
 ARC_FIT = 0.3  # a path within this many section sizes of a circle (and its plane) is a circular arc ...
 ARC_FIT_LENGTH = 0.02
 ARC_TURN = np.radians(20.0)  # ... when it turns at least this far
+CAP_FACING = 0.8  # a point whose normal is this close to the path's tangent at an end may lie on a cap ...
+CAP_FLAT = 0.95   # ... and does when this close (a cap is square to the path; a wall beyond a bend is not)
+CAP_SHARE = 0.05  # an end is capped when cap points are this share of those within a section size of it
 Z = np.array([0.0, 0.0, 1.0])
 
 
@@ -411,19 +414,44 @@ def profiles(shape: np.ndarray, best: int = 2) -> list[tuple[str, str, float]]:
     return out
 
 
+def cap_options(n: np.ndarray, s: np.ndarray, sk: Skeleton, size: float) -> list[tuple[bool, bool]]:
+    """The (start capped, end capped) readings of a sweep's ends, likeliest first: an end is capped when the
+    points within a section size of it hold CAP_SHARE facing along the path within CAP_FLAT (a cap's), open
+    when not even CAP_FACING of them do (an open tube's walls face across the path), and read both ways
+    between (a skewed end tangent, a wall just past a bend: the executions decide; two such ends are read
+    together, so there are at most two readings)."""
+    if sk.closed:
+        return [(False, False)]
+    length = float(sk.s[-1])
+    ends = []
+    for near, t in ((s <= size, sk.curve[1] - sk.curve[0]), (s >= length - size, sk.curve[-1] - sk.curve[-2])):
+        along = np.abs(n[near] @ (t / max(float(np.linalg.norm(t)), 1e-12)))
+        least = max(3, CAP_SHARE * near.sum())
+        ends.append((True,) if (along > CAP_FLAT).sum() >= least else
+                    (False,) if (along > CAP_FACING).sum() < least else (True, False))
+    return list(dict.fromkeys((ends[0][k % len(ends[0])], ends[1][k % len(ends[1])]) for k in range(2)))
+
+
+def fill_caps(caps: tuple[bool, bool]) -> str:
+    """The ``fill_caps`` argument for (start capped, end capped)."""
+    return {(True, True): "both", (True, False): "start", (False, True): "end", (False, False): "none"}[caps]
+
+
 def sweep_code(section: str, knots: np.ndarray, radii: np.ndarray, codes: list[int], closed: bool,
-               open_section: bool = False, thickness: float = 0.0) -> str:
-    caps = "none" if closed or open_section else "both"
+               open_section: bool = False, thickness: float = 0.0, caps: tuple[bool, bool] = (True, True)) -> str:
+    """``section`` swept along the path through ``knots``, its ends capped per ``caps`` (start, end) unless
+    the path is closed or the section open."""
+    caps = "none" if closed or open_section else fill_caps(caps)
     return (f"{section}\ncreate_curve(name='part', profile_name='part_section', control_points={vec(knots)}, "
             f"points_radius={vec(np.round(radii, 3))}, handle_type={codes}, closed={closed}, "
             f"thickness={num(thickness)}, fill_caps='{caps}')\n")
 
 
 def arc_sweep_code(section: str, ends: np.ndarray, radii: np.ndarray, open_section: bool = False,
-                   thickness: float = 0.0) -> str:
+                   thickness: float = 0.0, caps: tuple[bool, bool] = (True, True)) -> str:
     """``section`` swept along the circular arc through ``ends`` (start, middle, end; the call runs from its
-    third point to its first, the radii in that order)."""
-    caps = "none" if open_section else "both"
+    third point to its first, the radii and ``caps`` (start, end) in that order)."""
+    caps = "none" if open_section else fill_caps((caps[1], caps[0]))
     return (f"{section}\ncreate_arc_by_3Dpoints(name='part', profile_name='part_section', "
             f"control_points={vec(ends[::-1])}, points_radius={vec(np.round(radii, 3))}, "
             f"thickness={num(thickness)}, fill_caps='{caps}')\n")
@@ -436,7 +464,7 @@ def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Gener
 
 
 def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
-    return [prop for source, sk in skeletons(p, n, rng) for prop in _sweeps(p, sk, source)]
+    return [prop for source, sk in skeletons(p, n, rng) for prop in _sweeps(p, n, sk, source)]
 
 
 def skeletons(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[tuple[str, Skeleton]]:
@@ -477,10 +505,11 @@ def polyline_skeleton(knots: np.ndarray, closed: bool) -> Skeleton:
     return Skeleton(dense, closed, sweep_frames(dense, closed), arc_length(dense))
 
 
-def _sweeps(p: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
+def _sweeps(p: np.ndarray, n: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
     sk = recentre(p, sk)
-    q, _ = section_points(p, sk)
+    q, s = section_points(p, sk)
     size = float(np.median(np.linalg.norm(q, axis=1)))
+    readings = cap_options(n, s, sk, size)
     out = []
     for corners in (True, False):
         idx = _knots(sk, size, 0.5 if corners else 0.25)
@@ -489,18 +518,28 @@ def _sweeps(p: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
         knot_s = arc_length(np.concatenate([knots, knots[:1]]) if sk.closed else knots)[:len(knots)]
         radii, shape = read_sections(p, path, knot_s, size)
         codes = _codes(len(knots), sk.closed, corners)
-        out += [Proposal(FAMILY, sweep_code(call, knots, radii, codes, sk.closed, kind.startswith("arc"), thick),
+        out += [Proposal(FAMILY, sweep_code(call, knots, radii, codes, sk.closed, kind.startswith("arc"), thick, caps),
                          f"{source} path, {kind} section, {len(knots)} {'VECTOR' if corners else 'AUTO'} "
-                         f"knots{' closed' if sk.closed else ''}")
-                for kind, call, thick in profiles(shape, 2 if corners else 1)]  # a smooth path: its best only
+                         f"knots{' closed' if sk.closed else ''}{_caps_note(caps, readings, kind)}")
+                for kind, call, thick in profiles(shape, 2 if corners else 1)  # a smooth path: its best only
+                for caps in _readings(readings, kind)]
     ends = None if sk.closed else arc_path(sk.curve, size)
     if ends is not None:
         path = arc_skeleton(ends)
         radii, shape = read_sections(p, path, np.array([0.0, path.s[-1]]), size)
-        out += [Proposal(FAMILY, arc_sweep_code(call, ends, radii, kind.startswith("arc"), thick),
-                         f"{source} path, {kind} section, circular arc")
-                for kind, call, thick in profiles(shape)]
+        out += [Proposal(FAMILY, arc_sweep_code(call, ends, radii, kind.startswith("arc"), thick, caps),
+                         f"{source} path, {kind} section, circular arc{_caps_note(caps, readings, kind)}")
+                for kind, call, thick in profiles(shape) for caps in _readings(readings, kind)]
     return out
+
+
+def _readings(readings: list[tuple[bool, bool]], kind: str) -> list[tuple[bool, bool]]:
+    """The cap readings a section of ``kind`` is proposed with (an open arc has no caps to fill)."""
+    return readings[:1] if kind.startswith("arc") else readings
+
+
+def _caps_note(caps: tuple[bool, bool], readings: list[tuple[bool, bool]], kind: str) -> str:
+    return f", caps {fill_caps(caps)}" if len(_readings(readings, kind)) > 1 else ""
 
 
 def read_sections(p: np.ndarray, path: Skeleton, knot_s: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray]:
