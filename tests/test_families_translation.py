@@ -188,7 +188,7 @@ def test_sweep_caps_follow_the_points(executor, caps):
     p, n = prepare(gt.points, gt.normals, translation.MAX_POINTS, rng)
     sk = translation.recentre(p, translation.skeleton(p, n, translation.medial_curve(p, n, rng)))
     q, s = translation.section_points(p, sk)
-    readings = translation.cap_options(n, s, sk, float(np.median(np.linalg.norm(q, axis=1))))
+    readings = translation.cap_options(n, q, s, sk, float(np.median(np.linalg.norm(q, axis=1))))
     assert len(readings) == 1
     start_at_first = np.linalg.norm(sk.curve[0] - PATH[0]) < np.linalg.norm(sk.curve[-1] - PATH[0])
     start, end = readings[0] if start_at_first else readings[0][::-1]

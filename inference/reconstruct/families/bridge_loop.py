@@ -195,7 +195,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         q = cut.q
         # an end with a flat cap face is capped; the others as the points near them say
         readings = list(dict.fromkeys((a or cut.caps[0] is not None, b or cut.caps[1] is not None) for a, b in
-                                      cap_options(n, cut.s, sk, float(np.median(np.linalg.norm(q, axis=1))))))
+                                      cap_options(n, q, cut.s, sk, float(np.median(np.linalg.norm(q, axis=1))))))
         for style in STYLES:
             rings = loops(cut, style)
             if rings is not None:

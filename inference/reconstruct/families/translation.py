@@ -47,6 +47,8 @@ ARC_TURN = np.radians(20.0)  # ... when it turns at least this far
 CAP_FACING = 0.8  # a point whose normal is this close to the path's tangent at an end may lie on a cap ...
 CAP_FLAT = 0.95   # ... and does when this close (a cap is square to the path; a wall beyond a bend is not)
 CAP_SHARE = 0.05  # an end is capped when cap points are this share of those within a section size of it
+CAP_SECTORS = 16  # an end is open only when also under CAP_INSIDE of its points lie inside half their polar
+CAP_INSIDE = 0.02  # sector's edge (an open tube's points are all on its wall; a curved cap's fill the inside)
 Z = np.array([0.0, 0.0, 1.0])
 
 
@@ -414,12 +416,13 @@ def profiles(shape: np.ndarray, best: int = 2) -> list[tuple[str, str, float]]:
     return out
 
 
-def cap_options(n: np.ndarray, s: np.ndarray, sk: Skeleton, size: float) -> list[tuple[bool, bool]]:
-    """The (start capped, end capped) readings of a sweep's ends, likeliest first: an end is capped when the
-    points within a section size of it hold CAP_SHARE facing along the path within CAP_FLAT (a cap's), open
-    when not even CAP_FACING of them do (an open tube's walls face across the path), and read both ways
-    between (a skewed end tangent, a wall just past a bend: the executions decide; two such ends are read
-    together, so there are at most two readings)."""
+def cap_options(n: np.ndarray, q: np.ndarray, s: np.ndarray, sk: Skeleton, size: float) -> list[tuple[bool, bool]]:
+    """The (start capped, end capped) readings of a sweep's ends, likeliest first, from the points' normals
+    ``n``, section coordinates ``q`` and arc lengths ``s``. An end is open only when the points within a
+    section size of it show no cap: under CAP_SHARE of them face along the path within CAP_FACING and under
+    CAP_INSIDE lie inside the section's wall (an open tube's rim); a closed input gets closed ends. An end
+    whose points face along the path only within CAP_FACING (a wall just past a bend, a cap at a slant) is
+    read both ways (the executions decide; two such ends together, so there are at most two readings)."""
     if sk.closed:
         return [(False, False)]
     length = float(sk.s[-1])
@@ -427,9 +430,24 @@ def cap_options(n: np.ndarray, s: np.ndarray, sk: Skeleton, size: float) -> list
     for near, t in ((s <= size, sk.curve[1] - sk.curve[0]), (s >= length - size, sk.curve[-1] - sk.curve[-2])):
         along = np.abs(n[near] @ (t / max(float(np.linalg.norm(t)), 1e-12)))
         least = max(3, CAP_SHARE * near.sum())
-        ends.append((True,) if (along > CAP_FLAT).sum() >= least else
-                    (False,) if (along > CAP_FACING).sum() < least else (True, False))
+        if (along > CAP_FLAT).sum() >= least or _inside_share(q[near]) >= CAP_INSIDE:
+            ends.append((True,))
+        else:
+            ends.append((False,) if (along > CAP_FACING).sum() < least else (True, False))
     return list(dict.fromkeys((ends[0][k % len(ends[0])], ends[1][k % len(ends[1])]) for k in range(2)))
+
+
+def _inside_share(q: np.ndarray) -> float:
+    """The share of 2D section points nearer the path than half the 90th-percentile distance of their polar
+    sector (of CAP_SECTORS)."""
+    if len(q) < CAP_SECTORS:
+        return 1.0
+    r = np.linalg.norm(q, axis=1)
+    sector = np.minimum((np.mod(np.arctan2(q[:, 1], q[:, 0]), 2 * np.pi) / (2 * np.pi) * CAP_SECTORS).astype(int),
+                        CAP_SECTORS - 1)
+    edge = np.array([np.percentile(r[sector == k], 90) if (sector == k).sum() >= 3 else np.percentile(r, 90)
+                     for k in range(CAP_SECTORS)])
+    return float(np.mean(r < 0.5 * edge[sector]))
 
 
 def fill_caps(caps: tuple[bool, bool]) -> str:
@@ -509,7 +527,7 @@ def _sweeps(p: np.ndarray, n: np.ndarray, sk: Skeleton, source: str) -> list[Pro
     sk = recentre(p, sk)
     q, s = section_points(p, sk)
     size = float(np.median(np.linalg.norm(q, axis=1)))
-    readings = cap_options(n, s, sk, size)
+    readings = cap_options(n, q, s, sk, size)
     out = []
     for corners in (True, False):
         idx = _knots(sk, size, 0.5 if corners else 0.25)
