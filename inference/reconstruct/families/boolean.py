@@ -179,8 +179,9 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     sub = np.arange(len(p)) if len(p) <= FIT_POINTS else rng.choice(len(p), FIT_POINTS, replace=False)
     out = []
     size = float(np.max(np.ptp(p, axis=0)))
-    bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng)
-             if MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size]  # no degenerate base
+    # one kind more fitted in full than kept: the screening's short fits can rank the true base third
+    bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES + 1, normals=n[sub], rng=rng)
+             if MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size][:BASES]  # no degenerate base
     for base, share in bases:
         if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue

@@ -140,20 +140,29 @@ def _weights(d: np.ndarray, tol: float, cauchy: bool) -> np.ndarray:
     return 1.0 / (1.0 + z) if cauchy else 1.0 / np.sqrt(1.0 + z)
 
 
+# (centre, log scale, turn) steps of a shape that keeps its proportions: one log scale for all three axes
+_TIED = np.zeros((9, 7))
+_TIED[:3, :3] = np.eye(3)
+_TIED[3:6, 3] = 1.0
+_TIED[6:, 4:] = np.eye(3)
+
+
 def refit(init: PrimitiveFit, points: np.ndarray, tol: float = TOL, iterations: int = MAX_ITERATIONS,
-          cauchy: bool = False) -> PrimitiveFit:
+          cauchy: bool = False, tied: bool = False) -> PrimitiveFit:
     """``init`` moved, scaled and turned to minimise the soft-L1 (or, ``cauchy``, the Cauchy) loss of the
     distance of ``points`` to its surface (Levenberg-Marquardt on iteratively reweighted residuals). The
-    Cauchy loss all but ignores far points: it locks a good start onto the majority surface."""
+    Cauchy loss all but ignores far points: it locks a good start onto the majority surface. ``tied`` keeps
+    the proportions of ``init`` (one scale factor for all axes: a round sphere stays round)."""
     fit, damping = init, 1e-3
     d, jac = _distance_and_jacobian(fit, points)
     cost = _cost(d, tol, cauchy)
     for _ in range(iterations):
         w = _weights(d, tol, cauchy)
-        a = np.einsum("ni,nj->ij", jac, jac * w[:, None])
-        b = -np.einsum("ni,n->i", jac, w * d)
+        j = jac @ _TIED if tied else jac
+        a = np.einsum("ni,nj->ij", j, j * w[:, None])
+        b = -np.einsum("ni,n->i", j, w * d)
         delta = solve_small(a + damping * np.diag(np.diag(a) + 1e-9), b)
-        trial = _step(fit, delta)
+        trial = _step(fit, _TIED @ delta if tied else delta)
         td, tjac = _distance_and_jacobian(trial, points)
         tcost = _cost(td, tol, cauchy)
         if tcost < cost:
@@ -266,20 +275,35 @@ def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3,
               rng: np.random.Generator | None = None) -> list[tuple[PrimitiveFit, float]]:
     """The ``keep`` best robust fits (with their inlier share), at most one per kind: every start screened
     by a short fit, the best start of each kind fitted to convergence."""
-    screened: dict[str, tuple[float, PrimitiveFit]] = {}
+    screened: dict[str, tuple[float, PrimitiveFit, bool]] = {}
     few = points[:: max(1, len(points) // SCREEN_POINTS)]
-    for init in initial_fits(points, kinds, normals, rng):
-        fit = refit(init, few, WIDE * tol, screen_iterations, cauchy=True)
+    for init, tied in _starts(points, kinds, normals, rng):
+        fit = refit(init, few, WIDE * tol, screen_iterations, cauchy=True, tied=tied)
         share = inlier_share(fit, few, tol)
         if init.kind not in screened or share > screened[init.kind][0]:
-            screened[init.kind] = (share, fit)
+            screened[init.kind] = (share, fit, tied)
     ranked = sorted(screened.values(), key=lambda e: -e[0])[:keep]
     out = []
-    for _, fit in ranked:
-        final = refit(refit(fit, points, WIDE * tol, FINAL_ITERATIONS, cauchy=True), points, tol,
-                      FINAL_ITERATIONS, cauchy=True)
+    for _, fit, tied in ranked:
+        final = refit(refit(fit, points, WIDE * tol, FINAL_ITERATIONS, cauchy=True, tied=tied), points, tol,
+                      FINAL_ITERATIONS, cauchy=True, tied=tied)
         out.append((final, inlier_share(final, points, tol)))
     return sorted(out, key=lambda e: -e[1])
+
+
+def _starts(points: np.ndarray, kinds: tuple[str, ...], normals: np.ndarray | None,
+            rng: np.random.Generator | None) -> list[tuple[PrimitiveFit, bool]]:
+    """The initial fits (free to change their proportions) and, for a sphere, round ones as wide as the
+    points across their longest axis, at its middle and either end, which keep their proportions (an
+    ellipsoid stretched over a union's base and its block fits neither; a round base does)."""
+    out = [(init, False) for init in initial_fits(points, kinds, normals, rng)]
+    if "uv_sphere" in kinds:
+        _, axes, _ = principal_axes(points)
+        centre, half = _extents(points, axes)
+        radius = float(np.sqrt(half[1] * half[2]))
+        out += [(PrimitiveFit("uv_sphere", centre + t * max(half[0] - radius, 0.0) * axes[0], np.full(3, radius),
+                              axes.T), True) for t in (-1.0, 0.0, 1.0)]
+    return out
 
 
 def surface_samples(fit: PrimitiveFit, n: int, rng: np.random.Generator) -> np.ndarray:
