@@ -193,7 +193,8 @@ def test_sweep_caps_follow_the_points(executor, caps):
     start_at_first = np.linalg.norm(sk.curve[0] - PATH[0]) < np.linalg.norm(sk.curve[-1] - PATH[0])
     start, end = readings[0] if start_at_first else readings[0][::-1]
     assert (start, end) == {"both": (True, True), "none": (False, False), "end": (False, True)}[caps]
-    best = best_proposal(executor, gt, translation.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    props = translation.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+    best = best_proposal(executor, gt, props)
     assert best is not None and best.iou > 0.8
     args = _calls(best.proposal.code)["create_curve"]
     if caps == "end":
@@ -203,3 +204,18 @@ def test_sweep_caps_follow_the_points(executor, caps):
         assert np.linalg.norm(capped - PATH[-1]) < 0.06
     else:
         assert args["fill_caps"] == caps
+
+
+def test_part_of_an_object_keeps_its_sweeps_closed(executor):
+    """Without ``open_ends`` (a part cut out of an object, whose bare end meets another part) every sweep of a
+    closed section is capped at both ends, even where the points show an open rim; bridges fill both loops."""
+    from inference.reconstruct.families import bridge_loop
+
+    gt = _capped_tube(executor, "none")
+    for proposer in (translation.propose, bridge_loop.propose):
+        calls = [_calls(p.code) for p in proposer(gt.points, gt.normals, np.random.default_rng(0))]
+        caps = [args[f]["fill_caps"] for args in calls for f in ("create_curve", "bridge_edge_loops")
+                if f in args and "fill_caps" in args[f] and args[f].get("closed") is not True]
+        assert caps and set(caps) == {"both"}
+    opened = bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+    assert {_calls(p.code)["bridge_edge_loops"]["fill_caps"] for p in opened} == {"none"}

@@ -9,7 +9,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from inference.reconstruct.families import GROUPS, PROPOSERS
+from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
 from inference.reconstruct.inputs import check_points, estimate_normals
@@ -54,16 +54,18 @@ def check_method(method: str) -> str:
 
 def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[str], method: str,
             seed: int, warnings: list[str], box: bool = True,
-            model: bool = True) -> list[tuple[Proposal, str]]:
+            model: bool = True, open_ends: bool = False) -> list[tuple[Proposal, str]]:
     """(proposal, source) pairs: the fallback box first (with ``box``), then the proposers' and (with
     ``model``) the part model's. Each proposer draws from a random stream of its own (the seed and its name),
-    so a change in how one proposer samples leaves the others' proposals as they were."""
+    so a change in how one proposer samples leaves the others' proposals as they were. ``open_ends`` goes to
+    the proposers that read a sweep's ends (READS_ENDS)."""
     out = [(fallback_box(points), "box")] if box else []
     if method in ("fit", "hybrid"):
         for name in families:
             try:
                 rng = np.random.default_rng([seed, zlib.crc32(name.encode())])
-                out += [(p, "fit") for p in PROPOSERS[name](points, normals, rng)]
+                extra = {"open_ends": open_ends} if name in READS_ENDS else {}
+                out += [(p, "fit") for p in PROPOSERS[name](points, normals, rng, **extra)]
             except Exception as exc:  # noqa: BLE001 - one failing proposer must not stop the part
                 warnings.append(f"{name} proposer failed: {type(exc).__name__}: {exc}")
     if model and method in ("model", "hybrid"):
@@ -85,8 +87,12 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
-          refine_literals: bool = True, warnings: list[str] | None = None) -> list[tuple[Candidate, Scored]]:
+          refine_literals: bool = True, warnings: list[str] | None = None,
+          open_ends: bool = False) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
+
+    ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
+    is an open rim; in an object a part's bare end is mostly where it meets another part, and stays closed.
 
     The work done is planned from ``budget_s`` (not measured against the clock), so a seed always gives the
     same result; the clock only stops refinement early when executions run far slower than planned.
@@ -98,7 +104,8 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     entries: list[tuple[str, str, Scored]] = []
     explained = False
     for names in (first, rest):
-        proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=names is rest)
+        proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=names is rest,
+                            open_ends=open_ends)
         scored = scorer.run([p.code for p, _ in proposals])
         entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=True)]
         explained = near_perfect(entries, scorer)
@@ -164,7 +171,7 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     nrm = estimate_normals(local) if nrm is None else nrm
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,
-                       cancel=cancel, refine_literals=refine_literals)
+                       cancel=cancel, refine_literals=refine_literals, open_ends=True)
     out = []
     for cand, _ in solved:
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)

@@ -33,6 +33,9 @@ PROPOSERS: dict[str, Proposer] = {
     "utensil": utensil.propose,
 }
 
+# Proposers that read whether a sweep's ends are open (keyword ``open_ends``: the points are the whole shape).
+READS_ENDS = ("bridge_loop", "translation")
+
 # Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer,
 # 'translation' for both sweep proposers (free paths and planar loops).
 GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS), "translation": ("translation", "loop")}

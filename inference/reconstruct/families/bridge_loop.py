@@ -5,6 +5,7 @@ loops bridged along the path (a hand-made bridge), or many thin slices bridged s
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -179,13 +180,15 @@ def bridge_code(rings: list[np.ndarray], style: Style, caps: tuple[bool, bool] =
     return "\n".join(lines) + "\n"
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
+            open_ends: bool = False) -> list[Proposal]:
     """Bridge proposals (a few smooth loops, or many thin slices, on each skeleton) or [] when the points
-    have no usable skeleton."""
-    return guarded(_fit, points, normals, rng, MAX_POINTS)
+    have no usable skeleton. The end loops are filled, unless ``open_ends`` (the points are all of the
+    shape) and the points leave an end without a cap (translation.cap_options)."""
+    return guarded(functools.partial(_fit, open_ends=open_ends), points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, open_ends: bool = False) -> list[Proposal]:
     out = []
     for source, found in skeletons(p, n, rng):
         if found.closed:
@@ -196,6 +199,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         # an end with a flat cap face is capped; the others as the points near them say
         readings = list(dict.fromkeys((a or cut.caps[0] is not None, b or cut.caps[1] is not None) for a, b in
                                       cap_options(n, q, cut.s, sk, float(np.median(np.linalg.norm(q, axis=1))))))
+        readings = readings if open_ends else [(True, True)]
         for style in STYLES:
             rings = loops(cut, style)
             if rings is not None:

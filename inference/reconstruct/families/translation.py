@@ -7,6 +7,7 @@ it), and a per-knot radius from the section size along the path."""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -475,14 +476,17 @@ def arc_sweep_code(section: str, ends: np.ndarray, radii: np.ndarray, open_secti
             f"thickness={num(thickness)}, fill_caps='{caps}')\n")
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
+            open_ends: bool = False) -> list[Proposal]:
     """Sweep proposals (circle / rectangle / outline section on the fitted path) or [] when the points have
-    no curve skeleton longer than their section."""
-    return guarded(_fit, points, normals, rng, MAX_POINTS)
+    no curve skeleton longer than their section. With ``open_ends`` (the points are all of the shape) an
+    end the points leave uncapped is left open (see cap_options); otherwise a closed section's sweep is
+    capped at both ends (a part's bare end in an object is where it meets another part)."""
+    return guarded(functools.partial(_fit, open_ends=open_ends), points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
-    return [prop for source, sk in skeletons(p, n, rng) for prop in _sweeps(p, n, sk, source)]
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, open_ends: bool = False) -> list[Proposal]:
+    return [prop for source, sk in skeletons(p, n, rng) for prop in _sweeps(p, n, sk, source, open_ends)]
 
 
 def skeletons(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[tuple[str, Skeleton]]:
@@ -523,11 +527,11 @@ def polyline_skeleton(knots: np.ndarray, closed: bool) -> Skeleton:
     return Skeleton(dense, closed, sweep_frames(dense, closed), arc_length(dense))
 
 
-def _sweeps(p: np.ndarray, n: np.ndarray, sk: Skeleton, source: str) -> list[Proposal]:
+def _sweeps(p: np.ndarray, n: np.ndarray, sk: Skeleton, source: str, open_ends: bool) -> list[Proposal]:
     sk = recentre(p, sk)
     q, s = section_points(p, sk)
     size = float(np.median(np.linalg.norm(q, axis=1)))
-    readings = cap_options(n, q, s, sk, size)
+    readings = cap_options(n, q, s, sk, size) if open_ends else [(True, True)]
     out = []
     for corners in (True, False):
         idx = _knots(sk, size, 0.5 if corners else 0.25)
