@@ -219,3 +219,18 @@ def test_part_of_an_object_keeps_its_sweeps_closed(executor):
         assert caps and set(caps) == {"both"}
     opened = bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
     assert {_calls(p.code)["bridge_edge_loops"]["fill_caps"] for p in opened} == {"none"}
+
+
+def test_arc_sweep_caps_the_end_its_points_cap(executor):
+    """create_arc_by_3Dpoints runs from its third point: 'start' caps that one, 'end' the first."""
+    gt, ends = _arc_tube(executor, [call("create_circle", name=N("section"), radius=0.05, center="MEDIAN")],
+                         caps="start")
+    props = [p for p in translation.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+             if "circular arc" in p.note]
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.iou > 0.8
+    args = _calls(best.proposal.code)["create_arc_by_3Dpoints"]
+    assert args["fill_caps"] in ("start", "end")
+    knots = np.array(args["control_points"])
+    capped = knots[2] if args["fill_caps"] == "start" else knots[0]
+    assert np.linalg.norm(capped - ends[2]) < 0.05

@@ -45,6 +45,8 @@ MAX_STRIP = 0.5  # ... up to this share of its radius
 ARC_FIT = 0.3  # a path within this many section sizes of a circle (and its plane) is a circular arc ...
 ARC_FIT_LENGTH = 0.02
 ARC_TURN = np.radians(20.0)  # ... when it turns at least this far
+ARC_TRIM = 90  # percentile of the path samples' distances held to ARC_FIT (a glitch of the skeleton aside) ...
+ARC_STRAY = 3.0  # ... with none farther than this many times ARC_FIT
 CAP_FACING = 0.8  # a point whose normal is this close to the path's tangent at an end may lie on a cap ...
 CAP_FLAT = 0.95   # ... and does when this close (a cap is square to the path; a wall beyond a bend is not)
 CAP_SHARE = 0.05  # an end is capped when cap points are this share of those within a section size of it
@@ -470,7 +472,7 @@ def arc_sweep_code(section: str, ends: np.ndarray, radii: np.ndarray, open_secti
                    thickness: float = 0.0, caps: tuple[bool, bool] = (True, True)) -> str:
     """``section`` swept along the circular arc through ``ends`` (start, middle, end; the call runs from its
     third point to its first, the radii and ``caps`` (start, end) in that order)."""
-    caps = "none" if open_section else fill_caps((caps[1], caps[0]))
+    caps = "none" if open_section else fill_caps(caps)
     return (f"{section}\ncreate_arc_by_3Dpoints(name='part', profile_name='part_section', "
             f"control_points={vec(ends[::-1])}, points_radius={vec(np.round(radii, 3))}, "
             f"thickness={num(thickness)}, fill_caps='{caps}')\n")
@@ -580,16 +582,17 @@ def read_sections(p: np.ndarray, path: Skeleton, knot_s: np.ndarray, size: float
 def arc_path(curve: np.ndarray, size: float) -> np.ndarray | None:
     """Start, middle and end of the circular arc the path ``curve`` follows (away from its ends, which turn
     with the caps: in a plane and on one circle to within ARC_FIT section sizes or ARC_FIT_LENGTH of its
-    length, turning ARC_TURN or more one way), or None."""
+    length at ARC_TRIM of its samples and ARC_STRAY times that at all, turning ARC_TURN or more one way), or
+    None."""
     inner = curve[len(curve) // 16: len(curve) - len(curve) // 16]
     tol = max(ARC_FIT * size, ARC_FIT_LENGTH * float(arc_length(curve)[-1]))
     centre = inner.mean(axis=0)
     _, _, vt = np.linalg.svd(inner - centre)
-    if np.abs((inner - centre) @ vt[2]).max() > tol:
+    if _strays(np.abs((inner - centre) @ vt[2]), tol):
         return None
     c2, radius = fit_circle((inner - centre) @ vt[:2].T)
     uv = (curve - centre) @ vt[:2].T
-    if np.abs(np.linalg.norm(uv[len(curve) // 16: len(curve) - len(curve) // 16] - c2, axis=1) - radius).max() > tol:
+    if _strays(np.abs(np.linalg.norm(uv[len(curve) // 16: len(curve) - len(curve) // 16] - c2, axis=1) - radius), tol):
         return None
     ang = np.unwrap(np.arctan2(uv[:, 1] - c2[1], uv[:, 0] - c2[0]))
     turn = ang[-1] - ang[0]
@@ -598,6 +601,10 @@ def arc_path(curve: np.ndarray, size: float) -> np.ndarray | None:
     a = ang[0] + np.array([0.0, 0.5, 1.0]) * turn
     flat = c2 + radius * np.stack([np.cos(a), np.sin(a)], axis=1)
     return centre + flat @ vt[:2]
+
+
+def _strays(dev: np.ndarray, tol: float) -> bool:
+    return bool(np.percentile(dev, ARC_TRIM) > tol or dev.max() > ARC_STRAY * tol)
 
 
 def arc_skeleton(ends: np.ndarray) -> Skeleton:
