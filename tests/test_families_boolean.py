@@ -102,3 +102,21 @@ def test_robust_fit_recovers_a_cone_from_a_poor_start():
 def _turn(angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def test_sphere_united_with_a_cylinder_is_read_on_the_sphere(executor):
+    """A round sphere with a cylinder of nearly its radius united beside it: the stretched ellipsoid over
+    both fits neither, the round start finds the sphere, and the cylinder is its union operand."""
+    sphere = call("create_primitive", name=N(), primitive_type="uv_sphere", location=[-0.2, 0.0, 0.0],
+                  scale=[0.36, 0.36, 0.36])
+    rod = call("create_primitive", name=N("other"), primitive_type="cylinder", location=[0.25, 0.0, 0.05],
+               scale=[0.3, 0.3, 0.25], rotation=[0.7071, 0.0, 0.7071, 0.0])
+    gt = _combined(executor, sphere, rod, "UNION")
+    props = boolean.propose(gt.points, gt.normals, np.random.default_rng(0))
+    on_sphere = [p for p in props if p.family == "boolean" and p.note.startswith("uv_sphere union cylinder")]
+    assert on_sphere, [p.note for p in props]
+    line = on_sphere[0].code.splitlines()[0]
+    assert "primitive_type='uv_sphere'" in line
+    assert np.allclose(_operand_scales(on_sphere[0].code, "part"), 0.36, rtol=0.05)
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.iou > 0.9

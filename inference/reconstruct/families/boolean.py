@@ -20,7 +20,7 @@ from inference.reconstruct.linked import linked_sets
 FAMILY = "boolean"
 MAX_POINTS = 3000
 FIT_POINTS = 500
-BASES = 3              # base primitives tried (the screening's short fits can rank the true base third)
+BASES = 2              # base primitives tried by their screening (and the best of the other kinds' full fits)
 OFF = 2.5 * TOL        # farther than this from the base's surface, a point belongs to an operand
 LINK = 3.0             # points closer than this many point spacings are in one group
 BASE_SHARE = 0.45      # a base must have at least this share of the points on its surface ...
@@ -179,8 +179,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     sub = np.arange(len(p)) if len(p) <= FIT_POINTS else rng.choice(len(p), FIT_POINTS, replace=False)
     out = []
     size = float(np.max(np.ptp(p, axis=0)))
-    bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng)
-             if MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size]  # no degenerate base
+    def usable(b: PrimitiveFit) -> bool:  # no degenerate base
+        return MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size
+
+    bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng, extra=1,
+                                                  usable=usable) if usable(b)]
     for base, share in bases:
         if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue

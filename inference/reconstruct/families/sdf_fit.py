@@ -8,6 +8,8 @@ a boolean's base primitive is found from the part of its surface the operands le
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -272,9 +274,12 @@ def initial_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, normals: np
 
 def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3, tol: float = TOL,
               screen_iterations: int = 6, normals: np.ndarray | None = None,
-              rng: np.random.Generator | None = None) -> list[tuple[PrimitiveFit, float]]:
+              rng: np.random.Generator | None = None, extra: int = 0,
+              usable: Callable[[PrimitiveFit], bool] | None = None) -> list[tuple[PrimitiveFit, float]]:
     """The ``keep`` best robust fits (with their inlier share), at most one per kind: every start screened
-    by a short fit, the best start of each kind fitted to convergence."""
+    by a short fit, the best start of each kind fitted to convergence; with ``extra``, also that many of the
+    kinds the screening left out (those ``usable`` says may be used), fitted to convergence too, the best by
+    their final share (a short fit can rank the true kind low)."""
     screened: dict[str, tuple[float, PrimitiveFit, bool]] = {}
     few = points[:: max(1, len(points) // SCREEN_POINTS)]
     for init, tied in _starts(points, kinds, normals, rng):
@@ -282,13 +287,14 @@ def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3,
         share = inlier_share(fit, few, tol)
         if init.kind not in screened or share > screened[init.kind][0]:
             screened[init.kind] = (share, fit, tied)
-    ranked = sorted(screened.values(), key=lambda e: -e[0])[:keep]
+    ranked = sorted(screened.values(), key=lambda e: -e[0])
     out = []
-    for _, fit, tied in ranked:
+    for _, fit, tied in ranked[:len(ranked) if extra else keep]:
         final = refit(refit(fit, points, WIDE * tol, FINAL_ITERATIONS, cauchy=True, tied=tied), points, tol,
                       FINAL_ITERATIONS, cauchy=True, tied=tied)
         out.append((final, inlier_share(final, points, tol)))
-    return sorted(out, key=lambda e: -e[1])
+    others = [e for e in out[keep:] if usable is None or usable(e[0])]
+    return sorted(out[:keep] + sorted(others, key=lambda e: -e[1])[:extra], key=lambda e: -e[1])
 
 
 def _starts(points: np.ndarray, kinds: tuple[str, ...], normals: np.ndarray | None,
