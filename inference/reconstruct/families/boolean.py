@@ -183,7 +183,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         return MIN_BASE * size < b.scale.min() and b.scale.max() < MAX_BASE * size
 
     bases = [(b, share) for b, share in best_fits(p[sub], KINDS, keep=BASES, normals=n[sub], rng=rng, extra=1,
-                                                  usable=usable) if usable(b)]
+                                                  usable=usable, round_spheres=True) if usable(b)]
     for base, share in bases:
         if share < max(BASE_SHARE, SECOND_BASE * bases[0][1]):
             continue

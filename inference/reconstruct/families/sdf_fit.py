@@ -275,14 +275,16 @@ def initial_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, normals: np
 def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3, tol: float = TOL,
               screen_iterations: int = 6, normals: np.ndarray | None = None,
               rng: np.random.Generator | None = None, extra: int = 0,
-              usable: Callable[[PrimitiveFit], bool] | None = None) -> list[tuple[PrimitiveFit, float]]:
+              usable: Callable[[PrimitiveFit], bool] | None = None,
+              round_spheres: bool = False) -> list[tuple[PrimitiveFit, float]]:
     """The ``keep`` best robust fits (with their inlier share), at most one per kind: every start screened
     by a short fit, the best start of each kind fitted to convergence; with ``extra``, also that many of the
-    kinds the screening left out (those ``usable`` says may be used), fitted to convergence too, the best by
-    their final share (a short fit can rank the true kind low)."""
+    kinds the screening left out whose full fit has more points on it than every kept one's (and that
+    ``usable`` says may be used), the best first (a short fit can rank the true kind low); with
+    ``round_spheres`` also spheres from round starts (see _starts)."""
     screened: dict[str, tuple[float, PrimitiveFit, bool]] = {}
     few = points[:: max(1, len(points) // SCREEN_POINTS)]
-    for init, tied in _starts(points, kinds, normals, rng):
+    for init, tied in _starts(points, kinds, normals, rng, round_spheres):
         fit = refit(init, few, WIDE * tol, screen_iterations, cauchy=True, tied=tied)
         share = inlier_share(fit, few, tol)
         if init.kind not in screened or share > screened[init.kind][0]:
@@ -293,17 +295,18 @@ def best_fits(points: np.ndarray, kinds: tuple[str, ...] = KINDS, keep: int = 3,
         final = refit(refit(fit, points, WIDE * tol, FINAL_ITERATIONS, cauchy=True, tied=tied), points, tol,
                       FINAL_ITERATIONS, cauchy=True, tied=tied)
         out.append((final, inlier_share(final, points, tol)))
-    others = [e for e in out[keep:] if usable is None or usable(e[0])]
+    top = max((e[1] for e in out[:keep]), default=0.0)
+    others = [e for e in out[keep:] if e[1] > top and (usable is None or usable(e[0]))]
     return sorted(out[:keep] + sorted(others, key=lambda e: -e[1])[:extra], key=lambda e: -e[1])
 
 
 def _starts(points: np.ndarray, kinds: tuple[str, ...], normals: np.ndarray | None,
-            rng: np.random.Generator | None) -> list[tuple[PrimitiveFit, bool]]:
-    """The initial fits (free to change their proportions) and, for a sphere, round ones as wide as the
+            rng: np.random.Generator | None, round_spheres: bool) -> list[tuple[PrimitiveFit, bool]]:
+    """The initial fits (free to change their proportions) and, with ``round_spheres``, round ones as wide as the
     points across their longest axis, at its middle and either end, which keep their proportions (an
     ellipsoid stretched over a union's base and its block fits neither; a round base does)."""
     out = [(init, False) for init in initial_fits(points, kinds, normals, rng)]
-    if "uv_sphere" in kinds:
+    if round_spheres and "uv_sphere" in kinds:
         _, axes, _ = principal_axes(points)
         centre, half = _extents(points, axes)
         radius = float(np.sqrt(half[1] * half[2]))
