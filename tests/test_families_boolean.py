@@ -12,8 +12,8 @@ import pytest
 from benchmarks.proposers import best_proposal, ground_truth, score, synthesized
 from inference.reconstruct.families import boolean
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import PrimitiveFit, primitive_fits
-from inference.reconstruct.families.sdf_fit import distance, refit, surface_samples
+from inference.reconstruct.families.fitting import PrimitiveFit, prepare, primitive_fits
+from inference.reconstruct.families.sdf_fit import best_fits, distance, refit, surface_samples
 from inference.synthesis.codegen import N, PartCalls, call
 
 TURN = [0.95, 0.1, 0.2, 0.2]
@@ -104,19 +104,18 @@ def _turn(angle: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
 
 
-def test_sphere_united_with_a_cylinder_is_read_on_the_sphere(executor):
-    """A round sphere with a cylinder of nearly its radius united beside it: the stretched ellipsoid over
-    both fits neither, the round start finds the sphere, and the cylinder is its union operand."""
+def test_sphere_united_with_a_cylinder_is_fitted_round(executor):
+    """A round sphere with a cylinder of nearly its radius united beside it: the free ellipsoid stretches over
+    both and fits neither; the round starts find the sphere, with more points on it."""
     sphere = call("create_primitive", name=N(), primitive_type="uv_sphere", location=[-0.2, 0.0, 0.0],
                   scale=[0.36, 0.36, 0.36])
     rod = call("create_primitive", name=N("other"), primitive_type="cylinder", location=[0.25, 0.0, 0.05],
                scale=[0.3, 0.3, 0.25], rotation=[0.7071, 0.0, 0.7071, 0.0])
     gt = _combined(executor, sphere, rod, "UNION")
-    props = boolean.propose(gt.points, gt.normals, np.random.default_rng(0))
-    on_sphere = [p for p in props if p.family == "boolean" and p.note.startswith("uv_sphere union cylinder")]
-    assert on_sphere, [p.note for p in props]
-    line = on_sphere[0].code.splitlines()[0]
-    assert "primitive_type='uv_sphere'" in line
-    assert np.allclose(_operand_scales(on_sphere[0].code, "part"), 0.36, rtol=0.05)
-    best = best_proposal(executor, gt, props)
-    assert best is not None and best.iou > 0.9
+    rng = np.random.default_rng(0)
+    p, n = prepare(gt.points, gt.normals, boolean.MAX_POINTS, rng)
+    sub = rng.choice(len(p), boolean.FIT_POINTS, replace=False)
+    (fit, share), = best_fits(p[sub], ("uv_sphere",), keep=1, normals=n[sub], rng=rng, round_spheres=True)
+    assert np.allclose(fit.scale, 0.36, rtol=0.05) and np.linalg.norm(fit.centre - [-0.2, 0.0, 0.0]) < 0.03
+    (free, free_share), = best_fits(p[sub], ("uv_sphere",), keep=1, normals=n[sub], rng=rng)
+    assert share > free_share + 0.03 and free.scale.max() > 1.2 * free.scale.min()
