@@ -195,11 +195,11 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, open_ends: bool
             continue
         sk = recentre(p, found)
         cut = sections(p, n, sk)
-        q = cut.q
-        # an end with a flat cap face is capped; the others as the points near them say
-        readings = list(dict.fromkeys((a or cut.caps[0] is not None, b or cut.caps[1] is not None) for a, b in
-                                      cap_options(n, q, cut.s, sk, float(np.median(np.linalg.norm(q, axis=1))))))
-        readings = readings if open_ends else [(True, True)]
+        readings = [(True, True)]
+        if open_ends:  # an end with a flat cap face is capped; the others as the points near them say
+            size = float(np.median(np.linalg.norm(cut.q, axis=1)))
+            readings = list(dict.fromkeys((a or cut.caps[0] is not None, b or cut.caps[1] is not None)
+                                          for a, b in cap_options(n, cut.q, cut.s, sk, size)))
         for style in STYLES:
             rings = loops(cut, style)
             if rings is not None:
