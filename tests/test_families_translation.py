@@ -170,3 +170,67 @@ def test_section_calls_find_polygons_not_circles():
     angle = rng.random(2000) * 2 * np.pi
     circle = 0.1 * np.stack([np.cos(angle), np.sin(angle)], axis=1)
     assert translation.section_calls(circle)[0][1] == "circle"
+
+
+def _capped_tube(executor, caps: str):
+    part = PartCalls("tube", [call("create_circle", name=N("section"), radius=0.06, center="MEDIAN"),
+                              call("create_curve", name=N(), profile_name=N("section"), control_points=PATH,
+                                   handle_type=[1] * 8, thickness=0.0, fill_caps=caps)])
+    return ground_truth(executor, part, normalise=False)
+
+
+@pytest.mark.parametrize("caps", ["both", "none", "end"])
+def test_sweep_caps_follow_the_points(executor, caps):
+    """A closed section's sweep is capped where the input has a cap and open where it is an open tube's
+    rim; the capped end of a one-cap tube is the end the cap's points are at."""
+    gt = _capped_tube(executor, caps)
+    rng = np.random.default_rng(0)
+    p, n = prepare(gt.points, gt.normals, translation.MAX_POINTS, rng)
+    sk = translation.recentre(p, translation.skeleton(p, n, translation.medial_curve(p, n, rng)))
+    q, s = translation.section_points(p, sk)
+    readings = translation.cap_options(n, q, s, sk, float(np.median(np.linalg.norm(q, axis=1))))
+    assert len(readings) == 1
+    start_at_first = np.linalg.norm(sk.curve[0] - PATH[0]) < np.linalg.norm(sk.curve[-1] - PATH[0])
+    start, end = readings[0] if start_at_first else readings[0][::-1]
+    assert (start, end) == {"both": (True, True), "none": (False, False), "end": (False, True)}[caps]
+    props = translation.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.iou > 0.8
+    args = _calls(best.proposal.code)["create_curve"]
+    if caps == "end":
+        assert args["fill_caps"] in ("start", "end")
+        knots = np.array(args["control_points"])
+        capped = knots[0] if args["fill_caps"] == "start" else knots[-1]
+        assert np.linalg.norm(capped - PATH[-1]) < 0.06
+    else:
+        assert args["fill_caps"] == caps
+
+
+def test_part_of_an_object_keeps_its_sweeps_closed(executor):
+    """Without ``open_ends`` (a part cut out of an object, whose bare end meets another part) every sweep of a
+    closed section is capped at both ends, even where the points show an open rim; bridges fill both loops."""
+    from inference.reconstruct.families import bridge_loop
+
+    gt = _capped_tube(executor, "none")
+    for proposer in (translation.propose, bridge_loop.propose):
+        calls = [_calls(p.code) for p in proposer(gt.points, gt.normals, np.random.default_rng(0))]
+        caps = [args[f]["fill_caps"] for args in calls for f in ("create_curve", "bridge_edge_loops")
+                if f in args and "fill_caps" in args[f] and args[f].get("closed") is not True]
+        assert caps and set(caps) == {"both"}
+    opened = bridge_loop.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+    assert {_calls(p.code)["bridge_edge_loops"]["fill_caps"] for p in opened} == {"none"}
+
+
+def test_arc_sweep_caps_the_end_its_points_cap(executor):
+    """create_arc_by_3Dpoints runs from its third point: 'start' caps that one, 'end' the first."""
+    gt, ends = _arc_tube(executor, [call("create_circle", name=N("section"), radius=0.05, center="MEDIAN")],
+                         caps="start")
+    props = [p for p in translation.propose(gt.points, gt.normals, np.random.default_rng(0), open_ends=True)
+             if "circular arc" in p.note]
+    best = best_proposal(executor, gt, props)
+    assert best is not None and best.iou > 0.8
+    args = _calls(best.proposal.code)["create_arc_by_3Dpoints"]
+    assert args["fill_caps"] in ("start", "end")
+    knots = np.array(args["control_points"])
+    capped = knots[2] if args["fill_caps"] == "start" else knots[0]
+    assert np.linalg.norm(capped - ends[2]) < 0.05
