@@ -1,11 +1,13 @@
 """Thin panels -> a closed outline curve grid-filled by ``fill_grid`` with a thickness: the panel plane (least
 spread), the thickness across it, the outline in the plane as a smooth polar curve (AUTO knots) or a convex
-polygon (VECTOR corners, an even count as Grid Fill needs), laid on the lower face."""
+polygon (VECTOR corners, an even count as Grid Fill needs), laid on the lower face. Points that show one face
+only (all normals to one side: a face of a solid the decomposition split off) give a slab grown behind that face
+(against the normals), so every proposal is a closed solid."""
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError
+from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, num, principal_axes, vec
@@ -16,7 +18,9 @@ MAX_POINTS = 3000
 MAX_THINNESS = 0.25    # thickness / second extent above this: not a panel
 SMOOTH_KNOTS = (6, 10)
 CORNERS = (4, 6, 8)
-MIN_THICKNESS = 1e-3   # thinner: a plain sheet
+MIN_THICKNESS = 1e-3   # thinner: one face, whose slab grows behind it
+FACE_SLAB = 1.5        # ... that many of the points' spacings thick (at least MIN_THICKNESS)
+ONE_SIDED = 0.5        # mean normal component across the plane above this: the points show one face
 
 
 def polar_outline(uv: np.ndarray, knots: int) -> np.ndarray:
@@ -52,27 +56,41 @@ def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Gener
     return guarded(_fit, points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, _n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
     c, axes, _ = principal_axes(p)
     local = (p - c) @ axes.T
     lo, hi = np.percentile(local, 1, axis=0), np.percentile(local, 99, axis=0)
     thickness = float(hi[2] - lo[2])
     if thickness > MAX_THINNESS * float(hi[1] - lo[1]):
         return []
-    mid = (lo[2] + hi[2]) / 2
+    # The outlines run counter-clockwise about the plane's third axis, and the solidify grows along it: start
+    # from the lower face (measured on synthesized panels).
+    level = (lo[2] + hi[2]) / 2 - thickness / 2
+    if thickness < MIN_THICKNESS:
+        level, thickness = _face_slab(p, n @ axes[2], (lo[2] + hi[2]) / 2)
     uv_centre = np.median(local[:, :2], axis=0)
     uv = local[:, :2] - uv_centre
     outlines = [(f"{k} AUTO knots", polar_outline(uv, k), 0) for k in SMOOTH_KNOTS]
     outlines += [(f"{k} corners", o, 1) for k in CORNERS if (o := hull_outline(uv, k)) is not None]
-    # The outlines run counter-clockwise about the plane's third axis, and the solidify grows along it: start
-    # from the lower face (measured on synthesized panels).
-    level = mid - thickness / 2 if thickness >= MIN_THICKNESS else mid
-    thick = f", thickness={num(thickness)}" if thickness >= MIN_THICKNESS else ""
     out = []
     for note, outline, code in outlines:
         plane = np.concatenate([outline + uv_centre, np.full((len(outline), 1), level)], axis=1)
         out.append(Proposal(FAMILY, f"create_curve(name='part', control_points={vec(c + plane @ axes)}, "
                                     f"handle_type={[code] * (2 * len(outline))}, closed=True)\n"
-                                    f"fill_grid(name='part'{thick})\n",
+                                    f"fill_grid(name='part', thickness={num(thickness)})\n",
                             f"{note}, thickness {thickness:.3g}"))
     return out
+
+
+def _face_slab(p: np.ndarray, across: np.ndarray, mid: float) -> tuple[float, float]:
+    """(lower level, thickness) of the slab behind a sheet of points at height ``mid`` across the plane:
+    FACE_SLAB spacings thick, behind the face its normals (component ``across``) show, centred on the sheet
+    when they point both ways."""
+    spacing = float(np.median(cKDTree(p).query(p, k=2)[0][:, 1]))
+    thickness = max(FACE_SLAB * spacing, MIN_THICKNESS)
+    side = float(np.mean(across))
+    if side > ONE_SIDED:  # the face looks along the third axis: the solid lies below it
+        return mid - thickness, thickness
+    if side < -ONE_SIDED:
+        return mid, thickness
+    return mid - thickness / 2, thickness
