@@ -26,6 +26,7 @@ from inference.reconstruct.model_source import model_available
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
+from inference.reconstruct.revolved_groups import revolved_groups
 from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
 from inference.reconstruct.segmentation import learned_hint
 from inference.reconstruct.whole import whole_revolution
@@ -150,6 +151,10 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
                 label = learned.label_of(ids == k)
                 if label is not None:
                     labels_of[int(k)] = label
+        if not job.verified and not job.cancelled():
+            regrouped = revolved_groups(work.points, work.normals, ids, labels_of, job.pool, job.seed, job.spacing)
+            ids, labels_of = regrouped.ids, regrouped.labels_of
+            job.verified.update(regrouped.verified)
     job.report("decomposition", 1.0, f"{len(np.unique(ids))} parts")
     return ids, labels_of
 
