@@ -1,0 +1,89 @@
+"""Adjacent parts of one label that one executed revolution explains become one part (a lamp's shade)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from inference.pointcloud import sample_surface
+from inference.reconstruct.inputs import prepare
+from inference.reconstruct.pools import make_pool
+from inference.reconstruct.revolved_groups import label_groups, revolved_groups
+from inference.reconstruct.scoring import merged_mesh
+from shape_api.program import HEADER
+
+POLE = """\
+create_circle(name='circle_1', radius=0.012, center='MEDIAN')
+create_curve(name='pole', profile_name='circle_1', control_points=[[0.0, -0.5, 0.0], [0.0, 0.25, 0.0]], \
+handle_type=[1, 1, 1, 1], thickness=0.0, fill_caps='both')
+"""
+SHADE = """\
+create_curve(name='curve_2', control_points=[[0.3, 0.0, 0.0], [0.14, 0.3, 0.0]], handle_type=[1, 1, 1, 1])
+bezier_rotation(name='shade', profile_name='curve_2', location=[0.0, 0.2, 0.0], rotation=[0.707, -0.707, 0.0, 0.0], \
+thickness=0.006)
+"""
+BOXES = """\
+create_primitive(name='a', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.3, 0.05, 0.2])
+create_primitive(name='b', primitive_type='cube', location=[0.0, 0.2, -0.18], scale=[0.3, 0.15, 0.02])
+"""
+
+
+@pytest.fixture(scope="module")
+def pool():
+    pool = make_pool(2)
+    yield pool
+    pool.close()
+
+
+def _cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    result = pool.map([HEADER + code])[0]
+    assert result.ok, result.error
+    mesh = merged_mesh(result.parts)
+    points, normals = sample_surface(mesh.vertices, mesh.faces, n, seed=seed)
+    return points.astype(np.float64), normals.astype(np.float64)
+
+
+def _closed(mesh) -> bool:
+    _, inverse = np.unique(mesh.vertices.astype(np.float32), axis=0, return_inverse=True)
+    welded = inverse.reshape(-1)[mesh.faces]
+    edges = np.sort(welded[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, counts = np.unique(edges[edges[:, 0] != edges[:, 1]], axis=0, return_counts=True)
+    return len(counts) > 0 and bool(np.all(counts == 2))
+
+
+def _spacing(points: np.ndarray) -> float:
+    return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
+
+
+def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
+    shade, shade_n = _cloud(pool, SHADE, 10000)
+    pole, pole_n = _cloud(pool, POLE, 3000, seed=1)
+    work = prepare(np.vstack([shade, pole]), np.vstack([shade_n, pole_n]))
+    from_shade = work.source < len(shade)
+    angle = np.arctan2(work.points[:, 2], work.points[:, 0])
+    ids = np.where(from_shade, np.floor((angle + np.pi) / (2 * np.pi) * 7).astype(int) % 7, 7)
+    labels = {k: "lamp shade" for k in range(7)} | {7: "lamp pole"}
+    assert label_groups(work.points, ids, labels, 0) == [("lamp shade", list(range(7)))]
+    out = revolved_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    assert len(out.verified) == 1
+    (new, code), = out.verified.items()
+    assert out.labels_of[new] == "lamp shade"
+    assert np.mean(out.ids[from_shade] == new) >= 0.95  # the patches are one part
+    assert np.all(out.ids[~from_shade] == 7)  # the pole is left alone
+    run = pool.map([HEADER + code])[0]
+    assert run.ok, run.error
+    mesh = merged_mesh(run.parts)
+    assert _closed(mesh)  # one closed wall, not open strips
+    dist, _ = cKDTree(mesh.vertices).query(work.points[from_shade])
+    assert np.percentile(dist, 90) < 0.02
+
+
+def test_boxes_of_one_label_stay_apart(pool):
+    points, normals = _cloud(pool, BOXES, 8000)
+    work = prepare(points, normals)
+    ids = (work.points[:, 1] > work.points[:, 1].mean() + 0.05).astype(int)
+    labels = {0: "panel", 1: "panel"}
+    assert label_groups(work.points, ids, labels, 0) == [("panel", [0, 1])]  # proposed, then refused
+    out = revolved_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    assert out.verified == {} and np.array_equal(out.ids, ids)
