@@ -21,12 +21,12 @@ from inference.reconstruct.decompose import decompose
 from inference.reconstruct.families.primitive import fallback_box
 from inference.reconstruct.fit import check_method, solve
 from inference.reconstruct.inputs import WorkCloud, check_points, prepare
+from inference.reconstruct.label_groups import join_label_groups
 from inference.reconstruct.linked import linked_sets
 from inference.reconstruct.model_source import model_available
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
-from inference.reconstruct.revolved_groups import revolved_groups
 from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
 from inference.reconstruct.segmentation import learned_hint
 from inference.reconstruct.whole import whole_revolution
@@ -81,8 +81,9 @@ class _Job:
     to_caller: Similarity | None
     warnings: list[str] = field(default_factory=list)
     category: str | None = None
-    # part id -> the executed whole-object program that explained it (a candidate of its own; the part is not split)
-    verified: dict[int, str] = field(default_factory=dict)
+    # part id -> (family, the executed program of the whole object or of a label group that explained it): a
+    # candidate of its own; the part is not split
+    verified: dict[int, tuple[str, str]] = field(default_factory=dict)
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -152,7 +153,8 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
                 if label is not None:
                     labels_of[int(k)] = label
         if not job.verified and not job.cancelled():
-            regrouped = revolved_groups(work.points, work.normals, ids, labels_of, job.pool, job.seed, job.spacing)
+            regrouped = join_label_groups(work.points, work.normals, ids, labels_of, job.pool, job.seed,
+                                          job.spacing)
             ids, labels_of = regrouped.ids, regrouped.labels_of
             job.verified.update(regrouped.verified)
     job.report("decomposition", 1.0, f"{len(np.unique(ids))} parts")
@@ -196,7 +198,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
         return None
     stop.set()
     ids = np.zeros(len(work.points), dtype=int)
-    job.verified[0] = whole.code
+    job.verified[0] = ("revolution", whole.code)
     rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
     pieces = _connected(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
     # each connected leftover (a handle) is one part: the part solver's sweeps follow a bent rod, which the
@@ -229,7 +231,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
                          warnings=job.warnings)
             whole = job.verified.get(int(ids[index[0]]))
             if whole is not None:
-                runs = _with_whole(runs, whole, pts, job.pool, job.seed + k)
+                runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
         if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.verified:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
@@ -306,15 +308,16 @@ def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np
     return [index[s] for s in linked_sets(points[index], RESIDUAL_LINK * spacing) if len(s) >= RESIDUAL_MIN]
 
 
-def _with_whole(runs: list[tuple[Candidate, Scored]], code: str, points: np.ndarray, pool,
+def _with_whole(runs: list[tuple[Candidate, Scored]], family: str, code: str, points: np.ndarray, pool,
                 seed: int) -> list[tuple[Candidate, Scored]]:
-    """The part's candidates with the whole-object program that explained its points, first when its CD on
-    them is the lowest (the per-part proposers see only this part and may miss what the whole stage found)."""
+    """The part's candidates with the program (of ``family``) that explained its points before it was solved
+    (the whole object's, a label group's), first when its CD on them is the lowest (the per-part proposers see
+    only this part and may miss what that stage found)."""
     scorer = Scorer(points, pool, seed=seed)
     scored = scorer.run([code])[0]
     if scored.mesh is None or not scored.cd < runs[0][0].cd:
         return runs
-    whole = Candidate("revolution", code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "fit")
+    whole = Candidate(family, code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "fit")
     return [(whole, scored), *runs]
 
 

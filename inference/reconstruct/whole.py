@@ -187,13 +187,21 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     if not runs:
         return None
     best = min(runs, key=lambda s: s.cd)
-    samples, _ = sample_surface(best.mesh.vertices, best.mesh.faces, SURFACE_SAMPLES, seed=seed, normals=False)
+    explained = explained_by(best.mesh, points, spacing, seed)
+    if explained is None:
+        return None
+    return Whole(explained, best.code, best.cd, len(explained) / len(points))
+
+
+def explained_by(mesh, points: np.ndarray, spacing: float, seed: int) -> np.ndarray | None:
+    """The indices of ``points`` within EXPLAIN_FAR ``spacing`` of the executed ``mesh``'s surface when they
+    are at least EXPLAINED_SHARE of them and SURFACE_SHARE of the surface lies that near them, else None."""
+    samples, _ = sample_surface(mesh.vertices, mesh.faces, SURFACE_SAMPLES, seed=seed, normals=False)
     dist, _ = cKDTree(samples).query(points)
     explained = np.flatnonzero(dist <= EXPLAIN_FAR * spacing)
-    share = len(explained) / len(points)
-    if share < EXPLAINED_SHARE:
+    if len(explained) < EXPLAINED_SHARE * len(points):
         return None
     seen, _ = cKDTree(points).query(samples)
     if np.mean(seen <= EXPLAIN_FAR * spacing) < SURFACE_SHARE:
         return None
-    return Whole(explained, best.code, best.cd, share)
+    return explained

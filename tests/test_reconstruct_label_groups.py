@@ -1,4 +1,4 @@
-"""Adjacent parts of one label that one executed revolution explains become one part (a lamp's shade)."""
+"""Adjacent parts of one label that one executed program explains become one part (a lamp's shade, a box's faces)."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ from scipy.spatial import cKDTree
 
 from inference.pointcloud import sample_surface
 from inference.reconstruct.inputs import prepare
+from inference.reconstruct.label_groups import join_label_groups, label_groups
 from inference.reconstruct.pools import make_pool
-from inference.reconstruct.revolved_groups import label_groups, revolved_groups
 from inference.reconstruct.scoring import merged_mesh
 from shape_api.program import HEADER
 
@@ -65,9 +65,10 @@ def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
     ids = np.where(from_shade, np.floor((angle + np.pi) / (2 * np.pi) * 7).astype(int) % 7, 7)
     labels = {k: "lamp shade" for k in range(7)} | {7: "lamp pole"}
     assert label_groups(work.points, ids, labels, 0) == [("lamp shade", list(range(7)))]
-    out = revolved_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    out = join_label_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
     assert len(out.verified) == 1
-    (new, code), = out.verified.items()
+    (new, (family, code)), = out.verified.items()
+    assert family == "revolution"
     assert out.labels_of[new] == "lamp shade"
     assert np.mean(out.ids[from_shade] == new) >= 0.95  # the patches are one part
     assert np.all(out.ids[~from_shade] == 7)  # the pole is left alone
@@ -79,11 +80,27 @@ def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
     assert np.percentile(dist, 90) < 0.02
 
 
-def test_boxes_of_one_label_stay_apart(pool):
+def test_faces_of_one_box_come_back_as_the_box(pool):
+    """A box's points cut into its six faces, all labelled alike (a body behind its drawers): one box."""
+    points, normals = _cloud(pool, "create_primitive(name='a', primitive_type='cube', scale=[0.3, 0.12, 0.2])\n", 8000)
+    work = prepare(points, normals)
+    axis = np.argmax(np.abs(work.normals), axis=1)
+    ids = 2 * axis + (work.normals[np.arange(len(axis)), axis] > 0)
+    labels = {k: "body" for k in range(6)}
+    out = join_label_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    assert len(out.verified) == 1
+    (new, (family, code)), = out.verified.items()
+    assert family == "box" and np.mean(out.ids == new) >= 0.98
+    mesh = merged_mesh(pool.map([HEADER + code])[0].parts)
+    extent = np.ptp(mesh.vertices, axis=0)
+    assert np.allclose(np.sort(extent), np.sort(np.ptp(work.points, axis=0)), rtol=0.03)
+
+
+def test_an_l_of_two_boxes_of_one_label_stays_two_parts(pool):
     points, normals = _cloud(pool, BOXES, 8000)
     work = prepare(points, normals)
     ids = (work.points[:, 1] > work.points[:, 1].mean() + 0.05).astype(int)
     labels = {0: "panel", 1: "panel"}
     assert label_groups(work.points, ids, labels, 0) == [("panel", [0, 1])]  # proposed, then refused
-    out = revolved_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    out = join_label_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
     assert out.verified == {} and np.array_equal(out.ids, ids)

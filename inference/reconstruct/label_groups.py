@@ -1,0 +1,101 @@
+"""Adjacent parts of one label that one executed program explains become one part.
+
+The primitive-driven merge cuts a thin shell of revolution (a lamp's shade) into patches, since no closed
+primitive explains a patch pair, and a box whose faces are hidden behind others (a cabinet's body behind its
+drawers) into face patches; each then comes back as open strips and sheets. Here each connected set of two or
+more parts that share a semantic label is offered one program: the whole-object revolution (``whole.py``: its
+revolved core and fitted profile) and every closed-form primitive with the oriented box, all executed on the
+group's points. The best by CD that explains them (``whole.explained_by``: EXPLAINED_SHARE of the points near
+its surface, SURFACE_SHARE of its surface near the points) makes the points it explains one part, with that
+verified program; what it leaves stays with the parts it came from. The label only proposes the group; the
+execution decides.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
+from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.scoring import Scorer
+from inference.reconstruct.whole import explained_by, whole_revolution
+
+GROUP_POINTS = 3000  # points of a label's parts linked to find its connected sets
+LINK = 4.0  # link distance, in spacings of those points
+TOUCH = 5  # points of a part a connected set must hold for the part to belong to the group
+MIN_LEFT = 60  # a part keeps the points the program leaves when it has this many, else they join it
+CHECKED = 3  # best programs by CD whose explanation of the group is checked
+
+
+@dataclass
+class Regrouped:
+    ids: np.ndarray  # a part id per point
+    labels_of: dict[int, str]  # the semantic label of the ids that have one
+    verified: dict[int, tuple[str, str]]  # id -> (family, executed program) that explains it
+
+
+def label_groups(points: np.ndarray, ids: np.ndarray, labels_of: dict[int, str],
+                 seed: int) -> list[tuple[str, list[int]]]:
+    """(label, part ids) of each connected set of two or more adjacent parts that share a label."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for label in sorted(set(labels_of.values())):
+        parts = sorted(k for k, v in labels_of.items() if v == label)
+        if len(parts) < 2:
+            continue
+        index = np.flatnonzero(np.isin(ids, parts))
+        if len(index) > GROUP_POINTS:
+            index = np.sort(rng.choice(index, GROUP_POINTS, replace=False))
+        sub = points[index]
+        spacing = float(np.median(cKDTree(sub).query(sub, k=2)[0][:, 1]))
+        for members in linked_sets(sub, LINK * spacing):
+            counts = np.bincount(ids[index[members]], minlength=int(ids.max()) + 1)
+            group = [k for k in parts if counts[k] >= TOUCH]
+            if len(group) >= 2:
+                out.append((label, group))
+    return out
+
+
+def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, labels_of: dict[int, str],
+                      pool, seed: int, spacing: float) -> Regrouped:
+    """``ids`` with each label group that one executed program explains joined into one new part."""
+    ids = ids.copy()
+    labels_of = dict(labels_of)
+    verified: dict[int, tuple[str, str]] = {}
+    for label, group in label_groups(points, ids, labels_of, seed):
+        index = np.flatnonzero(np.isin(ids, group))
+        found = _explaining(points[index], normals[index], pool, seed, spacing)
+        if found is None:
+            continue
+        family, code, explained = found
+        new = int(ids.max()) + 1
+        ids[index[explained]] = new
+        for k in group:  # what the program leaves of a part stays with it, unless too few to be a part
+            left = np.flatnonzero(ids == k)
+            if len(left) < MIN_LEFT:
+                ids[left] = new
+                labels_of.pop(k, None)
+        labels_of[new] = label
+        verified[new] = (family, code)
+    return Regrouped(ids, labels_of, verified)
+
+
+def _explaining(points: np.ndarray, normals: np.ndarray, pool, seed: int,
+                spacing: float) -> tuple[str, str, np.ndarray] | None:
+    """(family, code, explained indices) of the lowest-CD executed program that explains ``points``."""
+    rng = np.random.default_rng(seed)
+    proposals = [fallback_box(points)]
+    for propose in PRIMITIVE_PROPOSERS.values():
+        proposals += propose(points, normals, rng)
+    whole = whole_revolution(points, normals, pool, seed, spacing)
+    codes = [(p.family, p.code) for p in proposals] + ([("revolution", whole.code)] if whole is not None else [])
+    runs = Scorer(points, pool, seed=seed).run([code for _, code in codes])
+    ranked = sorted((i for i, s in enumerate(runs) if s.mesh is not None), key=lambda i: runs[i].cd)
+    for i in ranked[:CHECKED]:
+        explained = explained_by(runs[i].mesh, points, spacing, seed)
+        if explained is not None:
+            return codes[i][0], codes[i][1], explained
+    return None
