@@ -6,7 +6,7 @@ drawers) into face patches; each then comes back as open strips and sheets. Here
 more parts that share a semantic label is offered one program: the whole-object revolution (``whole.py``: its
 revolved core and fitted profile) and every closed-form primitive with the oriented box, all executed on the
 group's points. The best by CD that explains them (``whole.explained_by``: EXPLAINED_SHARE of the points near
-its surface, SURFACE_SHARE of its surface near the points) makes the points it explains one part, with that
+its surface, SURFACE_SHARE of its surface near the object's points) makes the points it explains one part, with that
 verified program; what it leaves stays with the parts it came from. The label only proposes the group; the
 execution decides.
 """
@@ -67,7 +67,7 @@ def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, 
     verified: dict[int, tuple[str, str]] = {}
     for label, group in label_groups(points, ids, labels_of, seed):
         index = np.flatnonzero(np.isin(ids, group))
-        found = _explaining(points[index], normals[index], pool, seed, spacing)
+        found = _explaining(points[index], normals[index], points, pool, seed, spacing)
         if found is None:
             continue
         family, code, explained = found
@@ -83,9 +83,10 @@ def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, 
     return Regrouped(ids, labels_of, verified)
 
 
-def _explaining(points: np.ndarray, normals: np.ndarray, pool, seed: int,
+def _explaining(points: np.ndarray, normals: np.ndarray, around: np.ndarray, pool, seed: int,
                 spacing: float) -> tuple[str, str, np.ndarray] | None:
-    """(family, code, explained indices) of the lowest-CD executed program that explains ``points``."""
+    """(family, code, explained indices) of the lowest-CD executed program that explains ``points``, its
+    surface lying on them or on the rest of the object (``around``: a body's face behind its drawers)."""
     rng = np.random.default_rng(seed)
     proposals = [fallback_box(points)]
     for propose in PRIMITIVE_PROPOSERS.values():
@@ -95,7 +96,7 @@ def _explaining(points: np.ndarray, normals: np.ndarray, pool, seed: int,
     runs = Scorer(points, pool, seed=seed).run([code for _, code in codes])
     ranked = sorted((i for i, s in enumerate(runs) if s.mesh is not None), key=lambda i: runs[i].cd)
     for i in ranked[:CHECKED]:
-        explained = explained_by(runs[i].mesh, points, spacing, seed)
+        explained = explained_by(runs[i].mesh, points, spacing, seed, around)
         if explained is not None:
             return codes[i][0], codes[i][1], explained
     return None
