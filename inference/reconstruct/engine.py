@@ -82,8 +82,9 @@ class _Job:
     warnings: list[str] = field(default_factory=list)
     category: str | None = None
     # part id -> (family, the executed program of the whole object or of a label group that explained it): a
-    # candidate of its own; the part is not split
+    # candidate of its own
     verified: dict[int, tuple[str, str]] = field(default_factory=dict)
+    unsplit: set[int] = field(default_factory=set)  # part ids whose unexplained points are not split off
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -199,6 +200,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     stop.set()
     ids = np.zeros(len(work.points), dtype=int)
     job.verified[0] = ("revolution", whole.code)
+    job.unsplit.add(0)
     rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
     pieces = _connected(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
     # each connected leftover (a handle) is one part: the part solver's sweeps follow a bent rod, which the
@@ -232,7 +234,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             whole = job.verified.get(int(ids[index[0]]))
             if whole is not None:
                 runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
-        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.verified:
+        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
                 extra += len(residual)

@@ -6,9 +6,9 @@ drawers) into face patches; each then comes back as open strips and sheets. Here
 more parts that share a semantic label is offered one program: the whole-object revolution (``whole.py``: its
 revolved core and fitted profile) and every closed-form primitive with the oriented box, all executed on the
 group's points. The best by CD that explains them (``whole.explained_by``: EXPLAINED_SHARE of the points near
-its surface, SURFACE_SHARE of its surface near the object's points) makes the points it explains one part, with that
-verified program; what it leaves stays with the parts it came from. The label only proposes the group; the
-execution decides.
+its surface, SURFACE_SHARE of its surface near the object's points) makes the group one part, with that
+verified program as a candidate (what it leaves unexplained is split off after the part is solved, as for any
+part). The label only proposes the group; the execution decides.
 """
 
 from __future__ import annotations
@@ -26,7 +26,6 @@ from inference.reconstruct.whole import explained_by, whole_revolution
 GROUP_POINTS = 3000  # points of a label's parts linked to find its connected sets
 LINK = 4.0  # link distance, in spacings of those points
 TOUCH = 5  # points of a part a connected set must hold for the part to belong to the group
-MIN_LEFT = 60  # a part keeps the points the program leaves when it has this many, else they join it
 CHECKED = 3  # best programs by CD whose explanation of the group is checked
 
 
@@ -70,23 +69,19 @@ def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, 
         found = _explaining(points[index], normals[index], points, pool, seed, spacing)
         if found is None:
             continue
-        family, code, explained = found
         new = int(ids.max()) + 1
-        ids[index[explained]] = new
-        for k in group:  # what the program leaves of a part stays with it, unless too few to be a part
-            left = np.flatnonzero(ids == k)
-            if len(left) < MIN_LEFT:
-                ids[left] = new
-                labels_of.pop(k, None)
+        ids[index] = new
+        for k in group:
+            labels_of.pop(k, None)
         labels_of[new] = label
-        verified[new] = (family, code)
+        verified[new] = found
     return Regrouped(ids, labels_of, verified)
 
 
 def _explaining(points: np.ndarray, normals: np.ndarray, around: np.ndarray, pool, seed: int,
-                spacing: float) -> tuple[str, str, np.ndarray] | None:
-    """(family, code, explained indices) of the lowest-CD executed program that explains ``points``, its
-    surface lying on them or on the rest of the object (``around``: a body's face behind its drawers)."""
+                spacing: float) -> tuple[str, str] | None:
+    """(family, code) of the lowest-CD executed program that explains ``points``, its surface lying on them
+    or on the rest of the object (``around``: a body's face behind its drawers)."""
     rng = np.random.default_rng(seed)
     proposals = [fallback_box(points)]
     for propose in PRIMITIVE_PROPOSERS.values():
@@ -96,7 +91,6 @@ def _explaining(points: np.ndarray, normals: np.ndarray, around: np.ndarray, poo
     runs = Scorer(points, pool, seed=seed).run([code for _, code in codes])
     ranked = sorted((i for i, s in enumerate(runs) if s.mesh is not None), key=lambda i: runs[i].cd)
     for i in ranked[:CHECKED]:
-        explained = explained_by(runs[i].mesh, points, spacing, seed, around)
-        if explained is not None:
-            return codes[i][0], codes[i][1], explained
+        if explained_by(runs[i].mesh, points, spacing, seed, around) is not None:
+            return codes[i]
     return None
