@@ -96,6 +96,20 @@ def test_faces_of_one_box_come_back_as_the_box(pool):
     assert np.allclose(np.sort(extent), np.sort(np.ptp(work.points, axis=0)), rtol=0.03)
 
 
+def test_a_row_of_cushions_is_not_read_as_one_slab(pool):
+    """Three cushions side by side with narrow gaps: one box around the row lies near the points, but their
+    inner faces (about a fifth of the points) are far from it, so the row stays three parts."""
+    code = "".join(f"create_primitive(name='c{i}', primitive_type='cube', location=[{0.42 * i}, 0.0, 0.0], "
+                   f"scale=[0.2, 0.12, 0.3])\n" for i in (-1, 0, 1))
+    points, normals = _cloud(pool, code, 9000)
+    work = prepare(points, normals)
+    ids = np.digitize(work.points[:, 0], np.quantile(work.points[:, 0], [1 / 3, 2 / 3]))
+    labels = {k: "seat cushion" for k in range(3)}
+    assert label_groups(work.points, ids, labels, 0) == [("seat cushion", [0, 1, 2])]
+    out = join_label_groups(work.points, work.normals, ids, labels, pool, 0, _spacing(work.points))
+    assert out.verified == {} and np.array_equal(out.ids, ids)
+
+
 def test_an_l_of_two_boxes_of_one_label_stays_two_parts(pool):
     points, normals = _cloud(pool, BOXES, 8000)
     work = prepare(points, normals)

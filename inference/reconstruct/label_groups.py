@@ -5,7 +5,7 @@ primitive explains a patch pair, and a box whose faces are hidden behind others 
 drawers) into face patches; each then comes back as open strips and sheets. Here each connected set of two or
 more parts that share a semantic label is offered one program: the whole-object revolution (``whole.py``: its
 revolved core and fitted profile) and every closed-form primitive with the oriented box, all executed on the
-group's points. The best by CD that explains them (``whole.explained_by``: EXPLAINED_SHARE of the points near
+group's points. The best by CD that explains them (``whole.explained_by``: GROUP_SHARE of the points near
 its surface, SURFACE_SHARE of its surface near the object's points) makes the group one part, with that
 verified program as a candidate (what it leaves unexplained is split off after the part is solved, as for any
 part). The label only proposes the group; the execution decides.
@@ -27,6 +27,10 @@ GROUP_POINTS = 3000  # points of a label's parts linked to find its connected se
 LINK = 4.0  # link distance, in spacings of those points
 TOUCH = 5  # points of a part a connected set must hold for the part to belong to the group
 CHECKED = 3  # best programs by CD whose explanation of the group is checked
+# share of a group's points its program must explain (within whole.EXPLAIN_FAR spacings): a row of cushions
+# read as one slab explains 0.86 of them and loses on val sofa-22 (0.83 -> 0.70); shades, a cabinet body's
+# faces and a round table top cut into patches measure 0.91-1.0
+GROUP_SHARE = 0.9
 
 
 @dataclass
@@ -65,6 +69,8 @@ def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, 
     labels_of = dict(labels_of)
     verified: dict[int, tuple[str, str]] = {}
     for label, group in label_groups(points, ids, labels_of, seed):
+        if any(k not in labels_of for k in group):  # a part already joined into an earlier group
+            continue
         index = np.flatnonzero(np.isin(ids, group))
         found = _explaining(points[index], normals[index], points, pool, seed, spacing)
         if found is None:
@@ -91,6 +97,6 @@ def _explaining(points: np.ndarray, normals: np.ndarray, around: np.ndarray, poo
     runs = Scorer(points, pool, seed=seed).run([code for _, code in codes])
     ranked = sorted((i for i, s in enumerate(runs) if s.mesh is not None), key=lambda i: runs[i].cd)
     for i in ranked[:CHECKED]:
-        if explained_by(runs[i].mesh, points, spacing, seed, around) is not None:
+        if explained_by(runs[i].mesh, points, spacing, seed, around, GROUP_SHARE) is not None:
             return codes[i]
     return None

@@ -193,15 +193,15 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     return Whole(explained, best.code, best.cd, len(explained) / len(points))
 
 
-def explained_by(mesh, points: np.ndarray, spacing: float, seed: int,
-                 around: np.ndarray | None = None) -> np.ndarray | None:
+def explained_by(mesh, points: np.ndarray, spacing: float, seed: int, around: np.ndarray | None = None,
+                 share: float = EXPLAINED_SHARE) -> np.ndarray | None:
     """The indices of ``points`` within EXPLAIN_FAR ``spacing`` of the executed ``mesh``'s surface when they
-    are at least EXPLAINED_SHARE of them and SURFACE_SHARE of the surface lies that near them (or near the
+    are at least ``share`` of them and SURFACE_SHARE of the surface lies that near them (or near the
     ``around`` points: a face hidden behind a neighbouring part), else None."""
     samples, _ = sample_surface(mesh.vertices, mesh.faces, SURFACE_SAMPLES, seed=seed, normals=False)
     dist, _ = cKDTree(samples).query(points)
     explained = np.flatnonzero(dist <= EXPLAIN_FAR * spacing)
-    if len(explained) < EXPLAINED_SHARE * len(points):
+    if len(explained) < share * len(points):
         return None
     seen, _ = cKDTree(points if around is None else around).query(samples)
     if np.mean(seen <= EXPLAIN_FAR * spacing) < SURFACE_SHARE:
