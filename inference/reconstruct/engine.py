@@ -17,6 +17,7 @@ from scipy.spatial import cKDTree
 from inference.assembly import PartCode, assemble, rename_part
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
+from inference.reconstruct.blas import single_blas_thread
 from inference.reconstruct.decompose import decompose
 from inference.reconstruct.families.primitive import fallback_box
 from inference.reconstruct.fit import check_method, solve
@@ -122,7 +123,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
         warnings.append(f"dropped {work.dropped_outliers} outlier points")
     report("input", 1.0, f"{len(work.points)} points in the working frame"
            + (" (normals estimated)" if work.estimated_normals else ""))
-    with pool_or_own(pool, wait=False) as run_pool:  # its workers boot while the points are decomposed
+    # one BLAS thread: the fits' tiny systems cost more to hand to a thread pool than to solve
+    with single_blas_thread(), pool_or_own(pool, wait=False) as run_pool:  # workers boot meanwhile
         job = _Job(work, caller_points, run_pool, start, budget, method, seed, report, cancel, refine_literals,
                    None if normalized else work.to_work.inverse(), warnings)
         ids, labels_of = _decompose(job, single_part, part_ids)
