@@ -112,8 +112,9 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
         raise ValueError("voxel_iou(): the two shapes together have a zero-size bounding box")
     dims = tuple(int(d) for d in np.maximum(np.ceil((high - low) / cell - 1e-9), 1))
     grid = (low, cell, dims)
-    if all(f is not None and _is_closed(v, f) for v, f in shapes):
-        return _iou(*(_solid_occupancy(v, f, grid) for v, f in shapes)), "solid"
+    closed = [None if f is None else _closed_faces(v, f) for v, f in shapes]
+    if all(f is not None for f in closed):
+        return _iou(*(_solid_occupancy(v, f, grid) for (v, _), f in zip(shapes, closed, strict=True))), "solid"
     return _iou(*(_surface_occupancy(v, f, grid) for v, f in shapes)), "surface"
 
 
@@ -203,17 +204,20 @@ def _welded(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return inverse.reshape(-1)[faces]
 
 
-def _is_closed(vertices: np.ndarray, faces: np.ndarray) -> bool:
-    """Every edge of the position-welded mesh borders an even number of faces: its boundary is empty mod 2, so
-    a ray's crossings tell inside from outside. Exactly two would call the union of two closed parts that meet
-    along an edge open (that edge borders four faces once positions are welded)."""
+def _closed_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
+    """The faces with coincident copies dropped, when every edge of the position-welded result borders an even
+    number of them (its boundary is empty mod 2, so a ray's crossings tell inside from outside); None when the
+    surface has a boundary. A zero-thickness solidify lays a second copy on every face, which would cancel each
+    crossing; two closed parts that meet along an edge make it border four faces, and enclose their volume."""
     welded = _welded(vertices, faces)
-    edges = np.sort(welded[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, first = np.unique(np.sort(welded, axis=1), axis=0, return_index=True)
+    first = np.sort(first)
+    edges = np.sort(welded[first][:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
     edges = edges[edges[:, 0] != edges[:, 1]]
     if len(edges) == 0:
-        return False
+        return None
     _, counts = np.unique(edges, axis=0, return_counts=True)
-    return bool(np.all(counts % 2 == 0))
+    return faces[first] if np.all(counts % 2 == 0) else None
 
 
 def _components(vertices: np.ndarray, faces: np.ndarray) -> list[np.ndarray]:

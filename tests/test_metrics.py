@@ -178,6 +178,25 @@ def test_iou_closed_parts_that_share_an_edge_stay_solid():
     assert voxel_iou(open_pair, pair)[1] == "surface"
 
 
+def test_iou_fills_a_doubled_shell_once():
+    # A zero-thickness solidify: every face twice, the copy reversed. Both copies cancel each ray's crossing.
+    box = _box([0, 0, 0], [1, 1, 1])
+    doubled = trimesh.Trimesh(np.concatenate([box.vertices, box.vertices]),
+                              np.concatenate([box.faces, box.faces[:, ::-1] + len(box.vertices)]), process=False)
+    assert voxel_iou(doubled, box) == (1.0, "solid")
+
+
+def test_iou_boxes_that_share_a_face_are_never_filled_hollow():
+    low, tall = _box([0, 0, 0], [1, 1, 1]), _box([0, 0, 0], [1, 1, 2])
+    # The upper box mirrored from the lower through z = 1: the shared square's triangles coincide, one copy is
+    # dropped as a doubled shell's would be, and its edges then border three faces: not read as closed.
+    mirrored = trimesh.Trimesh(low.vertices * [1, 1, -1] + [0, 0, 2], low.faces[:, ::-1], process=False)
+    assert voxel_iou(trimesh.util.concatenate([low, mirrored]), tall)[1] == "surface"
+    # Shared squares triangulated crosswise (a moved copy) keep every edge even: closed, and filled through.
+    moved = trimesh.Trimesh(low.vertices + [0, 0, 1], low.faces, process=False)
+    assert voxel_iou(trimesh.util.concatenate([low, moved]), tall) == (1.0, "solid")
+
+
 def test_iou_open_mesh_uses_surface_occupancy():
     box = _box([0, 0, 0], [1, 1, 1])
     open_box = trimesh.Trimesh(box.vertices, box.faces[2:], process=False)  # one side removed

@@ -22,7 +22,8 @@ def register(subparsers) -> None:
                     "the L2 Chamfer distance (mean squared nearest-neighbour distance both ways, summed) on N "
                     "area-uniform surface points per shape; iou is voxel IoU on a grid over both shapes' box, "
                     "solid occupancy (the surface's voxels plus those whose centre is inside) when both are "
-                    "closed meshes (every edge borders an even number of faces), surface occupancy otherwise.")
+                    "closed meshes (coincident copies of a face once, every edge borders an even number of "
+                    "faces), surface occupancy otherwise.")
     parser.add_argument("a", type=Path, metavar="A", help="first shape (the reference for --normalize)")
     parser.add_argument("b", type=Path, metavar="B", help="second shape")
     parser.add_argument("--points", type=positive_int, default=100_000, metavar="N",

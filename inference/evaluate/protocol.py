@@ -4,8 +4,8 @@ Both shapes are mapped by the ground truth's bounding box (centre 0, longest sid
 L2 Chamfer distance: 100,000 area-uniform points on each surface (a point-cloud ground truth gives its own
 points, subsampled to at most as many), mean squared nearest-neighbour distance both ways, summed (KD-tree).
 Voxel IoU at 32³, solid occupancy (surface voxels plus the voxels whose centre is inside) when both are
-closed meshes (every edge borders an even number of faces), surface occupancy otherwise; the mode is reported
-with every score.
+closed meshes (coincident copies of a face once, every edge borders an even number of faces), surface occupancy
+otherwise; the mode is reported with every score.
 """
 
 from __future__ import annotations
