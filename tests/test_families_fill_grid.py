@@ -76,3 +76,16 @@ def test_one_face_of_a_solid_becomes_a_closed_slab_behind_it(executor, up):
         face, back = (z.max(), z.min()) if up > 0 else (z.min(), z.max())
         assert abs(face - 0.2) < 1e-3  # the slab's face lies on the points
         assert 2e-3 < up * (face - back) < 0.05  # and it grows behind them, a few spacings thick
+
+
+def test_a_whole_shape_sheet_stays_an_open_sheet(executor):
+    """The same one-faced points as the whole shape (a single part): the sheet itself, on the points."""
+    rng = np.random.default_rng(3)
+    pts = np.column_stack([rng.uniform(-0.4, 0.4, 1500), rng.uniform(-0.25, 0.25, 1500), np.full(1500, 0.2)])
+    props = fill_grid.propose(pts, np.tile([0.0, 0.0, 1.0], (1500, 1)), np.random.default_rng(0), open_ends=True)
+    assert props
+    for prop in props:
+        run = executor.run(HEADER + "\n" + prop.code)
+        assert run.ok and not _closed(run), prop.note
+        z = np.concatenate([p.vertices[:, 2] for p in run.parts.values()])
+        assert np.ptp(z) < 1e-4 and abs(z.mean() - 0.2) < 1e-3

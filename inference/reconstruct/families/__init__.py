@@ -33,8 +33,9 @@ PROPOSERS: dict[str, Proposer] = {
     "utensil": utensil.propose,
 }
 
-# Proposers that read whether a sweep's ends are open (keyword ``open_ends``: the points are the whole shape).
-READS_ENDS = ("bridge_loop", "translation")
+# Proposers that read whether the points are the whole shape (keyword ``open_ends``), where a sweep's bare end
+# or a sheet with no thickness is the shape's own, not where it meets another part.
+READS_ENDS = ("bridge_loop", "fill_grid", "translation")
 
 # Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer,
 # 'translation' for both sweep proposers (free paths and planar loops).

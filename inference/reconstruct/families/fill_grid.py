@@ -2,9 +2,12 @@
 spread), the thickness across it, the outline in the plane as a smooth polar curve (AUTO knots) or a convex
 polygon (VECTOR corners, an even count as Grid Fill needs), laid on the lower face. Points that show one face
 only (all normals to one side: a face of a solid the decomposition split off) give a slab grown behind that face
-(against the normals), so every proposal is a closed solid."""
+(against the normals), so a panel is a closed solid; unless the points are the whole shape (``open_ends``: a
+single part), where a sheet with no thickness is the shape itself and stays an open sheet."""
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError, cKDTree
@@ -51,12 +54,13 @@ def hull_outline(uv: np.ndarray, corners: int) -> np.ndarray | None:
     return dense[idx]
 
 
-def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
+def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
+            open_ends: bool = False) -> list[Proposal]:
     """Panel proposals (smooth or cornered outline, either offset) or [] when the points are not thin."""
-    return guarded(_fit, points, normals, rng, MAX_POINTS)
+    return guarded(functools.partial(_fit, open_ends=open_ends), points, normals, rng, MAX_POINTS)
 
 
-def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposal]:
+def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, open_ends: bool = False) -> list[Proposal]:
     c, axes, _ = principal_axes(p)
     local = (p - c) @ axes.T
     lo, hi = np.percentile(local, 1, axis=0), np.percentile(local, 99, axis=0)
@@ -66,8 +70,12 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
     # The outlines run counter-clockwise about the plane's third axis, and the solidify grows along it: start
     # from the lower face (measured on synthesized panels).
     level = (lo[2] + hi[2]) / 2 - thickness / 2
-    if thickness < MIN_THICKNESS:
+    sheet = thickness < MIN_THICKNESS and open_ends
+    if sheet:
+        level = (lo[2] + hi[2]) / 2
+    elif thickness < MIN_THICKNESS:
         level, thickness = _face_slab(p, n @ axes[2], (lo[2] + hi[2]) / 2)
+    thick = "" if sheet else f", thickness={num(thickness)}"
     uv_centre = np.median(local[:, :2], axis=0)
     uv = local[:, :2] - uv_centre
     outlines = [(f"{k} AUTO knots", polar_outline(uv, k), 0) for k in SMOOTH_KNOTS]
@@ -77,7 +85,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         plane = np.concatenate([outline + uv_centre, np.full((len(outline), 1), level)], axis=1)
         out.append(Proposal(FAMILY, f"create_curve(name='part', control_points={vec(c + plane @ axes)}, "
                                     f"handle_type={[code] * (2 * len(outline))}, closed=True)\n"
-                                    f"fill_grid(name='part', thickness={num(thickness)})\n",
+                                    f"fill_grid(name='part'{thick})\n",
                             f"{note}, thickness {thickness:.3g}"))
     return out
 
