@@ -26,13 +26,11 @@ create_primitive(name='drawer cabinet_5', primitive_type='cube', location=[-0.32
 # part_6: drawer cabinet
 create_primitive(name='drawer cabinet_6', primitive_type='cube', location=[0.344, -0.01287, -0.007638], scale=[0.2295, 0.2653, 0.156], rotation=[0.707454, 0.000731, -0.706759, -0.00092])
 
-# part_7: panel
-create_curve(name='panel_7', control_points=[[-0.188, 0.06568, 0.048985], [-0.188, -0.00208199, 0.189745], [-0.188, -0.16245, 0.169145], [-0.188, -0.12925, 0.104045]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True)
-fill_grid(name='panel_7')
+# part_7: disc
+create_primitive(name='disc_7', primitive_type='cylinder', location=[-0.188, -0.03835, 0.130245], scale=[0.1263, 0.0628, 0.0], rotation=[0.377127, -0.598143, -0.377127, 0.598143])
 
-# part_8: panel
-create_curve(name='panel_8', control_points=[[-0.5, 0.11655, 0.194145], [-0.5, -0.12165, 0.205445], [-0.5, -0.15505, 0.160745], [-0.5, 0.01626, 0.087125]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True)
-fill_grid(name='panel_8')
+# part_8: cone
+create_primitive(name='cone_8', primitive_type='cone', location=[-0.5, -0.02105, 0.143445], scale=[0.134, 0.0, 0.0572], rotation=[0.0166003, 0.706912, -0.706912, 0.0166003])
 
 # part_9: plate
 create_primitive(name='plate_9', primitive_type='cube', location=[-0.0008, 0.10355, -0.228355], scale=[0.1409, 0.4628, 0.0094], rotation=[0.707107, -0.000100001, -0.000100001, -0.707107])

@@ -132,8 +132,8 @@ transform_object('base_13', location=[0.0, -5.00008e-05, 7.39992e-05], rotation=
 create_primitive(name='cylinder_14', primitive_type='cylinder', location=[0.0703, -0.03775, 0.104874], scale=[0.0429, 0.0246, 0.0727], rotation=[0.0105999, 0.00359995, 0.0100999, -0.999886])
 
 # part_15: tube
-create_curve(name='part_section_15', control_points=[[0.009923, 0.01224, 0.0], [-0.04936, 0.009433, 0.0], [-0.001859, -0.01046, 0.0], [0.01712, 0.01139, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
-create_curve(name='tube_15', profile_name='part_section_15', control_points=[[0.157, -0.01956, -0.081786], [0.06296, -0.007681, -0.086856], [-0.0132, 0.07907, -0.087496], [0.009706, 0.11805, -0.088996]], points_radius=[1.0, 1.013, 0.886, 0.421], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=False, thickness=0.0, fill_caps='both')
+create_curve(name='part_section_15', control_points=[[-0.05123, 0.03214, 0.0], [-0.07353, 0.01378, 0.0], [-0.07269, -0.008455, 0.0], [0.04276, 0.01693, 0.0]], handle_type=[1, 1, 1, 1, 1, 1, 1, 1], closed=True, center='POINT')
+create_arc_by_3Dpoints(name='tube_15', profile_name='part_section_15', control_points=[[0.0008994, 0.10555, -0.085956], [0.05862, 0.02251, -0.090136], [0.1595, 0.01837, -0.084086]], points_radius=[0.489, 0.613], thickness=0.0, fill_caps='both')
 
 # part_16: back frame
 create_primitive(name='back frame_16', primitive_type='cube', location=[0.0033, 0.09525, -0.100526], scale=[0.1046, 0.4947, 0.0265], rotation=[0.707106, -0.000800007, -0.000900008, -0.707106])
