@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from executed_clouds import executed_mesh
 
 from inference.metrics import voxel_iou
 from inference.pointcloud import sample_surface
@@ -23,7 +24,6 @@ from inference.reconstruct.fit import NEAR_PERFECT, near_perfect, propose, solve
 from inference.reconstruct.inputs import estimate_normals, prepare
 from inference.reconstruct.pools import make_pool
 from inference.reconstruct.scoring import Scorer, merged_mesh
-from shape_api.program import HEADER
 
 TWO_BOXES = """\
 create_primitive(name='base', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.15, 0.25, 0.15])
@@ -44,14 +44,8 @@ def pool():
     pool.close()
 
 
-def _mesh(pool, code: str):
-    result = pool.map([HEADER + code])[0]
-    assert result.ok, result.error
-    return merged_mesh(result.parts)
-
-
 def _cloud(pool, code: str, n: int = 8192, seed: int = 0):
-    mesh = _mesh(pool, code)
+    mesh = executed_mesh(pool, code)
     points, normals = sample_surface(mesh.vertices, mesh.faces, n, seed=seed)
     return mesh, points.astype(np.float64), normals.astype(np.float64)
 
@@ -135,7 +129,7 @@ def test_an_elliptic_torus_fits_as_a_torus_with_its_extents(pool, scale):
     assert best.family == "torus"
     got = sorted(_scale(best.code)[:2])
     assert np.allclose(got, sorted(scale[:2]), rtol=0.03)
-    fitted = _mesh(pool, best.code)
+    fitted = executed_mesh(pool, best.code)
     iou, _ = voxel_iou((fitted.vertices, fitted.faces), (mesh.vertices, mesh.faces))
     assert iou > 0.85
 
@@ -157,7 +151,7 @@ def test_every_candidate_is_executed_and_the_box_is_always_there(pool):
     candidates = fit_part(points, normals, budget_s=0.3, pool=pool, family="box")
     assert {c.source for c in candidates} & {"box", "fit", "refined"}
     for c in candidates:
-        assert _mesh(pool, c.code) is not None
+        assert executed_mesh(pool, c.code) is not None
         assert np.isfinite(c.cd) and 0 <= c.iou <= 1
 
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
-from inference.pointcloud import sample_surface
 from inference.reconstruct.inputs import prepare
 from inference.reconstruct.label_groups import join_label_groups, label_groups
 from inference.reconstruct.pools import make_pool
@@ -36,14 +36,6 @@ def pool():
     pool.close()
 
 
-def _cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    result = pool.map([HEADER + code])[0]
-    assert result.ok, result.error
-    mesh = merged_mesh(result.parts)
-    points, normals = sample_surface(mesh.vertices, mesh.faces, n, seed=seed)
-    return points.astype(np.float64), normals.astype(np.float64)
-
-
 def _closed(mesh) -> bool:
     _, inverse = np.unique(mesh.vertices.astype(np.float32), axis=0, return_inverse=True)
     welded = inverse.reshape(-1)[mesh.faces]
@@ -57,8 +49,8 @@ def _spacing(points: np.ndarray) -> float:
 
 
 def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
-    shade, shade_n = _cloud(pool, SHADE, 10000)
-    pole, pole_n = _cloud(pool, POLE, 3000, seed=1)
+    shade, shade_n = executed_cloud(pool, SHADE, 10000)
+    pole, pole_n = executed_cloud(pool, POLE, 3000, seed=1)
     work = prepare(np.vstack([shade, pole]), np.vstack([shade_n, pole_n]))
     from_shade = work.source < len(shade)
     angle = np.arctan2(work.points[:, 2], work.points[:, 0])
@@ -82,7 +74,8 @@ def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
 
 def test_faces_of_one_box_come_back_as_the_box(pool):
     """A box's points cut into its six faces, all labelled alike (a body behind its drawers): one box."""
-    points, normals = _cloud(pool, "create_primitive(name='a', primitive_type='cube', scale=[0.3, 0.12, 0.2])\n", 8000)
+    box = "create_primitive(name='a', primitive_type='cube', scale=[0.3, 0.12, 0.2])\n"
+    points, normals = executed_cloud(pool, box, 8000)
     work = prepare(points, normals)
     axis = np.argmax(np.abs(work.normals), axis=1)
     ids = 2 * axis + (work.normals[np.arange(len(axis)), axis] > 0)
@@ -101,7 +94,7 @@ def test_a_row_of_cushions_is_not_read_as_one_slab(pool):
     inner faces (about a fifth of the points) are far from it, so the row stays three parts."""
     code = "".join(f"create_primitive(name='c{i}', primitive_type='cube', location=[{0.42 * i}, 0.0, 0.0], "
                    f"scale=[0.2, 0.12, 0.3])\n" for i in (-1, 0, 1))
-    points, normals = _cloud(pool, code, 9000)
+    points, normals = executed_cloud(pool, code, 9000)
     work = prepare(points, normals)
     ids = np.digitize(work.points[:, 0], np.quantile(work.points[:, 0], [1 / 3, 2 / 3]))
     labels = {k: "seat cushion" for k in range(3)}
@@ -111,7 +104,7 @@ def test_a_row_of_cushions_is_not_read_as_one_slab(pool):
 
 
 def test_an_l_of_two_boxes_of_one_label_stays_two_parts(pool):
-    points, normals = _cloud(pool, BOXES, 8000)
+    points, normals = executed_cloud(pool, BOXES, 8000)
     work = prepare(points, normals)
     ids = (work.points[:, 1] > work.points[:, 1].mean() + 0.05).astype(int)
     labels = {0: "panel", 1: "panel"}

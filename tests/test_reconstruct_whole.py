@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
-from inference.pointcloud import sample_surface
 from inference.reconstruct import reconstruct
 from inference.reconstruct.inputs import prepare
 from inference.reconstruct.pools import make_pool
@@ -50,20 +50,12 @@ def pool():
     pool.close()
 
 
-def _cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    result = pool.map([HEADER + code])[0]
-    assert result.ok, result.error
-    mesh = merged_mesh(result.parts)
-    points, normals = sample_surface(mesh.vertices, mesh.faces, n, seed=seed)
-    return points.astype(np.float64), normals.astype(np.float64)
-
-
 def _spacing(points: np.ndarray) -> float:
     return float(np.median(cKDTree(points).query(points, k=2)[0][:, 1]))
 
 
 def test_vase_in_millimetres_tilted_comes_back_as_one_revolution(pool):
-    points, normals = _cloud(pool, VASE, 16384)
+    points, normals = executed_cloud(pool, VASE, 16384)
     angle = np.radians(35)  # tilted off the up axis and in millimetres: the core's axis comes from the points
     R = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(angle), -np.sin(angle)], [0.0, np.sin(angle), np.cos(angle)]])
     result = reconstruct(1000.0 * points @ R.T, normals @ R.T, budget_s=6.0, pool=pool)
@@ -73,8 +65,8 @@ def test_vase_in_millimetres_tilted_comes_back_as_one_revolution(pool):
 
 
 def test_handle_stays_out_of_the_revolved_core(pool):
-    body, body_n = _cloud(pool, BODY, 12000)
-    handle, handle_n = _cloud(pool, HANDLE, 12000, seed=1)
+    body, body_n = executed_cloud(pool, BODY, 12000)
+    handle, handle_n = executed_cloud(pool, HANDLE, 12000, seed=1)
     inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.313 + 0.0492  # handle ends hidden in the wall
     handle, handle_n = handle[~inside], handle_n[~inside]
     points, normals = np.vstack([body, handle[:3000]]), np.vstack([body_n, handle_n[:3000]])
@@ -87,7 +79,7 @@ def test_handle_stays_out_of_the_revolved_core(pool):
 
 
 def test_boxes_have_no_revolved_core(pool):
-    points, normals = _cloud(pool, BOXES, 8192)
+    points, normals = executed_cloud(pool, BOXES, 8192)
     work = prepare(points, normals)
     assert revolved_core(work.points, work.normals, _spacing(work.points)) is None
 
@@ -95,8 +87,8 @@ def test_boxes_have_no_revolved_core(pool):
 def _mug(pool) -> tuple[np.ndarray, np.ndarray, int]:
     """A bellied mug's body with its handle (about a tenth of the points; the handle's ends hidden in the wall
     dropped), and the body's point count."""
-    body, body_n = _cloud(pool, BELLIED, 12000)
-    handle, handle_n = _cloud(pool, HANDLE, 2000, seed=1)
+    body, body_n = executed_cloud(pool, BELLIED, 12000)
+    handle, handle_n = executed_cloud(pool, HANDLE, 2000, seed=1)
     inside = np.hypot(handle[:, 0] + 0.137, handle[:, 2]) < 0.35 + 0.0492
     return np.vstack([body, handle[~inside]]), np.vstack([body_n, handle_n[~inside]]), len(body)
 
@@ -136,7 +128,7 @@ def test_a_floor_lamp_is_not_one_revolution(pool):
     """A base, a pole and a shade about one axis: a profile traced through all three spans surface where
     there are no points (under SURFACE_SHARE of it near them), so no whole revolution is kept; a vase's is."""
     for code, kept in ((LAMP, False), (VASE, True)):
-        points, normals = _cloud(pool, code, 16384)
+        points, normals = executed_cloud(pool, code, 16384)
         work = prepare(points, normals)
         found = whole_revolution(work.points, work.normals, pool, 0, _spacing(work.points))
         assert (found is not None) == kept
