@@ -95,12 +95,13 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
     """Voxel IoU of two shapes on one grid over their joint bounding box, and the occupancy mode used.
 
     The longest side of the joint box is split into ``resolution`` cubic cells. Mode ``"solid"`` is used
-    when both inputs are closed meshes (every edge borders an even number of faces, so parts that touch along
-    a shared edge still enclose their volume): the voxels the surface passes through plus those whose centre
-    is inside (a filled voxelisation, as binvox makes), each connected component filled on its own so
-    overlapping parts union. The surface voxels keep a wall or plate thinner than a cell from aliasing
-    (with centres alone, it holds a layer of centres or none, by where it falls on the grid). Otherwise
-    ``"surface"``: the voxels the surface passes through, from dense area-uniform samples.
+    when both inputs are closed meshes (coincident copies of a face counted once, every edge borders an even
+    number of faces, so parts that touch along a shared edge still enclose their volume): the voxels the
+    surface passes through plus those whose centre is inside (a filled voxelisation, as binvox makes), each
+    connected component filled on its own so overlapping parts union. The surface voxels keep a wall or plate
+    thinner than a cell from aliasing (with centres alone, it holds a layer of centres or none, by where it
+    falls on the grid). Otherwise ``"surface"``: the voxels the surface passes through, from dense
+    area-uniform samples.
     """
     if int(resolution) != resolution or resolution < 1:
         raise ValueError(f"voxel_iou(): argument 'resolution' must be a positive int, got {resolution!r}")
@@ -113,8 +114,8 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
     dims = tuple(int(d) for d in np.maximum(np.ceil((high - low) / cell - 1e-9), 1))
     grid = (low, cell, dims)
     closed = [None if f is None else _closed_faces(v, f) for v, f in shapes]
-    if all(f is not None for f in closed):
-        return _iou(*(_solid_occupancy(v, f, grid) for (v, _), f in zip(shapes, closed, strict=True))), "solid"
+    if all(c is not None for c in closed):
+        return _iou(*(_solid_occupancy(v, *c, grid) for (v, _), c in zip(shapes, closed, strict=True))), "solid"
     return _iou(*(_surface_occupancy(v, f, grid) for v, f in shapes)), "surface"
 
 
@@ -204,11 +205,12 @@ def _welded(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return inverse.reshape(-1)[faces]
 
 
-def _closed_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
-    """The faces with coincident copies dropped, when every edge of the position-welded result borders an even
-    number of them (its boundary is empty mod 2, so a ray's crossings tell inside from outside); None when the
-    surface has a boundary. A zero-thickness solidify lays a second copy on every face, which would cancel each
-    crossing; two closed parts that meet along an edge make it border four faces, and enclose their volume."""
+def _closed_faces(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """The faces with coincident copies dropped, and the same faces position-welded, when every edge of the
+    welded result borders an even number of them (its boundary is empty mod 2, so a ray's crossings tell inside
+    from outside); None when the surface has a boundary. A zero-thickness solidify lays a second copy on every
+    face, which would cancel each crossing; two closed parts that meet along an edge make it border four
+    faces, and enclose their volume."""
     welded = _welded(vertices, faces)
     _, first = np.unique(np.sort(welded, axis=1), axis=0, return_index=True)
     first = np.sort(first)
@@ -217,12 +219,11 @@ def _closed_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
     if len(edges) == 0:
         return None
     _, counts = np.unique(edges, axis=0, return_counts=True)
-    return faces[first] if np.all(counts % 2 == 0) else None
+    return (faces[first], welded[first]) if np.all(counts % 2 == 0) else None
 
 
-def _components(vertices: np.ndarray, faces: np.ndarray) -> list[np.ndarray]:
-    """Face indices of each connected component (faces connected through shared welded vertices)."""
-    welded = _welded(vertices, faces)
+def _components(welded: np.ndarray) -> list[np.ndarray]:
+    """Face indices of each connected component of position-welded faces (connected through shared vertices)."""
     n = int(welded.max()) + 1
     rows = np.concatenate([welded[:, 0], welded[:, 1]])
     cols = np.concatenate([welded[:, 1], welded[:, 2]])
@@ -238,12 +239,12 @@ def _components(vertices: np.ndarray, faces: np.ndarray) -> list[np.ndarray]:
 _RAY_JITTER = np.array([1e-3 * np.sqrt(2.0), 1e-3 * np.sqrt(3.0)])
 
 
-def _solid_occupancy(vertices: np.ndarray, faces: np.ndarray, grid: tuple) -> np.ndarray:
+def _solid_occupancy(vertices: np.ndarray, faces: np.ndarray, welded: np.ndarray, grid: tuple) -> np.ndarray:
     """Surface voxels, and voxels whose centre is inside the closed mesh (ray parity along +Z per (x, y)
-    column and component)."""
+    column and component; ``welded``: the faces re-indexed by position, see _closed_faces)."""
     low, cell, dims = grid
     occupied = _surface_occupancy(vertices, faces, grid)
-    for component in _components(vertices, faces):
+    for component in _components(welded):
         occupied |= _parity_fill(vertices[faces[component]], low, cell, dims)
     return occupied
 
