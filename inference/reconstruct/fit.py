@@ -58,7 +58,7 @@ def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[s
     """(proposal, source) pairs: the fallback box first (with ``box``), then the proposers' and (with
     ``model``) the part model's. Each proposer draws from a random stream of its own (the seed and its name),
     so a change in how one proposer samples leaves the others' proposals as they were. ``open_ends`` goes to
-    the proposers that read a sweep's ends (READS_ENDS)."""
+    the proposers that read whether the points are the whole shape (READS_ENDS)."""
     out = [(fallback_box(points), "box")] if box else []
     if method in ("fit", "hybrid"):
         for name in families:
@@ -92,7 +92,8 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
-    is an open rim; in an object a part's bare end is mostly where it meets another part, and stays closed.
+    is an open rim and a sheet with no thickness an open sheet; in an object a part's bare end or face is
+    mostly where it meets another part, and stays closed.
 
     The work done is planned from ``budget_s`` (not measured against the clock), so a seed always gives the
     same result; the clock only stops refinement early when executions run far slower than planned.

@@ -69,12 +69,14 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, open_ends: bool
         return []
     # The outlines run counter-clockwise about the plane's third axis, and the solidify grows along it: start
     # from the lower face (measured on synthesized panels).
-    level = (lo[2] + hi[2]) / 2 - thickness / 2
-    sheet = thickness < MIN_THICKNESS and open_ends
+    mid = (lo[2] + hi[2]) / 2
+    sheet = thickness < MIN_THICKNESS and open_ends  # the whole shape is this sheet
     if sheet:
-        level = (lo[2] + hi[2]) / 2
+        level = mid
     elif thickness < MIN_THICKNESS:
-        level, thickness = _face_slab(p, n @ axes[2], (lo[2] + hi[2]) / 2)
+        level, thickness = _face_slab(p, n @ axes[2], mid)
+    else:
+        level = mid - thickness / 2
     thick = "" if sheet else f", thickness={num(thickness)}"
     uv_centre = np.median(local[:, :2], axis=0)
     uv = local[:, :2] - uv_centre
