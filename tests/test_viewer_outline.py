@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from vtk_frames import shown_part_scene
 
 pytestmark = pytest.mark.gui
 
@@ -38,12 +39,7 @@ def _edges(lines, mesh) -> set[tuple[int, int]]:
 def view(qtbot):
     import pyvista as pv
 
-    from viewer.part_scene import PartScene
-
-    scene = PartScene()
-    scene.resize(300, 240)
-    scene.show()
-    qtbot.waitExposed(scene)
+    scene = shown_part_scene(qtbot, 300, 240)
     torus = pv.ParametricTorus(ringradius=1.0, crosssectionradius=0.3, u_res=40, v_res=20, w_res=2).triangulate()
     box = pv.Box(bounds=(1.5, 2.5, -0.5, 0.5, -0.5, 0.5)).triangulate()
     parts = {"torus": (np.asarray(torus.points), torus.regular_faces), "box": (np.asarray(box.points),

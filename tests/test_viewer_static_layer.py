@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from vtk_frames import last_frame
+from vtk_frames import last_frame, shown_part_scene
 
 pytestmark = pytest.mark.gui
 
@@ -29,12 +29,7 @@ COLORS = {"a": (0.9, 0.3, 0.2), "b": (0.2, 0.7, 0.3), "c": (0.3, 0.4, 0.9)}
 
 @pytest.fixture
 def view(qtbot):
-    from viewer.part_scene import PartScene
-
-    scene = PartScene()
-    scene.resize(320, 260)
-    scene.show()
-    qtbot.waitExposed(scene)
+    scene = shown_part_scene(qtbot, 320, 260)
     parts = {"a": _box((0, 0, 0), (1.0, 0.4, 0.8)), "b": _sphere((0.4, 0.3, 0.1), 0.45),
              "c": _sphere((-0.5, 0.2, 0), 0.3)}
     scene.set_parts(parts, COLORS, render=False)

@@ -1,4 +1,5 @@
-"""Test helper: the frame a VTK view drew last, read back without drawing it again."""
+"""Test helpers for the VTK views: a part scene shown on the (virtual) display, and the frame a view drew last,
+read back without drawing it again."""
 
 from __future__ import annotations
 
@@ -18,3 +19,14 @@ def last_frame(view) -> np.ndarray:
     width, height, _ = grab.GetOutput().GetDimensions()
     pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, -1)
     return pixels[::-1, :, :3].astype(int)
+
+
+def shown_part_scene(qtbot, width: int, height: int):
+    """A ``viewer.part_scene.PartScene`` of ``width`` x ``height`` pixels, shown and exposed."""
+    from viewer.part_scene import PartScene
+
+    scene = PartScene()
+    scene.resize(width, height)
+    scene.show()
+    qtbot.waitExposed(scene)
+    return scene
