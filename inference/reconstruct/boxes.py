@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.linked import linked_sets, median_spacing
 
 FRAME_COS = 0.97  # normals within ~14 degrees count towards a frame direction
 FRAME_SHARE = 0.3  # share of the normals along the frame's axes needed to look for boxes at all
@@ -284,7 +284,7 @@ def box_labels(points: np.ndarray, normals: np.ndarray, seed: int = 0) -> np.nda
     pick = np.sort(rng.choice(len(points), BOX_POINTS, replace=False)) if len(points) > BOX_POINTS \
         else np.arange(len(points))
     tree = cKDTree(points[pick])
-    spacing = float(np.median(tree.query(points[pick], k=2)[0][:, 1]))
+    spacing = median_spacing(points[pick], tree)
     labels = np.full(len(pick), -1)
     for k, index in enumerate(extract_boxes(points[pick], normals[pick], spacing, LINK * spacing, rng)):
         labels[index] = k

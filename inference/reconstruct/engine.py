@@ -23,7 +23,7 @@ from inference.reconstruct.families.primitive import fallback_box
 from inference.reconstruct.fit import check_method, solve
 from inference.reconstruct.inputs import WorkCloud, check_points, prepare
 from inference.reconstruct.label_groups import join_label_groups
-from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.linked import linked_sets, median_spacing
 from inference.reconstruct.model_source import model_available
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
@@ -93,7 +93,7 @@ class _Job:
     @functools.cached_property
     def spacing(self) -> float:
         """The working cloud's median nearest-neighbour distance."""
-        return float(np.median(cKDTree(self.work.points).query(self.work.points, k=2)[0][:, 1]))
+        return median_spacing(self.work.points)
 
 
 def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: str = "y", budget_s: float = 20.0,

@@ -16,10 +16,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
-from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.linked import linked_sets, median_spacing
 from inference.reconstruct.scoring import Scorer
 from inference.reconstruct.whole import explained_by, whole_revolution
 
@@ -53,7 +52,7 @@ def label_groups(points: np.ndarray, ids: np.ndarray, labels_of: dict[int, str],
         if len(index) > GROUP_POINTS:
             index = np.sort(rng.choice(index, GROUP_POINTS, replace=False))
         sub = points[index]
-        spacing = float(np.median(cKDTree(sub).query(sub, k=2)[0][:, 1]))
+        spacing = median_spacing(sub)
         for members in linked_sets(sub, LINK * spacing):
             counts = np.bincount(ids[index[members]], minlength=int(ids.max()) + 1)
             group = [k for k in parts if counts[k] >= TOUCH]

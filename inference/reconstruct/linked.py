@@ -1,4 +1,5 @@
-"""Connected sets of a point cloud: points linked when they lie closer than a distance."""
+"""A point cloud's neighbourhoods: its median spacing, and its connected sets (points linked when they lie
+closer than a distance, mostly a few spacings)."""
 
 from __future__ import annotations
 
@@ -19,3 +20,9 @@ def linked_sets(points: np.ndarray, link: float) -> list[np.ndarray]:
     count, labels = connected_components(graph, directed=False)
     order = np.argsort(labels, kind="stable")
     return np.split(order, np.cumsum(np.bincount(labels, minlength=count))[:-1])
+
+
+def median_spacing(points: np.ndarray, tree: cKDTree | None = None) -> float:
+    """The median distance from each of ``points`` to its nearest other point (``tree``: theirs, if built)."""
+    tree = cKDTree(points) if tree is None else tree
+    return float(np.median(tree.query(points, k=2)[0][:, 1]))

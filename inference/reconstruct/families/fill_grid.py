@@ -10,11 +10,12 @@ from __future__ import annotations
 import functools
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError, cKDTree
+from scipy.spatial import ConvexHull, QhullError
 
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.fitting import guarded, num, principal_axes, vec
 from inference.reconstruct.families.skeleton import greedy_knots
+from inference.reconstruct.linked import median_spacing
 
 FAMILY = "fill_grid"
 MAX_POINTS = 3000
@@ -96,7 +97,7 @@ def _face_slab(p: np.ndarray, across: np.ndarray, mid: float) -> tuple[float, fl
     """(lower level, thickness) of the slab behind a sheet of points at height ``mid`` across the plane:
     FACE_SLAB spacings thick, behind the face its normals (component ``across``) show, centred on the sheet
     when they point both ways."""
-    spacing = float(np.median(cKDTree(p).query(p, k=2)[0][:, 1]))
+    spacing = median_spacing(p)
     thickness = max(FACE_SLAB * spacing, MIN_THICKNESS)
     side = float(np.mean(across))
     if side > ONE_SIDED:  # the face looks along the third axis: the solid lies below it
