@@ -76,8 +76,9 @@ class _Outline:
         faces = np.asarray(mesh.regular_faces, dtype=np.int64)
         pairs = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
         owner = np.tile(np.arange(len(faces)), 3)
-        order = np.argsort(pairs[:, 0] * max(mesh.n_points, 1) + pairs[:, 1], kind="stable")
-        keys = pairs[order, 0] * max(mesh.n_points, 1) + pairs[order, 1]
+        codes = pairs[:, 0] * max(mesh.n_points, 1) + pairs[:, 1]  # one number per vertex pair
+        order = np.argsort(codes, kind="stable")
+        keys = codes[order]
         shared = np.nonzero(keys[1:] == keys[:-1])[0]
         self._faces = faces
         self._edges = pairs[order[shared]]
