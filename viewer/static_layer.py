@@ -9,8 +9,9 @@ prop in the image stay as they were — restore that image and draw only the res
 against the image's depth: the same pixels as drawing everything. Anything else (a moved camera, a changed prop
 of the image, a hardware pick, FXAA, which works on the whole frame) draws the whole scene as usual.
 
-Drawn every frame, never kept in the image: props whose data is made by a pipeline (a silhouette follows the
-camera; whether it changed is only known by running it) and 2D props (drawn over everything). A scene with a
+Drawn every frame, never kept in the image: props whose data is made by a pipeline (whether it changed is only
+known by running it) and 2D props (drawn over everything). A highlighted part's outline is data of its own that
+follows the camera, and a moved camera draws the whole scene anyway. A scene with a
 translucent prop in it is never split.
 """
 
