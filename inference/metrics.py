@@ -1,4 +1,5 @@
-"""Shape similarity: L2 Chamfer distance, bounding-box normalisation, point-to-mesh distance and voxel IoU."""
+"""Shape similarity: L2 Chamfer distance, bounding-box normalisation, point-to-mesh distance, voxel IoU, F-score and
+normal consistency."""
 
 from __future__ import annotations
 
@@ -117,6 +118,42 @@ def voxel_iou(a_mesh: Shape, b_mesh: Shape, resolution: int = 32) -> tuple[float
     if all(c is not None for c in closed):
         return _iou(*(_solid_occupancy(v, *c, grid) for (v, _), c in zip(shapes, closed, strict=True))), "solid"
     return _iou(*(_surface_occupancy(v, f, grid) for v, f in shapes)), "surface"
+
+
+def f_score(a: np.ndarray, b: np.ndarray, tau: float) -> tuple[float, float, float]:
+    """F-score at distance ``tau`` between point sets ``a`` (a program's surface) and ``b`` (the reference).
+
+    Returns (f, precision, recall): precision is the share of ``a`` within ``tau`` of ``b``, recall the share
+    of ``b`` within ``tau`` of ``a``. The paper's protocol uses tau = 0.02 in the [-1, 1]^3 frame (1 % of the
+    longest side): spurious or missing surface lowers it where CD and IoU average it away.
+    """
+    a = _points("f_score", "a", a)
+    b = _points("f_score", "b", b)
+    if not tau > 0:
+        raise ValueError(f"f_score(): argument 'tau' must be positive, got {tau!r}")
+    d_ab, _ = _tree(b).query(a, workers=-1)
+    d_ba, _ = _tree(a).query(b, workers=-1)
+    precision = float(np.mean(d_ab <= tau))
+    recall = float(np.mean(d_ba <= tau))
+    total = precision + recall
+    return (2.0 * precision * recall / total if total > 0 else 0.0), precision, recall
+
+
+def normal_consistency(a: np.ndarray, a_normals: np.ndarray, b: np.ndarray, b_normals: np.ndarray) -> float:
+    """Mean |cos| between each point's normal and its nearest neighbour's normal in the other set, both ways.
+
+    Unsigned, so it does not depend on how either side orients its normals; 1.0 for matching surfaces, lower
+    where a surface folds or crumples.
+    """
+    a = _points("normal_consistency", "a", a)
+    b = _points("normal_consistency", "b", b)
+    na = _unit_rows("normal_consistency", "a_normals", a_normals, len(a))
+    nb = _unit_rows("normal_consistency", "b_normals", b_normals, len(b))
+    _, ab = _tree(b).query(a, workers=-1)
+    _, ba = _tree(a).query(b, workers=-1)
+    cos_ab = np.abs(np.einsum("ij,ij->i", na, nb[ab]))
+    cos_ba = np.abs(np.einsum("ij,ij->i", nb, na[ba]))
+    return float(0.5 * (cos_ab.mean() + cos_ba.mean()))
 
 
 # ---------------------------------------------------------------------------------------------- helpers
@@ -306,3 +343,11 @@ def _surface_occupancy(vertices: np.ndarray, faces: np.ndarray | None, grid: tup
 def _iou(a: np.ndarray, b: np.ndarray) -> float:
     union = np.count_nonzero(a | b)
     return float(np.count_nonzero(a & b) / union) if union else 0.0
+
+
+def _unit_rows(func: str, arg: str, value: Any, count: int) -> np.ndarray:
+    rows = np.asarray(value, dtype=np.float64)
+    if rows.shape != (count, 3):
+        raise ValueError(f"{func}(): argument '{arg}' must have shape ({count}, 3), got {rows.shape}")
+    length = np.linalg.norm(rows, axis=1, keepdims=True)
+    return rows / np.where(length > 0, length, 1.0)

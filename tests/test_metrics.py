@@ -9,6 +9,8 @@ import trimesh
 from inference.metrics import (
     bbox_frame,
     chamfer_distance,
+    f_score,
+    normal_consistency,
     normalize_by_bbox,
     point_to_mesh_distance,
     voxel_iou,
@@ -235,3 +237,26 @@ def test_iou_bad_arguments():
         voxel_iou(box, np.zeros((0, 3)))
     with pytest.raises(ValueError, match="zero-size bounding box"):
         voxel_iou(np.zeros((3, 3)), np.zeros((2, 3)))
+
+
+def test_f_score_counts_points_within_tau_both_ways():
+    ref = np.random.default_rng(0).random((2000, 3))
+    near = ref + np.array([0.005, 0.0, 0.0])
+    assert f_score(near, ref, 0.02) == (1.0, 1.0, 1.0)
+    # Half of the program's surface lies far from every reference point: precision halves, recall stays.
+    spurious = np.vstack([ref, ref + 10.0])
+    f, precision, recall = f_score(spurious, ref, 0.02)
+    assert precision == 0.5 and recall == 1.0 and abs(f - 2 / 3) < 1e-12
+    with pytest.raises(ValueError, match="tau"):
+        f_score(ref, ref, 0.0)
+
+
+def test_normal_consistency_is_unsigned_and_sees_crossed_normals():
+    rng = np.random.default_rng(1)
+    points = rng.random((500, 3))
+    up = np.tile([0.0, 0.0, 1.0], (500, 1))
+    assert normal_consistency(points, up, points, -up) == pytest.approx(1.0)
+    sideways = np.tile([1.0, 0.0, 0.0], (500, 1))
+    assert normal_consistency(points, up, points, sideways) == pytest.approx(0.0)
+    with pytest.raises(ValueError, match="a_normals"):
+        normal_consistency(points, up[:10], points, up)
