@@ -188,18 +188,19 @@ class FileController(QObject):
 
     # points
     def open_points(self, path: str | Path | None = None) -> bool:
-        from inference.pointcloud import PointCloudError, load_points
+        from inference.loading import load_input
+        from inference.pointcloud import PointCloudError
 
         path = self._chosen_path(path, "Open point cloud or mesh", files.POINT_FILTER)
         if path is None:
             return False
         try:
-            cloud = load_points(path)
+            cloud = load_input(path)
         except (PointCloudError, OSError, ValueError) as exc:
             text = str(exc) if str(path) in str(exc) else f"{path}: {exc}"
             dialogs.tell(self.host, "error", "Cannot open point cloud", text)
             return False
-        self.session.set_points(cloud.points, path, cloud.normals)
+        self.session.set_points(cloud.points, path, cloud.normals, cloud.part_ids)
         self.session.reconstruction = type(self.session.reconstruction)()
         self.recent_points.add(path)
         self.message.emit(f"Loaded {len(cloud.points):,} points from {path.name}")

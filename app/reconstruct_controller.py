@@ -18,13 +18,13 @@ from PySide6.QtWidgets import QWidget
 from app import alternatives, code_blocks
 from app.editor import CodeEditor
 from app.parts_panel import PartsPanel
-from app.reconstruct_panel import ReconstructPanel, engine, rename_part
+from app.reconstruct_panel import ReconstructPanel
 from app.runner import Runner
-from app.session import Session, part_body
+from app.session import Session
 from app.views import ViewPair
 from app.workers import Job, JobThread
-from shape_api.program import HEADER
-from viewer.colors import part_color
+from inference.assembly import AssemblyError, rename_part
+from shape_api.program import HEADER, name_stem, script_body
 
 REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget
 
@@ -65,9 +65,6 @@ class ReconstructController(QObject):
     def running(self) -> bool:
         return self.job is not None
 
-    def available(self) -> bool:
-        return engine() is not None
-
     # whole object
     def reconstruct(self) -> bool:
         """Run ▸ Reconstruct from points: asks about unsaved edits first (the program replaces the script)."""
@@ -84,11 +81,8 @@ class ReconstructController(QObject):
 
     def start(self) -> bool:
         """Reconstruct the session's points in the background; False when it cannot start."""
-        module = engine()
-        if module is None:
-            self.message.emit("Reconstruction needs the engine (inference.reconstruct.reconstruct), "
-                              "which is not installed in this build.")
-            return False
+        from inference.reconstruct import reconstruct  # the engine's import (scipy, the proposers) waits for its use
+
         points = self.session.points
         if points is None:
             self.message.emit("Open a point cloud or mesh first (File ▸ Open points or mesh…).")
@@ -97,16 +91,16 @@ class ReconstructController(QObject):
             self.message.emit("A reconstruction is already running.")
             return False
         options = self.panel.options()
-        normals = self.session.normals
+        normals, part_ids = self.session.normals, self.session.part_ids
         self.session.reconstruction.begin()
 
         def work(job: Job) -> Any:
             def progress(stage: str, fraction: float, message: str, part: Any = None) -> None:
                 job.report(stage, fraction, message, part)
 
-            return module.reconstruct(points, normals, up=options.up, budget_s=options.budget_s,
-                                      method=options.method, normalized=options.normalized,
-                                      progress=progress, cancel=job.cancelled)
+            return reconstruct(points, normals, up=options.up, budget_s=options.budget_s, method=options.method,
+                               normalized=options.normalized, progress=progress, cancel=job.cancelled,
+                               part_ids=part_ids)
 
         self.job = self.jobs.submit(work, self._done, self._progress, name="Reconstruct")
         self.message.emit(f"Reconstructing {len(points):,} points (up +{options.up.upper()}, "
@@ -127,8 +121,7 @@ class ReconstructController(QObject):
     def _on_part_solved(self, part: Any) -> None:
         """A part arrived: list it (family, CD) and colour its points in the segmentation view."""
         session = self.session
-        if part.name not in session.colors:
-            session.colors[part.name] = part_color(len(session.colors))
+        session.color_part(part.name)
         solved = session.reconstruction.solved
         self.parts_panel.set_parts([p.name for p in solved], session.colors, set())
         self.parts_panel.set_families({p.name: p.family for p in solved})
@@ -160,15 +153,16 @@ class ReconstructController(QObject):
         self.parts_panel.set_families({n: family for n, (family, _cd) in fitted.items()})
         if not self.session.chamfer:
             self.parts_panel.set_chamfer({n: cd for n, (_family, cd) in fitted.items()})
-        self.parts_panel.fit_enabled = bool(fitted) and self.available()
+        self.parts_panel.fit_enabled = bool(fitted)
 
     # one part
     def fit(self, part_name: str, family: str | None = None, budget_factor: float = 1.0) -> bool:
         """Fit ``part_name``'s points again (optionally forcing ``family``); ``candidates_ready`` follows."""
-        module = engine()
+        from inference.reconstruct import fit_part
+
         points = self.session.points
         part = self.session.reconstruction.part(part_name)
-        if module is None or points is None or part is None:
+        if points is None or part is None:
             self.message.emit(f"{part_name} has no points assigned by a reconstruction to fit again.")
             return False
         mine = points[np.asarray(part.point_indices, dtype=np.int64)]
@@ -178,8 +172,8 @@ class ReconstructController(QObject):
         budget = max(1.0, options.budget_s / count) * budget_factor
 
         def work(job: Job) -> Any:
-            return module.fit_part(mine, normals, family=family, budget_s=budget, method=options.method,
-                                   cancel=job.cancelled)
+            return fit_part(mine, normals, family=family, budget_s=budget, method=options.method,
+                            cancel=job.cancelled)
 
         what = f"Fit {part_name} as {family}" if family else f"Refit {part_name}"
         mode = "fit_as" if family else "refit"
@@ -239,7 +233,13 @@ class ReconstructController(QObject):
         except ValueError as exc:
             self.message.emit(str(exc))
             return
-        body = part_body(rename_part(candidate.code, code_blocks.base_name(name)))
+        name = code_blocks.base_name(name)
+        label = name_stem(name)
+        try:  # the candidate's object 'part' becomes this part's name (leg_3), its helpers numbered alike
+            body, _ = rename_part(script_body(candidate.code), label, int(name[len(label) + 1:]))
+        except (ValueError, AssemblyError) as exc:
+            self.message.emit(f"{name}: the candidate cannot take the part's name ({exc})")
+            return
         start = self.editor.positionFromLine(first - 1)
         end = self.editor.lineEndPosition(last - 1) if last >= first else start
         self.editor.replace_range(start, end, body if last >= first else body + "\n")

@@ -1,36 +1,15 @@
-"""The reconstruction options panel (remembered), the families *Fit as* offers, and the engine's module when it is
-installed. The controller that runs it is :mod:`app.reconstruct_controller`."""
+"""The reconstruction options panel (remembered) and the families *Fit as* offers (the registry's). The controller
+that runs the engine is :mod:`app.reconstruct_controller`."""
 
 from __future__ import annotations
-
-import importlib
-import re
-from typing import Any
 
 from PySide6.QtCore import QSettings, Signal
 from PySide6.QtWidgets import QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QLabel, QWidget
 
-from app.session import METHODS, UP_AXES, ReconstructOptions
+from app.session import UP_AXES, ReconstructOptions
+from inference.registry import METHODS, fit_as_choices
 
-FAMILIES = ("box", "cylinder", "sphere", "cone", "torus", "primitive", "translation", "revolution", "bridge_loop",
-            "array", "boolean", "fill_grid", "utensil")
-
-
-def engine() -> Any:
-    """The ``inference.reconstruct`` module when it provides ``reconstruct``, else None."""
-    try:
-        module = importlib.import_module("inference.reconstruct")
-    except ImportError:
-        return None
-    return module if hasattr(module, "reconstruct") and hasattr(module, "fit_part") else None
-
-
-def rename_part(code: str, name: str) -> str:
-    """A candidate's part program with its object ``'part'`` named ``name`` (helpers ``'part_x'`` become
-    ``'<name>_x'``), unless it already makes ``name``."""
-    if f"'{name}'" in code or f'"{name}"' in code:
-        return code
-    return re.sub(r"(['\"])part((?:_[^'\"]*)?)\1", lambda m: f"{m.group(1)}{name}{m.group(2)}{m.group(1)}", code)
+FAMILIES = fit_as_choices()
 
 
 class ReconstructPanel(QWidget):

@@ -6,19 +6,24 @@ from __future__ import annotations
 import io
 import time
 import tokenize
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from app import code_blocks
-from viewer.colors import part_color
+from inference.registry import METHODS
+
+if TYPE_CHECKING:  # the engine's result types; the studio imports the engine itself only to run it
+    from inference.reconstruct import Candidate, ReconstructedPart, Reconstruction
+
+Color = tuple[float, float, float]
 
 NEW_SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
 UP_AXES = ("y", "z", "x")
-METHODS = ("hybrid", "fit", "model")
 _ERROR_EXTRA = {"timeout": " — the script ran too long; the worker was restarted, your code is intact.",
                 "memory": " — the script used too much memory; the worker was restarted, your code is intact.",
                 "crash": " — Blender crashed; the worker was restarted, your code is intact."}
@@ -122,27 +127,28 @@ class ReconstructOptions:
 
 
 @dataclass
-class Reconstruction:
-    """The state of the last or running reconstruction of the session's points."""
+class ReconstructionState:
+    """The state of the last or running reconstruction of the session's points (the engine's result is an
+    ``inference.reconstruct.Reconstruction``)."""
 
     running: bool = False
     started: float = 0.0
     stage: str = ""
     fraction: float = 0.0
-    solved: list[Any] = field(default_factory=list)  # ReconstructedPart, in the order they arrived
-    result: Any = None  # inference.reconstruct.Reconstruction
-    chosen: dict[str, Any] = field(default_factory=dict)  # part name -> the Candidate that replaced its fit
+    solved: list[ReconstructedPart] = field(default_factory=list)  # in the order they arrived
+    result: Reconstruction | None = None
+    chosen: dict[str, Candidate] = field(default_factory=dict)  # part name -> the Candidate that replaced its fit
 
     def begin(self) -> None:
         self.running, self.started, self.stage, self.fraction = True, time.monotonic(), "starting", 0.0
         self.solved, self.result, self.chosen = [], None, {}
 
-    def progress(self, stage: str, fraction: float, part: Any = None) -> None:
+    def progress(self, stage: str, fraction: float, part: ReconstructedPart | None = None) -> None:
         self.stage, self.fraction = stage, fraction
         if part is not None and all(p.name != part.name for p in self.solved):
             self.solved.append(part)
 
-    def finish(self, result: Any) -> None:
+    def finish(self, result: Reconstruction | None) -> None:
         self.running = False
         if result is not None:
             self.result = result
@@ -162,7 +168,7 @@ class Reconstruction:
         used = self.chosen.get(part.name, part)
         return used.family, float(used.cd)
 
-    def part(self, name: str) -> Any:
+    def part(self, name: str) -> ReconstructedPart | None:
         """The ReconstructedPart called ``name`` (also matching Blender's ``.001`` duplicates), or None."""
         parts = self.result.parts if self.result is not None else self.solved
         base = code_blocks.base_name(name)
@@ -170,26 +176,29 @@ class Reconstruction:
 
 
 class Session:
-    """One document: everything the window shows, minus the widgets."""
+    """One document: everything the window shows, minus the widgets. ``palette(i)`` is the colour of the i-th
+    part the document meets (the window passes the viewer's)."""
 
-    def __init__(self) -> None:
+    def __init__(self, palette: Callable[[int], Color]) -> None:
+        self.palette = palette
         self.script_path: Path | None = None
         self.points_path: Path | None = None
         self.untitled = "untitled"
         self.dirty = False  # modified outside the editor's undo history (recovered text)
         self.points: np.ndarray | None = None
         self.normals: np.ndarray | None = None
+        self.part_ids: np.ndarray | None = None  # the input's proposed parts (a mesh's pieces), or None
         self.last_result: Any = None
         self.good_script: str | None = None
         self.parts: dict[str, Any] = {}  # name -> Part of the last successful run
-        self.colors: dict[str, tuple[float, float, float]] = {}
+        self.colors: dict[str, Color] = {}
         self.hidden: set[str] = set()
         self.blocks: list[code_blocks.CodeBlock] = []
         self._parsed: str | None = None  # the text the blocks were parsed from
         self.selection: str | None = None
         self.chamfer: dict[str, float] = {}
         self.alignment: Any = None  # inference.comparison.Alignment applied to the shown points, or None
-        self.reconstruction = Reconstruction()
+        self.reconstruction = ReconstructionState()
 
     # script
     def load(self, text: str, path: Path | None) -> None:
@@ -214,9 +223,11 @@ class Session:
         return f"{name}{'*' if modified else ''} — {app_name}"
 
     # points
-    def set_points(self, points: np.ndarray, path: Path | None, normals: np.ndarray | None = None) -> None:
+    def set_points(self, points: np.ndarray, path: Path | None, normals: np.ndarray | None = None,
+                   part_ids: np.ndarray | None = None) -> None:
         self.points = np.asarray(points, dtype=np.float32)
         self.normals = None if normals is None else np.asarray(normals, dtype=np.float32)
+        self.part_ids = part_ids
         self.points_path, self.alignment = path, None
 
     def shown_points(self) -> np.ndarray | None:
@@ -234,10 +245,15 @@ class Session:
         self.good_script = script
         self.parts = dict(result.parts)
         for name in self.parts:
-            if name not in self.colors:
-                self.colors[name] = part_color(len(self.colors))
+            self.color_part(name)
         self.hidden &= set(self.parts)
         return True
+
+    def color_part(self, name: str) -> Color:
+        """``name``'s colour, the palette's next one when the part is new."""
+        if name not in self.colors:
+            self.colors[name] = self.palette(len(self.colors))
+        return self.colors[name]
 
     def meshes(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         return {n: (p.vertices, p.faces) for n, p in self.parts.items()}
@@ -278,12 +294,3 @@ class Session:
                 return folder / name
         raise ValueError(f"no free export name for {stem!r} in {folder}")
 
-
-def part_body(code: str) -> str:
-    """A part program's body: without ``from bpy_lib import *``, ``delete_all()`` and its comment headers."""
-    keep = [line for line in code.strip("\n").split("\n")
-            if not line.startswith("from bpy_lib import") and line.strip() != "delete_all()"
-            and not line.lstrip().startswith(("# part_", "# object name:"))]
-    while keep and not keep[0].strip():
-        keep.pop(0)
-    return "\n".join(keep)

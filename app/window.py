@@ -46,6 +46,7 @@ from app.recovery import RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session, error_status, suggest_up
 from app.views import ViewPair
+from viewer.colors import part_color
 from viewer.view import own_window
 
 APP_NAME = "MeshCoder Studio"
@@ -81,7 +82,7 @@ class StudioWindow(QMainWindow):
         self.collector = MainThreadCollector(self)
         self.settings = files.settings()
         self.store = store or RecoveryStore()
-        self.session = Session()
+        self.session = Session(palette=part_color)
         self.signatures = completion.api_signatures()
         self.blender_version: str | None = None
         debounce = int(self.settings.value("run/debounce_ms", 200))
@@ -351,9 +352,6 @@ class StudioWindow(QMainWindow):
     def _update_empty_state(self) -> None:
         empty = self.session.points is not None and not self.editor.text().strip()
         self.part_stack.setCurrentWidget(self.empty_state if empty else self.part_view)
-        self.reconstruct_button.setEnabled(self.reconstructor.available())
-        if not self.reconstructor.available():
-            self.reconstruct_button.setToolTip("The reconstruction engine (inference.reconstruct) is not installed")
 
     def _ask_debounce(self) -> None:
         value, ok = QInputDialog.getInt(self, "Debounce", "Run this many ms after the last edit:",

@@ -34,7 +34,7 @@ from inference.pointcloud import sample_surface
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.base import Proposal
 from inference.synthesis.codegen import PartCalls, Placement, render_script
-from inference.synthesis.parts import array, boolean, bridge_loop, fill_grid, translation
+from inference.synthesis.parts import FAMILIES, translation
 from inference.synthesis.parts.sections import OUTLINES, SECTIONS
 from inference.synthesis.parts.translation import TRAJECTORIES
 from shape_api.program import HEADER
@@ -124,13 +124,12 @@ def _sweep(rng: np.random.Generator) -> PartCalls:
     return PartCalls("sweep", translation.sweep(rng, section, trajectory))
 
 
+# The harder families (inference.registry's names): revolutions and sweeps apart (synthesis draws both as
+# 'translation'), the others by their synthesis generator.
 GENERATORS: dict[str, Callable[[np.random.Generator], PartCalls]] = {
     "revolution": _revolve,
     "translation": _sweep,
-    "bridge_loop": bridge_loop.generate,
-    "array": array.generate,
-    "boolean": boolean.generate,
-    "fill_grid": fill_grid.generate,
+    **{name: FAMILIES[name] for name in ("bridge_loop", "array", "boolean", "fill_grid")},
 }
 
 

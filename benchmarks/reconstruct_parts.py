@@ -11,9 +11,8 @@ import statistics
 
 from benchmarks._reconstruct_common import measure, samples
 from inference.reconstruct.pools import make_pool
+from inference.registry import family_of_generator
 from inference.synthesis.parts import FAMILIES
-
-PAPER = {"primitive": 94.81, "boolean": 96.13, "array": 78.90, "bridge_loop": 89.16, "translation": 83.45}
 
 
 def main() -> None:
@@ -37,8 +36,9 @@ def main() -> None:
                 print(f"{family:12} no samples")
                 continue
             chosen = statistics.multimode(f.family for f in figures)
+            paper = family_of_generator(family).published_iou or float("nan")
             print(f"{family:12} {len(figures):3d} {100 * statistics.mean(f.iou for f in figures):7.2f} "
-                  f"{PAPER.get(family, float('nan')):6.2f} {statistics.mean(f.cd for f in figures):9.2e} "
+                  f"{paper:6.2f} {statistics.mean(f.cd for f in figures):9.2e} "
                   f"{statistics.mean(f.seconds for f in figures):7.2f}  {','.join(chosen)}", flush=True)
     finally:
         pool.close()

@@ -1,6 +1,8 @@
-"""The module graph: no import cycles anywhere in the four packages (the layers are lint-imports' job)."""
+"""The module graph (no import cycles in the four packages; the layers are lint-imports' job) and module sizes."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import grimp
 
@@ -64,3 +66,30 @@ def test_the_cycle_finder_finds_a_cycle():
     graph.add_import(importer="p.b", imported="p.a")
     graph.add_import(importer="p.c", imported="p.a")
     assert _cycles(graph) == [["p.a", "p.b"]]
+
+
+# A module past MAX_LINES is usually several ideas in one file. Each allowed file says why it is still one and
+# where it may grow to; a file shrinking under the limit leaves the list (the test says so).
+MAX_LINES = 500
+OVERSIZE: dict[str, tuple[int, str]] = {
+    "inference/reconstruct/families/translation.py": (650, "skeleton, sections, caps and code in one proposer: "
+                                                           "being split (issue 20, engine20)"),
+    "shape_api/transform/rules.py": (620, "one table of per-function transform rules, one entry per API function"),
+    "tests/test_spec_conformance.py": (1050, "one test per clause of the API specification, in its order"),
+    "tests/test_studio_window.py": (820, "the studio window's end-to-end tests share one module-scoped window"),
+}
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _python_files() -> list[Path]:
+    folders = [*PACKAGES, "tests", "benchmarks", "scripts"]
+    return sorted(p for folder in folders if (ROOT / folder).is_dir() for p in (ROOT / folder).rglob("*.py"))
+
+
+def test_modules_stay_small():
+    sizes = {p.relative_to(ROOT).as_posix(): len(p.read_text(encoding="utf-8").splitlines()) for p in _python_files()}
+    assert sizes, "no Python files found"
+    too_long = {name: n for name, n in sizes.items() if n > OVERSIZE.get(name, (MAX_LINES,))[0]}
+    assert not too_long, f"modules over {MAX_LINES} lines (split them, or allow them with a reason): {too_long}"
+    back_under = sorted(name for name in OVERSIZE if sizes.get(name, 0) <= MAX_LINES)
+    assert not back_under, f"no longer oversize (or gone): drop them from OVERSIZE: {back_under}"

@@ -188,7 +188,8 @@ def test_failing_programs_and_methods_are_counted_not_crashes(tmp_path):
 
     calls = []
 
-    def method(points, normals):  # a: a program that does not run; b: the method raises; c: the box baseline
+    # a: a program that does not run; b: the method raises; c: the box baseline
+    def method(points, normals, part_ids=None):
         calls.append(len(points))
         if len(calls) == 1:
             return Program("from bpy_lib import *\ndelete_all()\ncreate_primitive(name='part', scale=[1, 1])\n", 1)

@@ -9,10 +9,11 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from app.session import ReconstructOptions, Session, error_status, part_body, suggest_up
+from app.session import ReconstructOptions, Session, error_status, suggest_up
 from inference.comparison import SurfaceCache, align_similarity, compare
 from inference.metrics import point_to_mesh_distance
 from inference.pointcloud import sample_surface
+from viewer.colors import part_color
 
 SCRIPT = """from bpy_lib import *
 
@@ -40,7 +41,7 @@ def _part(vertices, faces):
 
 
 def test_session_tracks_runs_parts_colours_and_code_order():
-    session = Session()
+    session = Session(palette=part_color)
     session.load(SCRIPT, Path("/tmp/chair.py"))
     assert [b.label for b in session.blocks] == ["seat", "leg"]
     meshes = {"leg_2": _part(*_box([0, 0, 0], [1, 1, 1])), "seat_1": _part(*_box([0, 2, 0], [1, 3, 1]))}
@@ -64,12 +65,12 @@ def test_session_tracks_runs_parts_colours_and_code_order():
 
 
 def test_export_default_is_never_an_input(tmp_path):
-    session = Session()
+    session = Session(palette=part_color)
     session.load(SCRIPT, tmp_path / "chair.py")
     session.set_points(np.zeros((4, 3)), tmp_path / "chair_edited.glb")  # a mesh named like the default
     assert session.export_default(tmp_path) == tmp_path / "chair_edited_2.glb"
     assert session.export_default(tmp_path, "stl") == tmp_path / "chair_edited.stl"
-    fresh = Session()
+    fresh = Session(palette=part_color)
     fresh.set_points(np.zeros((4, 3)), tmp_path / "airplane.ply")
     assert fresh.export_default(tmp_path) == tmp_path / "airplane_edited.glb"
 
@@ -85,11 +86,6 @@ def test_up_axis_suggestion_and_options():
         ReconstructOptions(up="w")
     with pytest.raises(ValueError, match="method"):
         ReconstructOptions(method="magic")
-
-
-def test_part_body_drops_headers():
-    code = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: leg\ncreate_primitive(name='part')\n"
-    assert part_body(code) == "create_primitive(name='part')"
 
 
 def test_cached_comparison_matches_exact_distances_and_resamples_only_changed_parts():
@@ -136,7 +132,7 @@ def test_a_number_edit_keeps_the_blocks_without_a_parse():
                      ("f(name='a1')\n", "f(name='a2')\n"), ("f(1)\n", "f(-1)\n"), ("f(1, 2)\n", "f(12)\n"),
                      ("f(1)\n", "f(1)\n")):
         assert not number_edit(old, new), (old, new)
-    session = Session()
+    session = Session(palette=part_color)
     session.load(SCRIPT, None)
     blocks = session.blocks
     assert session.parse(SCRIPT.replace("scale=[0.3,", "scale=[0.35,"))

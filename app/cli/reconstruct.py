@@ -60,9 +60,9 @@ def _targets(args: argparse.Namespace) -> list[Path | None]:
 
 
 def handle(args: argparse.Namespace) -> int:
+    from inference.loading import load_input
     from inference.pointcloud import SUFFIXES, PointCloudError
     from inference.reconstruct import ReconstructionError, reconstruct
-    from inference.reconstruct.loading import load_input
     from inference.reconstruct.pools import make_pool
 
     targets = _targets(args)

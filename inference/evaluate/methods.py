@@ -6,16 +6,17 @@ that raises or returns a program that does not run is a counted failure, never a
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
 from inference.evaluate.per_thread import PerThread
 from inference.oriented_box import oriented_box_code
+from inference.registry import METHODS as ENGINE_METHODS
 from shape_api.program import HEADER
 
-METHODS = ("hybrid", "fit", "model", "box")
+METHODS = (*ENGINE_METHODS, "box")
 
 
 class EvaluationError(ValueError):
@@ -28,8 +29,11 @@ class Program:
     parts: int
 
 
-# (points, normals) -> Program, for one sample
-Method = Callable[[np.ndarray, np.ndarray | None], Program]
+class Method(Protocol):
+    """One sample's input (points, normals, the proposed part ids of a mesh's pieces) -> its Program."""
+
+    def __call__(self, points: np.ndarray, normals: np.ndarray | None,
+                 part_ids: np.ndarray | None = None) -> Program: ...
 
 
 def box_program(points: np.ndarray, single_part: bool) -> Program:
@@ -67,16 +71,16 @@ def resolve_method(name: str, level: str, budget_s: float, seed: int = 0, up: st
         raise EvaluationError(f"unknown method {name!r}; choose from {', '.join(METHODS)}")
     single_part = level == "parts"
     if name == "box":
-        return lambda points, normals: box_program(points, single_part)
+        return lambda points, normals, part_ids=None: box_program(points, single_part)
     try:
         from inference.reconstruct import reconstruct
     except ImportError as exc:
         raise EvaluationError(f"method {name!r} needs the reconstruction engine (inference.reconstruct."
                               f"reconstruct), which this installation lacks ({exc}); use --method box") from None
 
-    def engine(points: np.ndarray, normals: np.ndarray | None) -> Program:
+    def engine(points: np.ndarray, normals: np.ndarray | None, part_ids: np.ndarray | None = None) -> Program:
         result = reconstruct(points, normals, up=up, budget_s=budget_s, method=name, single_part=single_part,
-                             seed=seed, pool=None if pools is None else pools.get())
+                             seed=seed, pool=None if pools is None else pools.get(), part_ids=part_ids)
         return Program(result.code, len(result.parts))
 
     return engine

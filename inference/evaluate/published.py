@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from inference.registry import FAMILIES, GENERATORS
+
 NOT_AVAILABLE = "n/a offline"
 
 
@@ -22,8 +24,7 @@ class Published:
 # MeshCoder (arXiv 2508.14879) Table 4 part IoU, as quoted in issue 9.
 PARTS = (
     Published("MeshCoder", "paper Table 4, quoted in issue 9",
-              iou_percent={"primitive": 94.81, "translation": 83.45, "bridge_loop": 89.16, "boolean": 96.13,
-                           "array": 78.90}),
+              iou_percent={f.name: f.published_iou for f in FAMILIES if f.published_iou is not None}),
     Published("PLAD", NOT_AVAILABLE),
     Published("Shape2Prog", NOT_AVAILABLE),
 )
@@ -35,7 +36,5 @@ OBJECTS = (
     Published("Shape2Prog", NOT_AVAILABLE),
 )
 
-# Column titles of the paper's part families; ours without a published counterpart keep their own name.
-FAMILY_TITLES = {"primitive": "Primitive", "translation": "Translation", "bridge_loop": "Bridge",
-                 "boolean": "Boolean", "array": "Array", "fill_grid": "Fill grid", "spoon": "Spoon",
-                 "fork": "Fork"}
+# Column titles of the part dataset's families (its generators), in the registry's order.
+FAMILY_TITLES = {g.name: g.title for g in GENERATORS}

@@ -85,7 +85,7 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
     """Fill ``row``; the executed prediction's mesh, or None when there is none."""
     start = time.perf_counter()
     try:
-        program = method(sample.points, sample.normals)
+        program = method(sample.points, sample.normals, sample.part_ids)
     except Exception as exc:  # noqa: BLE001 - any failure of the method is this sample's counted failure
         row.update(seconds=time.perf_counter() - start, error=f"reconstruction failed: {type(exc).__name__}: {exc}")
         return None

@@ -10,19 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
-from inference.pointcloud import (
-    SUFFIXES,
-    PointCloudError,
-    is_mesh_file,
-    load_mesh,
-    load_points,
-    read_cloud,
-    sample_surface,
-)
+from inference.loading import INPUT_POINTS, load_input
+from inference.pointcloud import SUFFIXES, PointCloudError, is_mesh_file, load_mesh
 
 LEVELS = ("parts", "objects", "meshes")
 SPLITS = ("test", "val", "train", "all")
-INPUT_POINTS = 16384
 
 
 class SampleError(ValueError):
@@ -32,7 +24,8 @@ class SampleError(ValueError):
 @dataclass
 class Sample:
     """One input cloud and its ground truth: ``reference_code`` (a program to execute) or ``reference``
-    (vertices, faces), faces None for a point-cloud ground truth."""
+    (vertices, faces), faces None for a point-cloud ground truth. ``part_ids``: the input's proposed parts (a
+    mesh file's pieces, as :func:`inference.loading.load_input` reads them), or None."""
 
     id: str
     group_key: str  # 'family', 'category' or 'file'
@@ -41,6 +34,7 @@ class Sample:
     normals: np.ndarray | None
     reference_code: str | None = None
     reference: tuple[np.ndarray, np.ndarray | None] | None = None
+    part_ids: np.ndarray | None = None
 
 
 def _table(folder: str | Path, level: str, columns: list[str]):
@@ -127,21 +121,19 @@ def mesh_files(inputs: Sequence[str | Path]) -> list[tuple[str, Path]]:
 
 def mesh_samples(inputs: Sequence[str | Path], limit: int | None = None, n_points: int = INPUT_POINTS,
                  seed: int = 0, skip: frozenset[str] = frozenset()) -> Iterator[Sample]:
-    """Meshes sampled to ``n_points`` (with face normals) and compared with their own surface; point files
-    subsampled to ``n_points`` and compared with all their points."""
+    """Each file's input as ``meshcoder reconstruct`` and the studio read it (:func:`inference.loading.load_input`:
+    meshes sampled to ``n_points`` with their pieces as part ids, point files whole), compared with the mesh's
+    own surface or with all the file's points."""
     for sample_id, path in mesh_files(inputs)[:limit]:
         if sample_id in skip:
             continue
         try:
-            if is_mesh_file(path):
-                vertices, faces = load_mesh(path)
-                points, normals = sample_surface(vertices, faces, n_points, seed=seed)
-                yield Sample(sample_id, "file", sample_id, points, normals, reference=(vertices, faces))
-                continue
-            cloud, every = load_points(path, n_points, seed=seed), read_cloud(path)
+            loaded = load_input(path, n_points, seed=seed)
+            reference = load_mesh(path) if is_mesh_file(path) else (loaded.points, None)
         except (PointCloudError, OSError, ValueError) as exc:
             raise SampleError(str(exc) if str(path) in str(exc) else f"{path}: {exc}") from None
-        yield Sample(sample_id, "file", sample_id, cloud.points, cloud.normals, reference=(every.points, None))
+        yield Sample(sample_id, "file", sample_id, loaded.points, loaded.normals, reference=reference,
+                     part_ids=loaded.part_ids)
 
 
 def file_name(sample_id: str) -> str:

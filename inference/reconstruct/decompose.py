@@ -213,17 +213,17 @@ class Decomposer:
 
 def decompose(points: np.ndarray, normals: np.ndarray, seed: int = 0, hint: np.ndarray | None = None,
               cancel: Stop | None = None) -> np.ndarray:
-    """A part id (0..K-1) for each point. ``hint`` (part ids, e.g. mesh components or a segmentation
-    network's) replaces the over-segmentation: its parts are only merged where one primitive explains a pair."""
+    """A part id (0..K-1) for each point. ``hint`` (proposed part ids, e.g. a mesh's pieces) cuts the
+    over-segmentation's pieces along its borders: a proposal like any other split, merged across where one
+    primitive explains a pair, and split within where its pieces are not one primitive (a leg frame's legs)."""
     rng = np.random.default_rng(seed)
     pick = np.sort(rng.choice(len(points), SEGMENT_POINTS, replace=False)) if len(points) > SEGMENT_POINTS \
         else np.arange(len(points))
     dec = Decomposer(points[pick], normals[pick], seed, cancel)
+    start = dec.boxes_then_chunks(box_labels(points, normals, seed)[pick])
     if hint is not None:
         hint_ids = np.asarray(hint)[pick]
-        start = [np.flatnonzero(hint_ids == k) for k in np.unique(hint_ids)]
-    else:
-        start = dec.boxes_then_chunks(box_labels(points, normals, seed)[pick])
+        start = [s[hint_ids[s] == k] for s in start for k in np.unique(hint_ids[s])]
     pieces = [dec.piece(i) for i in start if len(i)]
     pieces = dec.merge(pieces)
     for _ in range(GROUP_ROUNDS):

@@ -103,7 +103,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     """An executed, part-by-part program for a point cloud (see inference/reconstruct/__init__.py).
 
     Beyond the shared contract: ``pool`` an ExecutorPool to run on (a warm one for many inputs);
-    ``part_ids`` a starting decomposition (one id per point, e.g. a mesh's components or named nodes);
+    ``part_ids`` proposed parts (one id per point, e.g. a mesh's pieces), verified like the engine's own splits;
     ``refine_literals=False`` skips the literal refinement (for the ablation).
     """
     start = time.perf_counter()
@@ -146,10 +146,7 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         learned = learned_hint(work.points, work.normals, job.warnings)
         if learned is not None:
             job.category = learned.category
-        if hint is None:
-            ids = _whole_or_geometric(job)
-        else:
-            ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.cancel)
+        ids = _whole_or_geometric(job, hint)
         if learned is not None:
             for k in np.unique(ids):
                 label = learned.label_of(ids == k)
@@ -175,14 +172,15 @@ class _Either:
         return any(e.is_set() for e in self.events)
 
 
-def _whole_or_geometric(job: _Job) -> np.ndarray:
-    """Part ids from a kept whole-object revolution, else from the geometric decomposition, which runs on a
-    thread meanwhile (while the revolution's programs run and the workers boot) and stops once the whole is
-    kept."""
+def _whole_or_geometric(job: _Job, hint: np.ndarray | None) -> np.ndarray:
+    """Part ids from a kept whole-object revolution, else from the geometric decomposition (cut along the
+    ``hint``'s proposed parts), which runs on a thread meanwhile (while the revolution's programs run and the
+    workers boot) and stops once the whole is kept."""
     work = job.work
     stop = threading.Event()
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
-        geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, cancel=_Either(stop, job.cancel))
+        geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, hint=hint,
+                                  cancel=_Either(stop, job.cancel))
         try:
             ids = _around_whole(job, stop)
         except BaseException:

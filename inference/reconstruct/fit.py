@@ -18,9 +18,9 @@ from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.refine import refine
 from inference.reconstruct.result import Candidate, ReconstructionError
 from inference.reconstruct.scoring import Scored, Scorer
+from inference.registry import METHODS, fit_as_choices
 from shape_api.transform import transform_code
 
-METHODS = ("hybrid", "fit", "model")
 MODEL_SAMPLES = 4
 REFINE_TOP = 2  # how many distinct families get refined
 KEEP = 3  # candidates reported per part
@@ -41,8 +41,7 @@ def families_for(family: str | None) -> list[str]:
     if family in GROUPS:
         return list(GROUPS[family])
     if family not in PROPOSERS:
-        known = sorted(set(PROPOSERS) | set(GROUPS))
-        raise ReconstructionError(f"family {family!r} has no proposer; choose from {', '.join(known)}")
+        raise ReconstructionError(f"family {family!r} has no proposer; choose from {', '.join(fit_as_choices())}")
     return [family]
 
 

@@ -18,9 +18,11 @@ from inference.reconstruct.families import (
 )
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
+from inference.registry import FAMILIES
 
 Proposer = Callable[[np.ndarray, np.ndarray | None, np.random.Generator], list[Proposal]]
 
+# One function per proposer name of inference.registry (tests/test_registry.py checks both name the same set).
 PROPOSERS: dict[str, Proposer] = {
     **PRIMITIVE_PROPOSERS,
     "array": array.propose,
@@ -37,6 +39,6 @@ PROPOSERS: dict[str, Proposer] = {
 # or a sheet with no thickness is the shape's own, not where it meets another part.
 READS_ENDS = ("bridge_loop", "fill_grid", "translation")
 
-# Families a caller may force in fit_part(family=...); 'primitive' stands for every primitive proposer,
-# 'translation' for both sweep proposers (free paths and planar loops).
-GROUPS: dict[str, tuple[str, ...]] = {"primitive": tuple(PRIMITIVE_PROPOSERS), "translation": ("translation", "loop")}
+# Families of several proposers a caller may force in fit_part(family=...): 'primitive' stands for every
+# primitive proposer, 'translation' for both sweep proposers (free paths and planar loops).
+GROUPS: dict[str, tuple[str, ...]] = {f.name: f.proposers for f in FAMILIES if len(f.proposers) > 1}
