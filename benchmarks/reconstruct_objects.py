@@ -16,7 +16,7 @@ from inference.pointcloud import load_mesh, sample_surface
 from inference.reconstruct.pools import make_pool
 from inference.synthesis.objects import CATEGORIES
 
-REFERENCE = Path("/work/shared/reference/meshcoder_examples")
+REFERENCE = Path(__file__).resolve().parent.parent / "../shared/reference/meshcoder_examples"  # skipped when absent
 ABLATION = [("fit", True), ("fit", False), ("model", True), ("model", False), ("hybrid", True), ("hybrid", False)]
 
 

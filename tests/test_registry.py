@@ -13,7 +13,8 @@ def test_the_engine_has_one_proposer_per_registry_name_and_nothing_else():
     from inference.reconstruct.fit import families_for
 
     assert set(PROPOSERS) == set(registry.PROPOSER_NAMES)
-    assert GROUPS == {"primitive": ("box", "cylinder", "sphere", "cone", "torus"), "translation": ("translation", "loop")}
+    assert GROUPS == {"primitive": ("box", "cylinder", "sphere", "cone", "torus"),
+                      "translation": ("translation", "loop")}
     for name in registry.fit_as_choices():
         assert families_for(name)
     assert families_for("utensil") == ["utensil"]

@@ -20,10 +20,6 @@ def part_color(index: int) -> tuple[float, float, float]:
     return colorsys.hsv_to_rgb(hue, sat, val)
 
 
-def part_colors(names: list[str]) -> dict[str, tuple[float, float, float]]:
-    return {name: part_color(i) for i, name in enumerate(names)}
-
-
 def to_hex(rgb: tuple[float, float, float]) -> str:
     return "#" + "".join(f"{round(max(0.0, min(1.0, c)) * 255):02x}" for c in rgb)
 

@@ -3,7 +3,7 @@
 A rule sets the call's changed arguments (``call.set``), records the frame map of what the call creates or
 modifies (see :mod:`shape_api.transform.rewriter`), or falls back to ``keep_and_place``/``unwrap`` where the
 function's parameters cannot express the transformed shape. Semantics follow the spec
-(/work/shared/specs/meshcoder_api.md) and the bpy_lib implementation.
+(``../shared/specs/meshcoder_api.md`` beside the repository) and the bpy_lib implementation.
 """
 
 from __future__ import annotations

@@ -47,10 +47,6 @@ def _half_width(v: np.ndarray) -> float:
     return (np.percentile(v, 98) - np.percentile(v, 2)) / 2 if len(v) > 3 else np.nan
 
 
-def _spread(v: np.ndarray) -> float:
-    return float(np.ptp(v)) if len(v) > 3 else np.nan
-
-
 def propose(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     """A spoon and forks with 2-4 slots fitted to a long flat part, or [] for any other part."""
     return guarded(_fit, points, normals, rng, MAX_POINTS)
