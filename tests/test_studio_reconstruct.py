@@ -201,3 +201,16 @@ def test_cancel_midway_keeps_a_valid_program(window, qtbot):
         assert "Cancelled" in window.status_message.text() or window.last_result.ok
     finally:
         window.reconstructor.panel.budget.setValue(10)
+
+
+def test_opening_a_mesh_reads_it_as_the_cli_and_the_evaluation_do(window, tmp_path):
+    from test_loading import two_boxes_glb
+
+    from inference.loading import load_input
+
+    path = two_boxes_glb(tmp_path / "two.glb")
+    assert window.open_points(path)
+    loaded = load_input(path)  # what meshcoder reconstruct and the evaluation's mesh samples read
+    np.testing.assert_array_equal(window.session.points, loaded.points)
+    np.testing.assert_array_equal(window.session.normals, loaded.normals)
+    np.testing.assert_array_equal(window.session.part_ids, loaded.part_ids)
