@@ -1,5 +1,4 @@
-"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate; and the
-paper's CD filter that drops objects with a badly reconstructed part.
+"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate.
 
 The assembled script follows the published template::
 
@@ -25,15 +24,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from inference.metrics import chamfer_distance
 from inference.part_order import part_order
-from inference.pointcloud import sample_surface
 from shape_api.api import SCENE_FUNCTIONS
 from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER, name_stem, part_name, render_program, script_body
 from shape_api.transform import invert_similarity, transform_code
 
-MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
 _PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
 
 
@@ -47,15 +43,13 @@ class PartCode:
 
     ``frame`` is the (R, T, s) of ``x' = s·R·x + T`` that took the part from object coordinates into the frame
     ``code`` is written in (its canonical frame); None when ``code`` is already in object coordinates.
-    ``points`` are the part's ground-truth points in object coordinates (for ordering and the CD filter);
-    ``cd`` a reconstruction CD measured elsewhere.
+    ``points`` are the part's ground-truth points in object coordinates (for ordering).
     """
 
     label: str
     code: str
     frame: tuple[np.ndarray, np.ndarray, float] | None = None
     points: np.ndarray | None = None
-    cd: float | None = None
 
 
 @dataclass
@@ -161,53 +155,3 @@ def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits:
         part_codes.append(code)
     program = render_program([(parts[i].label, code) for i, code in zip(order, part_codes, strict=True)], object_name)
     return AssemblyResult(program, order, names, part_codes)
-
-
-# --- the CD filter -----------------------------------------------------------------------------------------
-
-@dataclass
-class FilterReport:
-    kept: list[int]  # indices of the objects kept
-    dropped: int
-    part_cds: list[list[float]]  # per object, per part reconstruction CD
-
-
-def part_reconstruction_cd(part: PartCode, executor, seed: int = 0) -> float:
-    """L2 Chamfer distance between the part code's surface (as many area samples as ground-truth points)
-    and the part's points, in the frame the code is written in (canonical when ``frame`` is given)."""
-    if part.points is None:
-        raise AssemblyError(f"part {part.label!r}: no ground-truth points to compare with")
-    points = np.asarray(part.points, dtype=float)
-    if part.frame is not None:
-        R, T, s = part.frame
-        points = s * points @ np.asarray(R).T + np.asarray(T)
-    result = executor.run(HEADER + script_body(part.code))
-    if not result.ok or not result.parts:
-        return float("inf")
-    verts, faces = merge_parts(result.parts)
-    if len(faces) == 0:
-        return float("inf")
-    sampled, _ = sample_surface(verts, faces, len(points), seed=seed, normals=False)
-    return chamfer_distance(sampled, points)
-
-
-def filter_by_cd(objects: Sequence[Sequence[PartCode]], executor=None,
-                 threshold: float = MAX_PART_CD) -> FilterReport:
-    """Drop every object with a part whose reconstruction CD exceeds ``threshold`` (the paper's 5e-3).
-
-    A part's CD is its ``cd`` when set, else measured with :func:`part_reconstruction_cd` (needs ``executor``).
-    """
-    kept, cds = [], []
-    for i, obj in enumerate(objects):
-        values = []
-        for part in obj:
-            if part.cd is not None:
-                values.append(float(part.cd))
-            elif executor is None:
-                raise AssemblyError(f"object {i}, part {part.label!r}: no cd given and no executor to measure it")
-            else:
-                values.append(part_reconstruction_cd(part, executor))
-        cds.append(values)
-        if all(v <= threshold for v in values):
-            kept.append(i)
-    return FilterReport(kept, len(objects) - len(kept), cds)

@@ -1,14 +1,16 @@
 """The shape API as data: each bpy_lib function's signature, read from its source with ``ast`` (Blender is never
 imported), and the one table of what tools need beyond signatures (which arguments name scene objects, which
-functions create objects, which only compute values).
+functions create objects, which only compute values, and which values a function's own checks accept).
 
-The executor's incremental analysis, the code transform, the studio's completion and the tokenizer all read
-this module; ``tests/test_api_table.py`` checks it against the real, imported bpy_lib.
+The executor's incremental analysis, the code transform, the studio's completion, the tokenizer and the model's
+grammar read this module; ``tests/test_api_table.py`` checks it against the real, imported bpy_lib.
 """
 
 from __future__ import annotations
 
 import ast
+import functools
+import re
 import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -209,3 +211,92 @@ def _object_args(func: str, names: tuple[str, ...]) -> ObjectArgs:
 
 # The scene functions (those whose object names the incremental analysis can follow), by name.
 SCENE_FUNCTIONS: dict[str, ObjectArgs] = {f: _object_args(f, names) for f, names in _OBJECT_PARAMS.items()}
+
+
+# --- the values a function's own checks accept -------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ValueChecks:
+    """What a function's module checks its arguments against beyond the signature: ``vectors``, parameters
+    taking a list of exactly k numbers; ``choices``, parameters taking one of a set of strings; ``knots``,
+    whether ``control_points`` / ``handle_type`` are counted as knots (``splines.parse_knots``)."""
+
+    vectors: dict[str, int]
+    choices: dict[str, frozenset[str]]
+    knots: bool
+
+
+_KNOTS = re.compile(r"\bparse_knots\(func, control_points, handle_type\b")
+
+
+def _vector_sizes(tree: ast.Module) -> dict[str, int]:
+    """Parameters a bpy_lib module checks only with ``vector(func, "p", p, size)``, every such check of ``p``
+    naming the same literal size (any other check of ``"p"``, such as a quaternion's, leaves ``p`` free)."""
+    sizes: dict[str, set[object]] = {}
+    for node in ast.walk(tree):
+        if not (isinstance(node, ast.Call) and len(node.args) >= 3 and isinstance(node.args[1], ast.Constant)
+                and isinstance(node.args[1].value, str)):
+            continue
+        name, value = node.args[1].value, node.args[2]
+        size = node.args[3] if len(node.args) >= 4 else None
+        plain = isinstance(node.func, ast.Name) and node.func.id == "vector" and isinstance(value, ast.Name) \
+            and value.id == name and isinstance(size, ast.Constant)
+        sizes.setdefault(name, set()).add(size.value if plain else None)
+    return {p: next(iter(v)) for p, v in sizes.items() if len(v) == 1 and isinstance(next(iter(v)), int)}
+
+
+def _choices(tree: ast.Module) -> dict[tuple[str | None, str], frozenset[str]]:
+    """The strings a bpy_lib module allows a parameter, from ``choice(f, "p", p, ALLOWED)`` and
+    ``if p not in ALLOWED: raise ...``, keyed by (function, parameter): the function is None where the check
+    serves every function of the module (then the sets of all its checks are joined)."""
+    constants = {}
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
+            try:
+                value = ast.literal_eval(node.value)
+            except ValueError:
+                continue
+            if isinstance(value, tuple | list | set | frozenset) and value and all(isinstance(v, str) for v in value):
+                constants[node.targets[0].id] = frozenset(value)
+
+    def allowed(node: ast.expr) -> frozenset[str] | None:
+        if isinstance(node, ast.Name):
+            return constants.get(node.id)
+        try:
+            value = ast.literal_eval(node)
+        except ValueError:
+            return None
+        return frozenset(value) if isinstance(value, tuple | list) and all(isinstance(v, str) for v in value) else None
+
+    found: dict[tuple[str | None, str], frozenset[str]] = {}
+    for node in ast.walk(tree):
+        key, values = None, None
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "choice" \
+                and len(node.args) == 4 and isinstance(node.args[1], ast.Constant):
+            owner = node.args[0].value if isinstance(node.args[0], ast.Constant) else None
+            key, values = (owner, node.args[1].value), allowed(node.args[3])
+        elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Name) and len(node.ops) == 1 \
+                and isinstance(node.ops[0], ast.NotIn):
+            key, values = (None, node.left.id), allowed(node.comparators[0])
+        if key is not None and values is not None:
+            found[key] = found.get(key, frozenset()) | values
+    return found
+
+
+@functools.cache
+def value_checks() -> dict[str, ValueChecks]:
+    """:class:`ValueChecks` of every :data:`API` function, read from the bpy_lib sources (once, on first use)."""
+    modules: dict[str, tuple[dict[str, int], dict[tuple[str | None, str], frozenset[str]], bool]] = {}
+    checks = {}
+    for name, sig in API.items():
+        if sig.module not in modules:
+            source = (BPY_LIB_DIR / f"{sig.module}.py").read_text(encoding="utf-8")
+            tree = ast.parse(source)
+            modules[sig.module] = (_vector_sizes(tree), _choices(tree), bool(_KNOTS.search(source)))
+        vectors, choices, knots = modules[sig.module]
+        params = {p.name for p in sig.params}
+        allowed = {p: choices.get((name, p), choices.get((None, p))) for p in params}
+        checks[name] = ValueChecks({p: k for p, k in vectors.items() if p in params},
+                                   {p: v for p, v in allowed.items() if v},
+                                   knots and {"control_points", "handle_type"} <= params)
+    return checks

@@ -38,7 +38,6 @@ from shape_api.script_limits import parse_script
 HEADER = f"import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n\n{RESET_FUNCTION}()\n"
 
 _PART_COMMENT = re.compile(r"^\s*#\s*part_(\d+)\s*:\s*(.*?)\s*$")
-_OBJECT_COMMENT = re.compile(r"^\s*#\s*object name\s*:\s*(.*?)\s*$")
 _DUPLICATE_SUFFIX = re.compile(r"\.\d{3,}$")
 _PART_NUMBER = re.compile(r"^(.*?)_\d+$")
 _IMPORT_LINE = re.compile(r"\s*(import |from \S+ import )")
@@ -118,11 +117,6 @@ def parse_blocks(source: str) -> list[CodeBlock]:
         names = [n for first, _, ns in stmts if line <= first <= stop for n in ns]
         blocks.append(CodeBlock(int(match.group(1)), match.group(2), line, stop, tuple(names)))
     return blocks
-
-
-def parse_object_name(source: str) -> str | None:
-    """The name in the program's ``# object name:`` comment, None without one."""
-    return next((m.group(1) for line in source.splitlines() if (m := _OBJECT_COMMENT.match(line))), None)
 
 
 def block_code(source: str, block: CodeBlock) -> str:
@@ -296,18 +290,6 @@ def _named_calls(source: str | bytes) -> tuple[list[ast.Call], list[int], bytes]
         return None
     calls = [n for n in ast.walk(tree) if isinstance(n, ast.Call) and _func_name(n) is not None]
     return sorted(calls, key=lambda n: (n.lineno, n.col_offset)), line_starts(data), data
-
-
-def call_sites(source: str | bytes, signatures: dict[str, PositionalNames] | None = None) -> list[CallSite]:
-    """Every named call of ``source`` in source order, with its numeric literals; [] if the code does not parse.
-
-    ``signatures`` (e.g. :data:`shape_api.api.API`) name the parameters positional literals bind to.
-    """
-    found = _named_calls(source)
-    if found is None:
-        return []
-    calls, starts, data = found
-    return [_site(c, starts, data, (signatures or {}).get(_func_name(c) or "")) for c in calls]
 
 
 def call_at(source: str | bytes, offset: int,

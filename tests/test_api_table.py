@@ -54,6 +54,15 @@ def test_object_args_follow_the_signatures():
     assert api.API["bevel"].param("segments").value() == 8 and api.API["bevel"].param("width").default is None
 
 
+def test_value_checks_read_the_modules_own_checks():
+    checks = api.value_checks()
+    assert set(checks) == set(api.API)
+    primitive = checks["create_primitive"]
+    assert primitive.vectors == {"location": 3, "scale": 3} and "cube" in primitive.choices["primitive_type"]
+    assert checks["create_curve"].knots and not primitive.knots
+    assert all(set(c.vectors) | set(c.choices) <= {p.name for p in api.API[f].params} for f, c in checks.items())
+
+
 def test_load_signatures_skips_private_and_broken_modules(tmp_path):
     (tmp_path / "_hidden.py").write_text("def secret(): pass\n")
     (tmp_path / "broken.py").write_text("def oops(:\n")

@@ -6,8 +6,6 @@ from inference.assembly import (
     AssemblyError,
     PartCode,
     assemble,
-    filter_by_cd,
-    part_reconstruction_cd,
     rename_part,
     script_body,
 )
@@ -98,22 +96,6 @@ def test_rename_part_helpers_and_collisions():
 def test_script_body():
     assert script_body(HEADER + "\ncreate_primitive(name='a')\n") == "create_primitive(name='a')"
     assert script_body("from bpy_lib import *\nbevel(name='a', width=0.1)") == "bevel(name='a', width=0.1)"
-
-
-def test_cd_filter_with_given_and_measured_cds(executor, canonical_parts):
-    objects = [[PartCode("a", "", cd=1e-4), PartCode("b", "", cd=4e-3)],
-               [PartCode("a", "", cd=1e-4), PartCode("b", "", cd=6e-3)],
-               [PartCode("c", "", cd=0.0)]]
-    report = filter_by_cd(objects)
-    assert report.kept == [0, 2] and report.dropped == 1
-    good = canonical_parts[1]
-    assert part_reconstruction_cd(good, executor) < 1e-4
-    wrong = PartCode(good.label, good.code, frame=good.frame, points=canonical_parts[0].points)
-    measured = filter_by_cd([[good], [good, wrong]], executor=executor)
-    assert measured.kept == [0] and measured.dropped == 1
-    assert measured.part_cds[1][1] > 5e-3
-    with pytest.raises(AssemblyError, match="no executor"):
-        filter_by_cd([[PartCode("x", "")]])
 
 
 def test_failing_part_code_is_reported_with_its_index():

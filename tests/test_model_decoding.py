@@ -17,9 +17,19 @@ from inference.model.code_tokenizer import CodeTokenizer
 from inference.model.config import load_config
 from inference.model.data import HEADER, body, load_samples
 from inference.model.decoding import TokenGrammar, decode_rows
-from inference.model.grammar import FUNCTIONS, LineState, check_body
+from inference.model.grammar import FUNCTIONS, LineState
 from inference.model.network import MeshCoder, build_lm
 from inference.model.steppers import HFStepper, LayerStepper, make_stepper
+
+
+def check_body(text: str) -> str | None:
+    """None when ``text`` (a program without its header) is in the decoder's language, else why not."""
+    state = LineState()
+    if not state.feed(text):
+        return state.error
+    if not state.at_line_start:
+        return "the body ends inside a line"
+    return None if state.lines else "the body has no lines"
 
 torch.set_num_threads(1)
 

@@ -12,13 +12,13 @@ def test_render_and_parse_blocks_round_trip():
     code = program.render_program([("seat", "create_primitive(name='seat_1')"),
                                    ("leg", "create_primitive(name='leg_2')\nbevel(name='leg_2', width=0.01)")],
                                   "chair")
-    assert code.startswith(program.HEADER) and program.parse_object_name(code) == "chair"
+    assert code.startswith(program.HEADER + "\n# object name: chair\n")
     blocks = program.parse_blocks(code)
     assert [(b.index, b.label, b.names) for b in blocks] == [(1, "seat", ("seat_1",)), (2, "leg", ("leg_2", "leg_2"))]
     assert program.block_code(code, blocks[1]) == "create_primitive(name='leg_2')\nbevel(name='leg_2', width=0.01)"
     assert program.script_body(code).startswith("# object name: chair")
     lone = program.render_program([("cube", "create_primitive(name='cube_1')")])
-    assert lone == program.HEADER + "\ncreate_primitive(name='cube_1')\n" and program.parse_object_name(lone) is None
+    assert lone == program.HEADER + "\ncreate_primitive(name='cube_1')\n"
 
 
 def test_names():
@@ -47,14 +47,14 @@ def test_number_errors():
     assert program.format_value([1, 2.5, "x", None, True]) == "[1, 2.5, 'x', None, True]"
 
 
-def test_call_sites_bind_positional_literals_with_the_api_table():
+def test_call_at_binds_positional_literals_with_the_api_table():
     src = "create_polygon('hex', 6, [0.0, -1.5, 2])\nbevel(name='hex', width=0.01, segments=4)\n"
-    sites = program.call_sites(src, API)
+    sites = [program.call_at(src, 2, API), program.call_at(src, src.index("bevel") + 2, API)]
     assert [s.func for s in sites] == ["create_polygon", "bevel"]
     assert [(lit.label, lit.value, lit.integer) for lit in sites[0].literals] == [
         ("sides", 6.0, True), ("location[0]", 0.0, False), ("location[1]", -1.5, False), ("location[2]", 2.0, False)]
     width = sites[1].literals[0]
     new = program.replace_literal(src, width, "0.025")
-    assert "width=0.025, segments=4" in new and program.call_sites("def (") == []
+    assert "width=0.025, segments=4" in new and program.call_at("def (", 1) is None
     with pytest.raises(ValueError, match="script changed"):
         program.replace_literal(new, sites[1].literals[1], "5")

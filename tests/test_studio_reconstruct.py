@@ -203,14 +203,28 @@ def test_cancel_midway_keeps_a_valid_program(window, qtbot):
         window.reconstructor.panel.budget.setValue(10)
 
 
-def test_opening_a_mesh_reads_it_as_the_cli_and_the_evaluation_do(window, tmp_path):
+def test_a_mesh_opened_in_the_studio_gives_the_evaluations_input_and_program(window, qtbot, tmp_path):
     from test_loading import two_boxes_glb
 
+    from inference.evaluate.methods import resolve_method
+    from inference.evaluate.samples import mesh_samples
     from inference.loading import load_input
 
     path = two_boxes_glb(tmp_path / "two.glb")
     assert window.open_points(path)
-    loaded = load_input(path)  # what meshcoder reconstruct and the evaluation's mesh samples read
+    loaded = load_input(path)  # what meshcoder reconstruct reads (tests/test_loading.py: the CLI's program)
     np.testing.assert_array_equal(window.session.points, loaded.points)
     np.testing.assert_array_equal(window.session.normals, loaded.normals)
     np.testing.assert_array_equal(window.session.part_ids, loaded.part_ids)
+    panel = window.reconstructor.panel
+    panel.up.setCurrentIndex(panel.up.findData("y"))
+    panel.method.setCurrentIndex(panel.method.findData("hybrid"))
+    panel.budget.setValue(20)
+    try:
+        with qtbot.waitSignal(window.reconstruction_finished, timeout=RUN_TIMEOUT_MS) as finished:
+            assert window.reconstruct()
+    finally:
+        panel.budget.setValue(10)
+    [sample] = list(mesh_samples([path]))
+    program = resolve_method("hybrid", "meshes", 20.0)(sample.points, sample.normals, sample.part_ids)
+    assert finished.args[0].code == program.code and program.parts == 2

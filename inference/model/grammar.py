@@ -23,9 +23,8 @@ import ast
 import copy
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
-from shape_api.api import API, BPY_LIB_DIR, CREATORS, RESET_FUNCTION, SCENE_FUNCTIONS
+from shape_api.api import API, CREATORS, RESET_FUNCTION, SCENE_FUNCTIONS, value_checks
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _NUMBER = re.compile(r"-?(0|[1-9][0-9]*)(\.[0-9]*)?([eE][+-]?[0-9]+)?")
@@ -47,68 +46,11 @@ class _Function:
 
 # ``geometry_math.rotation_matrix``: how many numbers a rotation is in each rotation_mode.
 ROTATION_SIZES = {"QUATERNION": 4, "XYZ": 3, "MATRIX": 9}
-_SPLINE = re.compile(r"\bparse_knots\(func, control_points, handle_type\b")
-
-
-def _vector_sizes(path: Path) -> dict[str, int]:
-    """Parameters a bpy_lib module checks only with ``vector(func, "p", p, size)``, every such check of ``p``
-    naming the same literal size (any other check of ``"p"``, such as a quaternion's, leaves ``p`` free)."""
-    sizes: dict[str, set[object]] = {}
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if not (isinstance(node, ast.Call) and len(node.args) >= 3 and isinstance(node.args[1], ast.Constant)
-                and isinstance(node.args[1].value, str)):
-            continue
-        name, value = node.args[1].value, node.args[2]
-        size = node.args[3] if len(node.args) >= 4 else None
-        plain = isinstance(node.func, ast.Name) and node.func.id == "vector" and isinstance(value, ast.Name) \
-            and value.id == name and isinstance(size, ast.Constant)
-        sizes.setdefault(name, set()).add(size.value if plain else None)
-    return {p: next(iter(v)) for p, v in sizes.items() if len(v) == 1 and isinstance(next(iter(v)), int)}
-
-
-def _choices(path: Path) -> dict[tuple[str | None, str], frozenset[str]]:
-    """The strings a bpy_lib module allows a parameter, from ``choice(f, "p", p, ALLOWED)`` and
-    ``if p not in ALLOWED: raise ...``, keyed by (function, parameter): the function is None where the check
-    serves every function of the module (then the sets of all its checks are joined)."""
-    tree = ast.parse(path.read_text(encoding="utf-8"))
-    constants = {}
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
-            try:
-                value = ast.literal_eval(node.value)
-            except ValueError:
-                continue
-            if isinstance(value, tuple | list | set | frozenset) and value and all(isinstance(v, str) for v in value):
-                constants[node.targets[0].id] = frozenset(value)
-
-    def allowed(node: ast.expr) -> frozenset[str] | None:
-        if isinstance(node, ast.Name):
-            return constants.get(node.id)
-        try:
-            value = ast.literal_eval(node)
-        except ValueError:
-            return None
-        return frozenset(value) if isinstance(value, tuple | list) and all(isinstance(v, str) for v in value) else None
-
-    found: dict[tuple[str | None, str], frozenset[str]] = {}
-    for node in ast.walk(tree):
-        key, values = None, None
-        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "choice" \
-                and len(node.args) == 4 and isinstance(node.args[1], ast.Constant):
-            owner = node.args[0].value if isinstance(node.args[0], ast.Constant) else None
-            key, values = (owner, node.args[1].value), allowed(node.args[3])
-        elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Name) and len(node.ops) == 1 \
-                and isinstance(node.ops[0], ast.NotIn):
-            key, values = (None, node.left.id), allowed(node.comparators[0])
-        if key is not None and values is not None:
-            found[key] = found.get(key, frozenset()) | values
-    return found
 
 
 def _functions() -> dict[str, _Function]:
     table = {}
-    module_vectors: dict[str, dict[str, int]] = {}
-    module_choices: dict[str, dict[tuple[str | None, str], frozenset[str]]] = {}
+    checks = value_checks()
     for name, sig in API.items():
         if name == RESET_FUNCTION:
             continue
@@ -117,20 +59,11 @@ def _functions() -> dict[str, _Function]:
         refs = SCENE_FUNCTIONS[name].names - ({"name"} if name in CREATORS else set()) \
             if name in SCENE_FUNCTIONS else frozenset()
         nullable = frozenset(p.name for p in sig.params if p.name in refs and p.default == "None")
-        if sig.module not in module_vectors:
-            module_vectors[sig.module] = _vector_sizes(BPY_LIB_DIR / f"{sig.module}.py")
-        vectors = {p: k for p, k in module_vectors[sig.module].items() if p in params}
-        if sig.module not in module_choices:
-            module_choices[sig.module] = _choices(BPY_LIB_DIR / f"{sig.module}.py")
-        choices = module_choices[sig.module]
-        enums = {p: choices.get((name, p), choices.get((None, p))) for p in params - refs}
-        enums = {p: v for p, v in enums.items() if v}
-        spline = {"control_points", "handle_type"} <= params and \
-            bool(_SPLINE.search((BPY_LIB_DIR / f"{sig.module}.py").read_text(encoding="utf-8")))
+        enums = {p: v for p, v in checks[name].choices.items() if p not in refs}
         mode = sig.param("rotation_mode")
         follows = "rotation" in params and mode is not None and enums.get("rotation_mode") == set(ROTATION_SIZES)
-        table[name] = _Function(params, required, frozenset(refs), nullable, vectors, enums, spline,
-                                mode.value() if follows else None)
+        table[name] = _Function(params, required, frozenset(refs), nullable, dict(checks[name].vectors), enums,
+                                checks[name].knots, mode.value() if follows else None)
     return table
 
 
@@ -359,12 +292,3 @@ class LineState:
         self.mode, self.buf, self.line, self.func, self.facts = "start", "", "", None, {}
         return True
 
-
-def check_body(body: str) -> str | None:
-    """None when ``body`` (a program without its header) is in the language, else why not."""
-    state = LineState()
-    if not state.feed(body):
-        return state.error
-    if not state.at_line_start:
-        return "the body ends inside a line"
-    return None if state.lines else "the body has no lines"
