@@ -154,3 +154,21 @@ def test_a_desk_with_both_leg_frames_in_one_piece_is_not_one_block(tmp_path):
     surface = trimesh.Trimesh(vertices, faces, process=False).sample(20000)
     scale = 2.0 / np.ptp(loaded.points, axis=0).max()  # the paper's normalisation: longest side 2
     assert chamfer_distance(surface * scale, loaded.points * scale) < 1e-3  # the block scored 1.0e-2
+
+
+def test_the_decomposition_verifies_proposed_parts_instead_of_keeping_them():
+    from inference.pointcloud import sample_surface
+    from inference.reconstruct.decompose import decompose
+    from inference.reconstruct.inputs import prepare
+
+    left, right = trimesh.creation.box(extents=(0.2, 1.0, 0.2)), trimesh.creation.box(extents=(0.2, 1.0, 0.2))
+    left.apply_translation((-0.6, 0.0, 0.0))
+    right.apply_translation((0.6, 0.0, 0.0))
+    both = trimesh.util.concatenate([left, right])
+    points, normals = sample_surface(np.asarray(both.vertices), np.asarray(both.faces), 4000, seed=0)
+    work = prepare(points, normals)
+    x = work.points[:, 0]
+    one_piece = decompose(work.points, work.normals, hint=np.zeros(len(x), int))  # both posts as one piece
+    assert len(np.unique(one_piece)) == 2 and not set(one_piece[x < 0]) & set(one_piece[x > 0])
+    halves = decompose(work.points, work.normals, hint=(work.points[:, 1] > 0).astype(int))  # cut across each post
+    assert len(np.unique(halves)) == 2  # each post is one box again
