@@ -9,7 +9,7 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 _UMASK = os.umask(0o022)
@@ -21,18 +21,34 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """A temporary path in ``path``'s folder that becomes ``path`` when the block ends without an exception; the
     writer must have closed the file by then. The name is hidden and ends in ``.tmp`` (never the target's suffix,
     so globs like ``*.parquet`` never see a half-written file): writers that go by the suffix need the format."""
-    target = Path(path)
-    fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    os.close(fd)
-    temp = Path(name)
-    try:
+    with atomic_paths([path]) as (temp,):
         yield temp
-        _sync(temp)
-        os.chmod(temp, _mode(target))
-        os.replace(temp, target)
+
+
+@contextlib.contextmanager
+def atomic_paths(paths: Sequence[str | os.PathLike]) -> Iterator[list[Path]]:
+    """``atomic_path`` for several files written together: one temporary path per target, all renamed into place
+    only when the block ends without an exception, after every one is complete and synced. On a failure none is
+    renamed, so no target is replaced while another could not be written."""
+    targets = [Path(p) for p in paths]
+    if len(set(map(os.path.abspath, targets))) != len(targets):
+        raise ValueError(f"atomic_paths(): a target is named twice in {[str(t) for t in targets]}")
+    temps: list[Path] = []
+    try:
+        for target in targets:
+            fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+            os.close(fd)
+            temps.append(Path(name))
+        yield temps
+        for temp, target in zip(temps, targets, strict=True):
+            _sync(temp)
+            os.chmod(temp, _mode(target))
+        for temp, target in zip(temps, targets, strict=True):
+            os.replace(temp, target)
     except BaseException:
-        with contextlib.suppress(OSError):
-            temp.unlink()
+        for temp in temps:
+            with contextlib.suppress(OSError):
+                temp.unlink()
         raise
 
 

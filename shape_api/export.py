@@ -49,8 +49,9 @@ def check_options(path: str | Path, up: str | None = None, scale: float = 1.0) -
 
 
 def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool = True, up: str | None = None,
-                 scale: float = 1.0) -> list[Path]:
-    """Write ``parts`` to ``path`` (format from its suffix) and return the files written.
+                 scale: float = 1.0, file_type: str | None = None) -> list[Path]:
+    """Write ``parts`` to ``path`` (format ``file_type``, e.g. "glb", or else its suffix) and return the files
+    written.
 
     ``merged=True`` writes one file: a GLB or OBJ keeps one named node / object per part, STL and PLY
     hold the concatenated triangles. ``merged=False`` writes ``<stem>_<part>.<ext>`` per part, with
@@ -60,13 +61,13 @@ def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool =
     import trimesh  # heavy import, needed only when writing
 
     path = Path(path)
-    suffix = path.suffix.lower()
+    suffix = f".{file_type.lower()}" if file_type else path.suffix.lower()
     if suffix == ".blend":
         raise ValueError(f"export_parts(): cannot write {path}: .blend files come from Executor.save_blend()")
     if suffix not in FORMATS:
         raise ValueError(f"export_parts(): cannot write {path}: suffix must be one of {', '.join(FORMATS)}")
     try:
-        axis = check_options(path, up, scale)
+        axis = check_options(path.with_suffix(suffix), up, scale)
     except ValueError as exc:
         raise ValueError(f"export_parts(): {exc}") from None
     if not parts:
@@ -76,7 +77,7 @@ def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool =
     if not path.parent.is_dir():
         raise ValueError(f"export_parts(): cannot write {path}: folder {path.parent} does not exist")
     if merged:
-        _write(trimesh, meshes, path)
+        _write(trimesh, meshes, path, suffix)
         return [path]
     targets: dict[Path, str] = {}
     for name in meshes:
@@ -85,7 +86,7 @@ def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool =
             raise ValueError(f"export_parts(): parts {targets[target]!r} and {name!r} both map to file {target.name}")
         targets[target] = name
     for target, name in targets.items():
-        _write(trimesh, {name: meshes[name]}, target)
+        _write(trimesh, {name: meshes[name]}, target, suffix)
     return list(targets)
 
 
@@ -103,8 +104,7 @@ def _trimesh(trimesh, name: str, part: MeshPart, turn: np.ndarray):
     return trimesh.Trimesh(vertices=vertices @ turn.T, faces=faces, process=False)
 
 
-def _write(trimesh, meshes: dict, path: Path) -> None:
-    suffix = path.suffix.lower()
+def _write(trimesh, meshes: dict, path: Path, suffix: str) -> None:
     if suffix in (".glb", ".obj"):
         scene = trimesh.Scene()
         for name, mesh in meshes.items():

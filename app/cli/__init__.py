@@ -9,7 +9,7 @@ import threading
 from collections.abc import Sequence
 
 from app.cli import dataset, evaluate, generate, metrics, reconstruct, run, sample, train
-from app.cli._common import InputError, ScriptFailed
+from app.cli._common import InputError, ScriptFailed, folders_removed_on_failure
 from shape_api.executor.process import WorkerStartError
 
 # Each module has ``register(subparsers)``, which adds its parser and sets ``handler`` (args -> exit code).
@@ -38,7 +38,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     main_thread = threading.current_thread() is threading.main_thread()  # only it may set signal handlers
     previous = {signum: signal.signal(signum, _stop) for signum in _STOP_SIGNALS} if main_thread else {}
     try:
-        return int(args.handler(args))
+        with folders_removed_on_failure():
+            return int(args.handler(args))
     except Stopped as exc:  # the with-blocks on the way out have stopped the worker and removed its files
         print(f"meshcoder: stopped by {signal.Signals(exc.signum).name}", file=sys.stderr)
         return 128 + exc.signum

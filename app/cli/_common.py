@@ -1,11 +1,15 @@
-"""Shared command-line plumbing: error types, argument types, file checks and the stage progress bar."""
+"""Shared command-line plumbing: error types, argument types, input and output checks, the worker cap and the
+stage progress bar."""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import errno
 import os
 import sys
+import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 from tqdm import tqdm
@@ -78,17 +82,110 @@ def _missing(path: Path) -> str:
 
 
 def output_file(path: Path, suffixes: frozenset[str] | set[str] | tuple[str, ...], what: str) -> Path:
-    """``path`` if its suffix is supported, with its folder created when missing."""
+    """``path`` if its suffix is supported and its folder takes files, with the folder created when missing
+    (checked before any work, so a command never computes what it cannot write)."""
     if path.suffix.lower() not in suffixes:
         raise InputError(f"{path}: unknown {what} suffix {path.suffix or '(none)'!r}; "
                          f"expected one of {', '.join(sorted(suffixes))}")
     if path.is_dir():
         raise InputError(f"{path}: is a folder, not a file name")
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
+        _make_folder(path.parent)
     except OSError as exc:
         raise InputError(f"{path}: cannot create its folder ({exc.strerror})") from None
+    _check_writable(path.parent, path)
     return path
+
+
+def output_folder(path: Path) -> Path:
+    """``path`` as a folder that exists (created when missing) and takes files; InputError naming it otherwise."""
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{path}: is a file, not a folder")
+    try:
+        _make_folder(path)
+    except OSError as exc:
+        raise cannot_write(path, exc) from None
+    _check_writable(path, path)
+    return path
+
+
+def cannot_write(path: Path, exc: OSError) -> InputError:
+    """The one message for a failed write: the file, the system's reason and its errno name (ENOSPC...)."""
+    code = errno.errorcode.get(exc.errno, "") if exc.errno else ""
+    reason = exc.strerror or str(exc)
+    return InputError(f"{path}: cannot be written ({reason}{', ' + code if code else ''})")
+
+
+def _check_writable(folder: Path, named: Path) -> None:
+    """Create and remove a hidden file in ``folder``: the only test of writability that holds for every user
+    (root ignores permission bits) and file system (read-only mounts, /proc)."""
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".meshcoder-write-test-", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise cannot_write(named, exc) from None
+
+
+_made: list[Path] | None = None  # folders this command created, while ``folders_removed_on_failure`` is active
+
+
+def _make_folder(folder: Path) -> None:
+    missing = folder
+    while not missing.parent.exists() and missing.parent != missing:
+        missing = missing.parent
+    existed = folder.exists()
+    folder.mkdir(parents=True, exist_ok=True)
+    if not existed and _made is not None:
+        _made.append(missing)
+
+
+@contextlib.contextmanager
+def folders_removed_on_failure() -> Iterator[None]:
+    """Folders an output check created are removed again (what of them is still empty) when the block fails:
+    a failed command leaves no empty output folder, and never removes one it did not create."""
+    global _made
+    outer, _made = _made, []
+    try:
+        yield
+    except BaseException:
+        for top in reversed(_made):
+            for folder, _, _ in os.walk(top, topdown=False):
+                with contextlib.suppress(OSError):
+                    os.rmdir(folder)  # only empty folders go
+        raise
+    finally:
+        _made = outer
+
+
+MAX_BUDGET_S = 3600.0
+
+
+def budget_seconds(text: str) -> float:
+    """A reconstruction budget: a positive number of seconds, at most MAX_BUDGET_S."""
+    value = positive_float(text)
+    if value > MAX_BUDGET_S:
+        raise argparse.ArgumentTypeError(f"at most {MAX_BUDGET_S:g} seconds per object, got {text}")
+    return value
+
+
+WORKER_MB = 600  # memory of one Blender worker after start-up (about 0.5 GB) plus what a shape program takes
+
+
+def worker_count(args: argparse.Namespace) -> int:
+    """``args.workers``, capped at the CPU cores this process may use and the workers available memory holds;
+    a warning on stderr says so when it is capped."""
+    import psutil
+
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    fits = max(1, int(psutil.virtual_memory().available // (WORKER_MB * 1024 * 1024)))
+    workers = min(args.workers, cores, fits)
+    if workers < args.workers:
+        limit = f"{cores} CPU cores" if workers == cores else \
+            f"available memory holds {fits} workers of about {WORKER_MB} MB"
+        print(f"meshcoder {args.command}: warning: --workers {args.workers}: using {workers} ({limit})",
+              file=sys.stderr)
+    return workers
 
 
 class Stages:

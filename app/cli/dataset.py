@@ -8,7 +8,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from app.cli._common import InputError, positive_int
+from app.cli._common import InputError, cannot_write, output_folder, positive_int, worker_count
 
 
 def register(subparsers) -> None:
@@ -65,10 +65,12 @@ def handle_generate(args: argparse.Namespace) -> int:
 
     if args.shard_size > dataset.SHARD_SIZE:
         raise InputError(f"--shard-size {args.shard_size}: at most {dataset.SHARD_SIZE} samples per shard")
-    _output_folder(args.output)
     try:
         names = dataset.resolve_names(args.kind, args.name)
         shards = dataset.plan(args.kind, names, args.n, args.seed, args.shard_size)
+        output_folder(args.output)
+        if args.ray in (None, "local"):  # a cluster's workers run on its machines, not this one
+            args.workers = worker_count(args)
         synth, close, batch = _synth(args)
     except dataset.DatasetError as exc:
         raise InputError(str(exc)) from None
@@ -78,7 +80,7 @@ def handle_generate(args: argparse.Namespace) -> int:
     except dataset.DatasetError as exc:
         raise InputError(str(exc)) from None
     except OSError as exc:
-        raise InputError(f"{args.output}: cannot be written ({exc.strerror or exc})") from None
+        raise cannot_write(args.output, exc) from None
     finally:
         bar.close()
         close()
@@ -94,28 +96,15 @@ def handle_stats(args: argparse.Namespace) -> int:
     if not args.folder.is_dir():
         raise InputError(f"{args.folder}: {'not a folder' if args.folder.exists() else 'no such folder'}")
     if args.output is not None:
-        _output_folder(args.output)
+        output_folder(args.output)
     try:
         report = stats.write_report(args.folder, args.output)
     except dataset.DatasetError as exc:
         raise InputError(str(exc)) from None
     except OSError as exc:
-        raise InputError(f"{args.output or args.folder / 'stats'}: cannot be written ({exc.strerror or exc})") from None
+        raise cannot_write(args.output or args.folder / "stats", exc) from None
     print(f"wrote {report}")
     return 0
-
-
-def _output_folder(path: Path) -> None:
-    """``path`` as a folder that exists and takes files; InputError naming it otherwise."""
-    if path.exists() and not path.is_dir():
-        raise InputError(f"{path}: is a file, not a folder")
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        probe = path / ".meshcoder-write-test"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError as exc:
-        raise InputError(f"{path}: cannot be written ({exc.strerror or exc})") from None
 
 
 def handle_gallery(args: argparse.Namespace) -> int:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from app.cli._common import InputError, positive_float, positive_int
+from app.cli._common import InputError, positive_float, positive_int, worker_count
 from inference.reconstruct.inputs import UP_ROTATIONS
 
 
@@ -65,6 +65,7 @@ def handle(args: argparse.Namespace) -> int:
     from inference.evaluate.summary import running_text, summarise
 
     level = args.level
+    args.workers = worker_count(args)
     config = {"level": level, "method": args.method, "data": str(args.data) if level != "meshes" else None,
               "split": args.split if level != "meshes" else None, "seed": args.seed, "budget_s": args.budget,
               "cd_points": args.cd_points, "voxels": args.voxels, "limit": args.limit, "workers": args.workers,

@@ -9,7 +9,16 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from app.cli._common import InputError, input_file, positive_float, positive_int
+from app.cli._common import (
+    InputError,
+    budget_seconds,
+    cannot_write,
+    input_file,
+    output_file,
+    output_folder,
+    positive_int,
+    worker_count,
+)
 from inference.reconstruct.inputs import UP_ROTATIONS
 
 
@@ -27,8 +36,8 @@ def register(subparsers) -> None:
     parser.add_argument("--glb", type=Path, metavar="OUT.glb",
                         help="also write the program's parts as a GLB (one input only)")
     parser.add_argument("--json", action="store_true", help="print a JSON summary (figures, parts, warnings)")
-    parser.add_argument("--budget", type=positive_float, default=None, metavar="S",
-                        help="seconds per object (default: 20; 2 with --single-part)")
+    parser.add_argument("--budget", type=budget_seconds, default=None, metavar="S",
+                        help="seconds per object, at most 3600 (default: 20; 2 with --single-part)")
     parser.add_argument("--method", choices=("hybrid", "fit", "model"), default="hybrid",
                         help="candidate sources: analytic fitters, the learned part model, or both (default)")
     parser.add_argument("--up", choices=list(UP_ROTATIONS), default="y", help="the input's up axis (default: y)")
@@ -38,11 +47,12 @@ def register(subparsers) -> None:
                         help="write the program in the working frame (Y up, centred, longest side 1)")
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
     parser.add_argument("--workers", type=positive_int, default=2, metavar="K",
-                        help="Blender worker processes (default: 2)")
+                        help="Blender worker processes, at most one per CPU core (default: 2)")
     parser.set_defaults(handler=handle, command="reconstruct")
 
 
 def _targets(args: argparse.Namespace) -> list[Path | None]:
+    """The program file of each input (None: stdout), each checked to be writable before any work."""
     if len(args.inputs) > 1:
         if args.output is None or args.output.suffix.lower() == ".py":
             raise InputError("several inputs need -o OUTDIR (a folder for <input stem>.py files)")
@@ -53,10 +63,10 @@ def _targets(args: argparse.Namespace) -> list[Path | None]:
         if twice:
             raise InputError(f"inputs share the stem(s) {', '.join(twice)}: their programs would overwrite "
                              "each other in OUTDIR")
-        return [args.output / f"{stem}.py" for stem in stems]
-    if args.output is not None and args.output.suffix.lower() != ".py":
-        return [args.output / f"{args.inputs[0].stem}.py"]
-    return [args.output]
+    elif args.output is None or args.output.suffix.lower() == ".py":
+        return [None if args.output is None else output_file(args.output, (".py",), "program")]
+    folder = output_folder(args.output)
+    return [output_file(folder / f"{p.stem}.py", (".py",), "program") for p in args.inputs]
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -65,16 +75,15 @@ def handle(args: argparse.Namespace) -> int:
     from inference.reconstruct.loading import load_input
     from inference.reconstruct.pools import make_pool
 
-    targets = _targets(args)
     for path in args.inputs:
         input_file(path, SUFFIXES, "point cloud or mesh")
-    if args.glb is not None and args.glb.suffix.lower() != ".glb":
-        raise InputError(f"{args.glb}: --glb needs a .glb file name")
+    targets = _targets(args)
+    glb = output_file(args.glb, (".glb",), "--glb") if args.glb is not None else None
     budget = args.budget if args.budget is not None else (2.0 if args.single_part else 20.0)
-    summaries = []
-    pool = make_pool(args.workers, wait=False)  # Blender boots while the first input is read
+    results = []
+    pool = make_pool(worker_count(args), wait=False)  # Blender boots while the first input is read
     try:
-        for path, target in zip(args.inputs, targets, strict=True):
+        for path in args.inputs:
             try:
                 loaded = load_input(path, seed=args.seed)
             except (PointCloudError, ValueError) as exc:
@@ -89,23 +98,62 @@ def handle(args: argparse.Namespace) -> int:
                                          pool=pool, part_ids=loaded.part_ids)
                 except ReconstructionError as exc:
                     raise InputError(f"{path}: {exc}") from None
-            _write(result.code, target)
-            if args.glb is not None:
-                _write_glb(pool, result.code, args.glb)
-            summaries.append(_summary(path, target, result))
             for warning in result.warnings:
                 print(f"meshcoder reconstruct: {path.name}: warning: {warning}", file=sys.stderr)
+            _check_executed(path, result)
+            results.append(result)
     finally:
         pool.close()
+    _write_all(results, targets, glb)
+    summaries = [_summary(path, target, result)
+                 for path, target, result in zip(args.inputs, targets, results, strict=True)]
     if args.json:
         print(json.dumps(summaries[0] if len(summaries) == 1 else summaries, indent=2))
     elif targets[0] is None:
-        print(result.code, end="")
+        print(results[0].code, end="")
     else:
         for s in summaries:
             print(f"wrote {s['output']}: {len(s['parts'])} parts, cd {s['cd']:.3g}, iou {s['iou']:.3f}, "
-                  f"{s['seconds']:.1f} s")
+                  f"{s['seconds']:.1f} s" + (f", parts in {glb}" if glb is not None else ""))
     return 0
+
+
+def _check_executed(path: Path, result) -> None:
+    """InputError unless the engine's last run executed ``result.code`` as written without an error: a program
+    that does not run is never written (for example literals that lost their precision at a tiny scale)."""
+    run = result.run
+    if run is not None and run.ok:
+        return
+    if run is None:
+        reason = "it was not executed"
+    else:
+        where = f" at line {run.error.line}" if run.error.line else ""
+        reason = f"it fails{where} ({run.error.type}: {run.error.message})"
+    raise InputError(f"{path}: the reconstructed program is not written: {reason}")
+
+
+def _write_all(results: list, targets: list[Path | None], glb: Path | None) -> None:
+    """Every output file of the command, each to a temporary file first; renamed into place together once all
+    are complete, so a failed write replaces none of them."""
+    from shape_api.atomic import atomic_paths
+    from shape_api.export import export_parts
+
+    files = [(target, result.code) for target, result in zip(targets, results, strict=True) if target is not None]
+    if glb is not None:
+        files.append((glb, results[0].run.parts))
+    if not files:
+        return
+    current = files[0][0]  # the file whose write failed: named in the message
+    try:
+        with atomic_paths([target for target, _ in files]) as temps:
+            for temp, (target, content) in zip(temps, files, strict=True):
+                current = target
+                if target.suffix.lower() == ".glb":
+                    export_parts(content, temp, file_type="glb")
+                else:
+                    temp.write_text(content, encoding="utf-8")
+    except OSError as exc:
+        raise cannot_write(current, exc) from None
 
 
 # Share of the bar each stage fills, in order.
@@ -119,28 +167,6 @@ def _progress_bar(bar):
         bar.set_postfix_str(message, refresh=False)
         bar.refresh()
     return progress
-
-
-def _write(code: str, target: Path | None) -> None:
-    if target is None:
-        return
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(code, encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{target}: cannot be written ({exc.strerror or exc})") from None
-
-
-def _write_glb(pool, code: str, path: Path) -> None:
-    from shape_api.export import export_parts
-
-    result = pool.map([code])[0]
-    if not result.ok:
-        raise InputError(f"{path}: the reconstructed program failed when exported: {result.error}")
-    try:
-        export_parts(result.parts, path)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot be written ({exc.strerror or exc})") from None
 
 
 def _summary(path: Path, target: Path | None, result) -> dict:

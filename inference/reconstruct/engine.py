@@ -293,7 +293,7 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     cd, iou = _object_figures(final, kept if to_caller is not None else work.points, job.seed)
     job.report("assembly", 1.0, f"{len(parts)} parts, cd {cd:.2e}, iou {iou:.3f}")
     warnings = [w if n == 1 else f"{w} ({n} times)" for w, n in Counter(job.warnings).items()]
-    return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings)
+    return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings, final)
 
 
 def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from shape_api.executor.result import Result
+
 
 class ReconstructionError(ValueError):
     """Input that cannot be reconstructed (empty, one point, flat, non-finite...); the message names the problem."""
@@ -45,7 +47,8 @@ class ReconstructedPart:
 
 @dataclass
 class Reconstruction:
-    """The object program (``code``), its parts, and its figures against the input (CD as in Candidate)."""
+    """The object program (``code``), its parts, and its figures against the input (CD as in Candidate).
+    ``run`` is the executor's run of ``code`` exactly as written (its parts, or why it failed)."""
 
     code: str
     parts: list[ReconstructedPart]
@@ -54,3 +57,4 @@ class Reconstruction:
     seconds: float
     category: str | None = None
     warnings: list[str] = field(default_factory=list)
+    run: Result | None = None
