@@ -19,7 +19,7 @@ from inference.pcd import read_pcd
 from shape_api.atomic import write_bytes
 
 __all__ = ["PointCloud", "PointCloudError", "MESH_SUFFIXES", "POINT_SUFFIXES", "SUFFIXES", "load_points",
-           "is_mesh_file", "load_mesh", "read_cloud", "sample_surface", "save_points"]
+           "is_mesh_file", "load_mesh", "read_cloud", "sample_surface", "save_points", "unreadable_mesh"]
 
 MESH_SUFFIXES = frozenset({".obj", ".stl", ".off", ".glb", ".gltf"})
 POINT_SUFFIXES = frozenset({".pcd", ".xyz", ".txt", ".npy", ".npz"})
@@ -70,7 +70,7 @@ def load_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
             meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh)]
             loaded = trimesh.util.concatenate(meshes) if meshes else None
     except Exception as exc:  # trimesh raises many types for malformed files
-        raise PointCloudError(f"{path}: not a readable {_suffix(path)[1:].upper()} mesh ({exc})") from None
+        raise unreadable_mesh(path, exc) from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
         raise PointCloudError(f"{path}: contains no triangles")
     vertices = np.asarray(loaded.vertices, dtype=np.float32)
@@ -78,6 +78,12 @@ def load_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     if not np.all(np.isfinite(vertices)):
         raise PointCloudError(f"{path}: has non-finite vertex coordinates")
     return vertices, faces
+
+
+def unreadable_mesh(path: Path, exc: Exception) -> PointCloudError:
+    """The error for a mesh file its reader refused: the line at fault for an OBJ file, the reader's words else."""
+    where = _obj_problem(path) if _suffix(path) == ".obj" else None
+    return PointCloudError(f"{path}: {where or f'not a readable {_suffix(path)[1:].upper()} mesh ({exc})'}")
 
 
 def read_cloud(path: str | Path) -> PointCloud:
@@ -98,6 +104,10 @@ def read_cloud(path: str | Path) -> PointCloud:
         raise PointCloudError(f"{path}: contains no points")
     if not np.all(np.isfinite(cloud.points)):
         raise PointCloudError(f"{path}: has non-finite point coordinates")
+    if np.all(cloud.points == cloud.points[0]):  # the one rule for a degenerate cloud: an error, for every reader
+        where = ", ".join(f"{v:g}" for v in cloud.points[0])
+        raise PointCloudError(f"{path}: its bounding box has zero size: all {len(cloud)} points are at "
+                              f"({where}), so it describes no shape")
     return cloud
 
 
@@ -246,6 +256,7 @@ def _check_not_empty(path: Path) -> None:
 
 def _ply_face_count(path: Path) -> int:
     """Number of faces a PLY header declares (0 for a point cloud)."""
+    _check_not_empty(path)
     with open(path, "rb") as fh:
         if fh.readline().strip() != b"ply":
             raise PointCloudError(f"{path}: not a PLY file (first line is not 'ply')")
@@ -265,6 +276,30 @@ def _ply_face_count(path: Path) -> int:
                     raise PointCloudError(f"{path}: bad face count {words[2].decode(errors='replace')!r}")
                 return count
     raise PointCloudError(f"{path}: PLY header has no end_header line")
+
+
+def _obj_problem(path: Path) -> str | None:
+    """``line N: ...`` for the first face of an OBJ file that names a vertex it does not have (indices as the
+    file writes them: from 1, or negative from the last vertex read), None when no face does."""
+    vertices = 0
+    with open(path, "rb") as fh:
+        total = sum(1 for line in fh if line.startswith(b"v "))
+    with open(path, "rb") as fh:
+        for number, line in enumerate(fh, start=1):
+            words = line.split()
+            if words[:1] == [b"v"]:
+                vertices += 1
+            elif words[:1] == [b"f"]:
+                for word in words[1:]:
+                    text = word.split(b"/")[0].decode(errors="replace")
+                    try:
+                        index = int(text)
+                    except ValueError:
+                        return f"line {number}: face vertex {text!r} is not a vertex number"
+                    if index == 0 or index > total or -index > vertices:
+                        return (f"line {number}: face refers to vertex {index}, but the file has {total} vertices"
+                                f" ({vertices} before this line)")
+    return None
 
 
 _READERS = {".pcd": read_pcd, ".xyz": _read_xyz, ".txt": _read_xyz, ".npy": _read_npy, ".npz": _read_npz,

@@ -8,7 +8,15 @@ from pathlib import Path
 
 import numpy as np
 
-from app.cli._common import InputError, add_execution_options, output_file, positive_float, positive_int
+from app.cli._common import (
+    InputError,
+    ScriptFailed,
+    add_execution_options,
+    cannot_write,
+    output_file,
+    positive_float,
+    positive_int,
+)
 from app.cli._geometry import GeometryLoader
 
 POINTS = 16384
@@ -74,20 +82,26 @@ def handle(args: argparse.Namespace) -> int:
                                top_p=args.top_p, max_tokens=args.max_tokens, seed=args.seed)
     except ModelError as exc:
         raise InputError(str(exc)) from None
-    code = codes[0]
-    if len(codes) > 1:
-        from inference.model.scoring import best_of
-        from shape_api.executor import Executor
+    from inference.model.scoring import best_of
+    from shape_api.atomic import write_text
+    from shape_api.executor import Executor
 
-        with Executor(timeout=args.timeout, trusted=args.trusted) as executor:
-            best, scores = best_of(executor, codes, points)
-        code = codes[best]
+    with Executor(timeout=args.timeout, trusted=args.trusted) as executor:  # no program is written unexecuted
+        best, scores = best_of(executor, codes, points)
+    if len(codes) > 1:
         ok = sum(s.ok for s in scores)
         print(f"best of {len(codes)}: candidate {best + 1}, CD {scores[best].cd:.5f} ({ok} executed)",
               file=sys.stderr)
+    if not scores[best].ok:
+        which = "the generated program" if len(codes) == 1 else f"none of the {len(codes)} generated programs"
+        raise ScriptFailed(f"{args.input}: {which} runs ({scores[best].error}); nothing was written")
+    code = codes[best]
     if out is None:
         sys.stdout.write(code)
     else:
-        out.write_text(code)
+        try:
+            write_text(out, code)
+        except OSError as exc:
+            raise cannot_write(out, exc) from None
         print(f"wrote {out}", file=sys.stderr)
     return 0

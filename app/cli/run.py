@@ -7,7 +7,15 @@ import json
 import sys
 from pathlib import Path
 
-from app.cli._common import InputError, ScriptFailed, Stages, add_execution_options, output_file, positive_float
+from app.cli._common import (
+    InputError,
+    ScriptFailed,
+    Stages,
+    add_execution_options,
+    cannot_write,
+    output_file,
+    positive_float,
+)
 from app.cli._geometry import read_script, run_script
 from shape_api.export import UP_AXES, check_options, export_parts
 
@@ -61,8 +69,10 @@ def handle(args: argparse.Namespace) -> int:
                     executor.save_blend(out, up=up)
                 else:
                     export_parts(result.parts, out, up=up, scale=args.scale)
-            except (OSError, RuntimeError) as exc:  # save_blend reports a refused write as RuntimeError
-                raise InputError(f"{out}: cannot be written ({getattr(exc, 'strerror', None) or exc})") from None
+            except OSError as exc:
+                raise cannot_write(out, exc) from None
+            except RuntimeError as exc:  # Blender could not save the scene
+                raise InputError(f"{out}: cannot be written ({exc})") from None
     summary = _summary(result)
     if args.json:
         print(json.dumps(summary))

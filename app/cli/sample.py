@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.cli._common import InputError, Stages, add_execution_options, output_file, positive_int
+from app.cli._common import InputError, Stages, add_execution_options, cannot_write, output_file, positive_int
 from app.cli._geometry import GeometryLoader
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
@@ -53,7 +53,7 @@ def handle(args: argparse.Namespace) -> int:
         try:
             save_points(out, cloud)
         except OSError as exc:
-            raise InputError(f"{out}: cannot be written ({exc.strerror or exc})") from None
+            raise cannot_write(out, exc) from None
     print(f"wrote {len(cloud)} points{' with normals' if cloud.normals is not None else ''} to {out}")
     return 0
 

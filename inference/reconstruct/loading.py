@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from inference.metrics import surface_area
-from inference.pointcloud import PointCloudError, is_mesh_file, load_points, sample_surface
+from inference.pointcloud import is_mesh_file, load_points, sample_surface, unreadable_mesh
 from inference.reconstruct.inputs import MAX_POINTS
 
 MAX_HINT_PARTS = 64
@@ -32,7 +32,7 @@ def _pieces(path: Path) -> list[tuple[np.ndarray, np.ndarray]]:
     try:
         loaded = trimesh.load(str(path), process=False)
     except Exception as exc:  # trimesh raises many types for malformed files
-        raise PointCloudError(f"{path}: not a readable mesh ({exc})") from None
+        raise unreadable_mesh(path, exc) from None
     if isinstance(loaded, trimesh.Scene):
         meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh) and len(g.faces)]
     elif isinstance(loaded, trimesh.Trimesh):

@@ -5,6 +5,8 @@ from __future__ import annotations
 import ast
 import math
 import os
+import secrets
+import shutil
 import threading
 import time
 from pathlib import Path
@@ -186,16 +188,22 @@ class Executor:
             self._check_open()
             if self._saved_generation != self._worker.generation:
                 raise RuntimeError("Executor.save_blend(): there is no successful run to save")
+            # Blender saves into the worker's temp folder; the copy to the target is ours, so a refused write
+            # (a full disk) is an OSError with its errno, where Blender's own message would be "Error: Success".
+            staged = self._worker.temp_dir / f"save-{secrets.token_hex(4)}.blend"
             try:
+                reply = self._worker.request({"op": "save_blend", "path": str(staged), "up": up},
+                                             max(self.timeout, 60.0))
+                if "internal_error" in reply or not staged.is_file() or staged.stat().st_size == 0:
+                    raise RuntimeError(f"Executor.save_blend(): Blender could not save the scene in its temp "
+                                       f"folder {str(staged.parent)!r}: {_last_line(reply.get('internal_error'))}")
                 with atomic_path(target) as temp:
-                    reply = self._worker.request({"op": "save_blend", "path": str(temp), "up": up},
-                                                 max(self.timeout, 60.0))
-                    if "internal_error" in reply or not temp.is_file() or temp.stat().st_size == 0:
-                        raise RuntimeError(f"Executor.save_blend(): could not write {str(target)!r}: "
-                                           f"{_last_line(reply.get('internal_error'))}")
+                    shutil.copyfile(staged, temp)
             except WorkerFailure as failure:
                 self._baseline = self._saved_generation = None
                 raise RuntimeError(f"Executor.save_blend(): worker failed: {failure.message}") from None
+            finally:
+                staged.unlink(missing_ok=True)
         return target
 
     def stats(self) -> dict:
@@ -209,10 +217,16 @@ class Executor:
             raise RuntimeError("Executor is closed")
 
     def close(self) -> None:
-        with self._lock:
+        """Stop the worker; a run in flight on another thread is cut short (its Result is a failure)."""
+        if not self._lock.acquire(blocking=False):
+            self._worker.abort()
+            self._lock.acquire()
+        try:
             if not self._closed:
                 self._closed = True
                 self._worker.close()
+        finally:
+            self._lock.release()
 
     def __enter__(self) -> Executor:
         return self

@@ -17,7 +17,14 @@ class ExecutorPool:
         if not isinstance(n, int) or isinstance(n, bool) or n < 1:
             raise ValueError(f"ExecutorPool(): argument 'n' must be an int >= 1, got {n!r}")
         executor_kwargs.setdefault("incremental", False)
-        self.executors = [Executor(**executor_kwargs) for _ in range(n)]
+        self.executors: list[Executor] = []
+        try:
+            for _ in range(n):
+                self.executors.append(Executor(**executor_kwargs))
+        except BaseException:  # interrupted while starting them: stop those already started
+            for executor in self.executors:
+                executor.close()
+            raise
         self._free: queue.Queue[Executor] = queue.Queue()
         for executor in self.executors:
             self._free.put(executor)
@@ -35,9 +42,11 @@ class ExecutorPool:
             self._free.put(executor)
 
     def close(self) -> None:
-        self._threads.shutdown(wait=True)
+        """Stop every worker; runs in flight (the caller was interrupted) are cut short, queued ones dropped."""
+        self._threads.shutdown(wait=False, cancel_futures=True)
         for executor in self.executors:
             executor.close()
+        self._threads.shutdown(wait=True)
 
     def __enter__(self) -> ExecutorPool:
         return self

@@ -6,6 +6,7 @@ import fcntl
 import os
 import pickle
 import re
+import secrets
 import shutil
 import signal
 import subprocess
@@ -46,6 +47,7 @@ class WorkerProcess:
         self._proc: subprocess.Popen | None = None
         self._temp_dir: str | None = None
         self._ready: dict | None = None
+        self._aborted = False
         # The worker's stderr: an unnamed file (nothing to leave behind), appended to so truncation works.
         self._log = tempfile.TemporaryFile(prefix="meshcoder-worker-", suffix=".log")
         fcntl.fcntl(self._log.fileno(), fcntl.F_SETFL, fcntl.fcntl(self._log.fileno(), fcntl.F_GETFL) | os.O_APPEND)
@@ -59,8 +61,11 @@ class WorkerProcess:
 
     def _spawn(self) -> None:
         """Start a worker in its own session and process group, with a private temp folder (Blender's and the
-        script's temporary files) that its reaper or ``_stop`` removes."""
-        temp_dir = tempfile.mkdtemp(prefix="meshcoder-worker-")
+        script's temporary files) that its reaper or ``_stop`` removes. The worker creates the folder itself once
+        its reaper runs, so a worker killed while it boots (its parent stopped) leaves no folder behind."""
+        if self._aborted:
+            raise WorkerStartError("executor worker not started: the executor is closing")
+        temp_dir = os.path.join(tempfile.gettempdir(), f"meshcoder-worker-{secrets.token_hex(8)}")
         env = dict(os.environ)
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(_PROJECT_ROOT), env.get("PYTHONPATH")]))
         env["PYTHONUNBUFFERED"] = "1"
@@ -185,9 +190,27 @@ class WorkerProcess:
         except (OSError, ValueError):
             return ""
 
+    @property
+    def temp_dir(self) -> Path:
+        """The worker's private temp folder (it exists once the worker is ready)."""
+        self.ensure_ready()
+        return Path(self._temp_dir)  # type: ignore[arg-type]
+
     def restart(self) -> None:
         self._kill()
-        self._spawn()
+        if not self._aborted:
+            self._spawn()
+
+    def abort(self) -> None:
+        """Kill the worker now, from any thread, and start no other: a request in flight on another thread
+        ends at once with a WorkerFailure (or WorkerStartError while booting) instead of running to its limit."""
+        self._aborted = True
+        proc = self._proc
+        if proc is not None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
 
     def _kill(self) -> None:
         if self._proc is not None:

@@ -28,6 +28,7 @@ def main(argv: Sequence[str]) -> int:
     memory_limit_mb = int(argv[0]) if argv else 4096
     reaper.die_with_parent()
     reaper.start(0)  # before Blender: the script's processes die with this one, and this one with its parent
+    os.mkdir(os.environ[reaper.TEMP_DIR_ENV], 0o700)  # only now: from here on the reaper removes it
     request_fd, reply_fd = os.dup(0), os.dup(1)
     os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
     os.dup2(2, 1)  # Blender's own prints must not reach the reply pipe

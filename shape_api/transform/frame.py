@@ -15,10 +15,17 @@ import trimesh
 # Standardised skewness under which a part counts as symmetric along an axis; well above the sampling noise
 # of a point cloud (about sqrt(6/N), 0.02 at 16k points), so resampling a part keeps its frame.
 _SKEW_TOL = 0.1
+# Smallest over largest spread under which a set is flat (no volume, to rounding).
+_FLAT = 1e-9
 
 
 def _box_axes(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(axes as rows, centre, extents) of the minimum-volume oriented box; PCA for degenerate (flat/linear) sets."""
+    """(axes as rows, centre, extents) of the minimum-volume oriented box; for a flat set the minimum-area
+    rectangle in its plane, PCA for a linear one."""
+    mean = points.mean(axis=0)
+    _, singular, vt = np.linalg.svd(points - mean, full_matrices=True)
+    if singular[2] <= _FLAT * max(singular[0], 1e-300):  # no volume: trimesh's hull of it divides by zero
+        return _flat_box(points, mean, vt)
     try:
         # Hull-face normals are deduplicated after rounding to ``angle_digits``: the default (1) rounds so
         # coarsely that the box depends on how the part is turned; 8 keeps every distinct normal.
@@ -29,8 +36,23 @@ def _box_axes(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return rot, centre, np.asarray(extents, dtype=float)
     except Exception:  # noqa: BLE001 - qhull raises many kinds on degenerate input; PCA handles those
         pass
-    mean = points.mean(axis=0)
-    _, _, vt = np.linalg.svd(points - mean, full_matrices=True)
+    return _pca_box(points, mean, vt)
+
+
+def _flat_box(points: np.ndarray, mean: np.ndarray, vt: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The box of a set in the plane of ``vt``'s first two rows: its minimum-area rectangle there."""
+    local = (points - mean) @ vt.T
+    try:
+        to_origin, _ = trimesh.bounds.oriented_bounds_2D(local[:, :2])
+    except Exception:  # noqa: BLE001 - collinear: qhull finds no polygon
+        return _pca_box(points, mean, vt)
+    turned = vt.copy()
+    turned[:2] = to_origin[:2, :2] @ vt[:2]
+    return _pca_box(points, mean, turned)
+
+
+def _pca_box(points: np.ndarray, mean: np.ndarray, vt: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The box with axes ``vt`` (rows) around ``points``."""
     local = (points - mean) @ vt.T
     lo, hi = local.min(axis=0), local.max(axis=0)
     return vt, mean + vt.T @ ((lo + hi) / 2), hi - lo
