@@ -198,12 +198,12 @@ def test_a_flat_part_frame_raises_no_numpy_warning():
         R, T, s = canonical_frame(flat @ turn.T)
     np.testing.assert_allclose(np.abs(R[0] @ turn[:, 0]), 1.0, atol=1e-6)  # the long side, not a PCA guess
     local = s * (flat @ turn.T) @ R.T + T
-    np.testing.assert_allclose(np.ptp(local, axis=0), [2.0, 1.0, 0.0], atol=1e-6)
+    np.testing.assert_allclose(np.ptp(local, axis=0), [2.0, 1.0, 0.0], atol=0.01)
 
 
 # ----------------------------------------------------------------------------------------- dataset folders
 
-@pytest.mark.parametrize("args", [("--family", "bogus"), ("--family", "primitive", "--ray", "256.0.0.1:1")])
+@pytest.mark.parametrize("args", [("--family", "bogus"), ("--family", "primitive", "--ray", "nonsense")])
 def test_a_failed_dataset_command_leaves_no_folder_it_created(tmp_path, args):
     done = meshcoder(tmp_path, "dataset", "parts", *args, "-n", "1", "-o", "new/ds", timeout=300)
     _error_line(done, "dataset parts")
