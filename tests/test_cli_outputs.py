@@ -79,13 +79,18 @@ def tmpfs(tmp_path):
 
 def _fill(folder: Path) -> None:
     """Take every free byte of ``folder``'s file system."""
-    with open(folder / "filler", "wb") as handle:
+    with open(folder / "filler", "wb", buffering=0) as handle:
         try:
             while True:
                 handle.write(b"\0" * 4096)
-                handle.flush()
         except OSError as exc:
             assert exc.errno == errno.ENOSPC
+
+
+def _worker_leftovers(tmp_path: Path) -> list[str]:
+    """What the executor's workers left in the command's TMPDIR: their private folders, Blender's temp folders
+    (torch's kernel cache, which the learned segmenter keeps there on purpose, is not theirs)."""
+    return [p.name for p in (tmp_path / "tmp").iterdir() if p.name.startswith(("meshcoder-worker-", "blender"))]
 
 
 def _temporaries(*folders: Path) -> list[str]:
@@ -246,7 +251,7 @@ def test_reconstruct_on_a_full_disk_replaces_nothing_and_leaves_no_empty_file(tm
     assert line.endswith(f"{full / 'new.glb'}: cannot be written (No space left on device, ENOSPC)"), line
     assert (out / "keep.py").read_text() == "# the good program of an earlier run\n"  # the .py waited for the .glb
     assert not (full / "new.glb").exists() and _temporaries(out, full) == []
-    assert list((tmp_path / "tmp").iterdir()) == []
+    assert _worker_leftovers(tmp_path) == []
 
 
 @pytest.mark.worker
@@ -267,7 +272,7 @@ def test_reconstruct_writes_programs_that_run(tmp_path):
     else:
         assert "tiny.npy: the reconstructed program is not written: it fails" in _error_line(done, "reconstruct")
         assert not (tmp_path / "tiny.py").exists() and not (tmp_path / "tiny.glb").exists()
-    assert _temporaries(tmp_path) == [] and list((tmp_path / "tmp").iterdir()) == []
+    assert _temporaries(tmp_path) == [] and _worker_leftovers(tmp_path) == []
 
 
 @pytest.mark.worker
@@ -316,15 +321,38 @@ def test_sigterm_ends_reconstruct_and_every_worker_promptly(tmp_path):
             time.sleep(0.05)
         assert cli.poll() is None, cli.communicate()
         family = _family(cli.pid)
-        assert len(_workers(family)) == 2, [p.cmdline() for p in family]
+        assert len(_workers(psutil.Process(cli.pid).children())) == 2, [p.cmdline() for p in family]
         cli.send_signal(signal.SIGTERM)
+        start = time.monotonic()
         out, err = cli.communicate(timeout=60)
+        print(f"reconstruct ended {time.monotonic() - start:.2f} s after SIGTERM")
         assert cli.returncode == 128 + signal.SIGTERM, err
         assert err.strip().splitlines()[-1] == "meshcoder: stopped by SIGTERM" and "Traceback" not in err, err
         gone = psutil.wait_procs(family, timeout=5)[1]
         assert gone == [], gone
-        assert list(temp.glob("meshcoder-worker-*")) == [] and not (tmp_path / "cube.py").exists()
+        assert _worker_leftovers(tmp_path) == [] and not (tmp_path / "cube.py").exists()
     finally:
         if cli.poll() is None:
             cli.kill()
             cli.wait()
+
+
+@pytest.mark.worker
+def test_closing_a_pool_cuts_a_run_in_flight_short():
+    import threading
+
+    from shape_api.executor import ExecutorPool
+
+    pool = ExecutorPool(1, timeout=300)
+    assert pool.map(["print(1)\n"])[0].ok
+    worker = pool.executors[0].worker_pid
+    results: list = []
+    thread = threading.Thread(target=lambda: results.extend(pool.map(["while True:\n    pass\n"])))
+    thread.start()
+    while not pool.executors[0]._lock.locked():  # the run is in flight
+        time.sleep(0.01)
+    pool.close()
+    thread.join()
+    (result,) = results
+    assert not result.ok and result.error.kind == "crash", result.error  # killed, not run to its 300 s limit
+    assert not psutil.pid_exists(worker) or psutil.Process(worker).status() == psutil.STATUS_ZOMBIE
