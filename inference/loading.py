@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from inference.metrics import surface_area
-from inference.pointcloud import PointCloudError, is_mesh_file, load_mesh, load_points, sample_surface
+from inference.pointcloud import is_mesh_file, load_mesh, load_points, sample_surface, unreadable_mesh
 
 INPUT_POINTS = 16384  # points sampled from a mesh (the engine's working cloud holds as many)
 MAX_PIECES = 64  # a mesh with more pieces (triangle soup, a scan's fragments) proposes no parts
@@ -66,7 +66,7 @@ def _pieces(path: Path) -> list[tuple[np.ndarray, np.ndarray]]:
         loaded = trimesh.load(str(path), process=False)
     except Exception as exc:  # trimesh raises many types for malformed files
         load_mesh(path)  # raises the mesh reader's own words where it has them (an empty file, ...)
-        raise PointCloudError(f"{path}: not a readable mesh ({exc})") from None
+        raise unreadable_mesh(path, exc) from None
     if isinstance(loaded, trimesh.Scene):
         meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh) and len(g.faces)]
     else:
