@@ -27,7 +27,7 @@ import ast
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Protocol
 
 import numpy as np
@@ -336,3 +336,29 @@ def replace_literal(source: str, literal: NumericLiteral, text: str) -> str:
         raise ValueError(f"the script changed: expected {literal.text!r} for {literal.label} at byte "
                          f"{literal.start}, found {current!r}")
     return (data[:literal.start] + text.encode("utf-8") + data[literal.end:]).decode("utf-8")
+
+
+# --- program size ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ProgramStats:
+    literals: int  # numeric constants anywhere in the script (``-0.5`` is one)
+    characters: int
+    parts: int  # ``# part_i:`` blocks (naming statements in a script without them)
+    calls: int  # named calls, header's reset call included
+
+    def ratios(self, reference: ProgramStats) -> dict[str, float | None]:
+        """Each figure over the reference program's (None where the reference has none)."""
+        return {f.name: (getattr(self, f.name) / getattr(reference, f.name) if getattr(reference, f.name) else None)
+                for f in fields(self)}
+
+
+def program_stats(code: str) -> ProgramStats:
+    """How big a program is for the designer who edits it. Raises SyntaxError when it does not parse."""
+    tree = parse_script(code)
+    numbers = [n for n in ast.walk(tree) if isinstance(n, ast.UnaryOp | ast.Constant) and _number(n) is not None]
+    signs_taken = {id(n.operand) for n in numbers if isinstance(n, ast.UnaryOp)}  # ``-0.5`` counts once
+    found = _named_calls(code)
+    return ProgramStats(literals=sum(id(n) not in signs_taken for n in numbers), characters=len(code),
+                        parts=len(parse_blocks(code)),
+                        calls=len(found[0]) if found else 0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 import threading
 
 import numpy as np
@@ -23,6 +24,7 @@ from inference.evaluate import (
 from inference.evaluate.results import RESULTS, read_results, start_run
 from inference.oriented_box import oriented_box, oriented_box_code
 from inference.pointcloud import PointCloud, sample_surface, save_points
+from shape_api.program import program_stats
 from shape_api.transform.rotations import quat_to_matrix
 
 CONTRACT_FIELDS = {"id", "iou", "cd", "seconds", "parts", "ok", "program"}
@@ -272,3 +274,103 @@ def test_the_engine_runs_every_sample_of_a_thread_on_one_warm_pool():
         other[0].map(["pass"])
     assert programs[0].code == programs[1].code and programs[0].parts == 1
     assert "primitive_type='cube'" in programs[0].code
+
+
+# ------------------------------------------------------------------ F-score, normal consistency, program size
+
+def test_fscore_counts_surface_within_one_percent_of_the_longest_side():
+    # Concentric spheres, ground truth radius 1 (already in [-1,1]³): every point of the 1.05 sphere is 0.05 > τ
+    # from the truth, so its F-score at τ = 0.02 is 0; the same sphere sampled again (100,000 points, spacing
+    # about 0.01) is within τ almost everywhere, and its normals agree with the truth's.
+    truth = _mesh(trimesh.creation.icosphere(subdivisions=5, radius=1.0))
+    same = score(truth, truth)
+    far = score(_mesh(trimesh.creation.icosphere(subdivisions=5, radius=1.05)), truth)
+    assert same.fscore > 0.99 and same.precision > 0.99 and same.recall > 0.99
+    assert far.fscore == 0.0 and far.precision == far.recall == 0.0
+    assert same.normal_consistency == pytest.approx(1.0, abs=0.01)
+    assert far.normal_consistency == pytest.approx(1.0, abs=0.01)  # parallel surfaces: F-score sees the gap
+
+
+def test_spurious_surface_lowers_precision_not_recall():
+    # The program adds a plate far from the ground truth, a quarter of its area: those points are not within τ
+    # of the reference (precision about 0.75), while all of the reference is still covered.
+    cube = trimesh.creation.box(extents=(1, 1, 1))
+    plate = trimesh.creation.box(extents=(1, 1, 0.01))
+    plate.apply_translation((0, 0, 3.0))
+    result = score(_mesh(trimesh.util.concatenate([cube, plate])), _mesh(cube))
+    assert result.recall > 0.95 and result.precision < 0.8
+    assert result.fscore == pytest.approx(2 * result.precision * result.recall / (result.precision + result.recall))
+    assert score(_mesh(cube), (sample_surface(cube.vertices, cube.faces, 5000)[0], None)).normal_consistency is None
+
+
+def test_mesh_records_have_the_new_columns_and_the_published_program_ratio(tmp_path):
+    inputs = tmp_path / "in"
+    inputs.mkdir()
+    trimesh.creation.box(extents=(2.0, 1.0, 0.5)).export(inputs / "slab.obj")
+    trimesh.creation.icosphere(subdivisions=2).export(inputs / "ball.obj")
+    published = "from bpy_lib import *\n\n# part_1: a\nf(location=[1.5, -2, 0.25])\n\n# part_2: b\ng(2)\n"
+    (inputs / "slab.py").write_text(published)  # a program published for slab.obj
+    out = tmp_path / "report"
+    assert main(["eval", "meshes", str(inputs), "--method", "box", "--cd-points", "20000", "-o", str(out)]) == 0
+    rows = {r["id"]: r for r in read_results(out)}
+    slab, ball = rows["slab.obj"], rows["ball.obj"]
+    for row in (slab, ball):
+        assert 0 <= row["precision"] <= 1 and 0 <= row["recall"] <= 1 and 0 < row["fscore"] <= 1
+        assert 0 < row["normal_consistency"] <= 1
+    assert slab["fscore"] > 0.9 > ball["fscore"]  # the box baseline fits the slab, not the ball
+    stats = program_stats((out / slab["program"]).read_text())
+    assert (slab["literals"], slab["characters"], slab["calls"]) == (stats.literals, stats.characters, stats.calls)
+    assert slab["literals_ratio"] == pytest.approx(stats.literals / 4)  # 1.5, -2, 0.25 and 2
+    assert slab["parts_ratio"] == pytest.approx(stats.parts / 2)
+    assert slab["calls_ratio"] == pytest.approx(stats.calls / 2)
+    assert ball["literals"] > 0 and ball["literals_ratio"] is None
+    report = (out / "report.md").read_text()
+    assert "| file | IoU % | F-score@1% % | normal cons. |" in report
+    assert f"| {100 * slab['fscore']:.2f} |" in report and f"| {slab['literals_ratio']:.2f} |" in report
+    worst_by_f = report.split("## The 8 worst samples by F-score at 1 %")[1].split("##")[0]
+    assert worst_by_f.index("ball.obj") < worst_by_f.index("slab.obj")
+    assert (out / "gallery_worst_fscore.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_worst_ranks_failures_first_then_by_the_chosen_figure():
+    from inference.evaluate.summary import worst
+
+    rows = [{"id": "a", "ok": True, "iou": 0.9, "fscore": 0.2, "cd": 1e-3},
+            {"id": "b", "ok": True, "iou": 0.5, "fscore": 0.8, "cd": 1e-3},
+            {"id": "c", "ok": False, "iou": 0.0, "fscore": 0.0, "cd": None}]
+    assert [r["id"] for r in worst(rows)] == ["c", "b", "a"]
+    assert [r["id"] for r in worst(rows, by="fscore")] == ["c", "a", "b"]
+    with pytest.raises(ValueError, match="'by' must be one of"):
+        worst(rows, by="cd")
+
+
+# ------------------------------------------------------------------------------------------------- --ray
+
+def test_eval_ray_without_ray_says_how_to_install(monkeypatch, tmp_path, capsys):
+    monkeypatch.setitem(sys.modules, "ray", None)  # makes ``import ray`` fail as if it were not installed
+    trimesh.creation.box().export(tmp_path / "box.obj")
+    code = main(["eval", "meshes", str(tmp_path / "box.obj"), "--method", "box", "--ray", "local",
+                 "-o", str(tmp_path / "r")])
+    assert code == 2 and "needs the optional 'ray' package" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_eval_on_a_local_ray_instance_matches_the_local_loop(tmp_path):
+    pytest.importorskip("ray", reason="the optional 'ray' extra is not installed")
+    inputs = tmp_path / "in"
+    inputs.mkdir()
+    trimesh.creation.box(extents=(2.0, 1.0, 0.5)).export(inputs / "slab.obj")
+    trimesh.creation.cylinder(radius=0.5, height=2.0).export(inputs / "rod.obj")
+    common = ["eval", "meshes", str(inputs), "--method", "box", "--cd-points", "5000"]
+    assert main([*common, "-o", str(tmp_path / "local")]) == 0
+    assert main([*common, "--ray", "local", "--workers", "2", "-o", str(tmp_path / "ray")]) == 0
+    local = {r["id"]: r for r in read_results(tmp_path / "local")}
+    on_ray = {r["id"]: r for r in read_results(tmp_path / "ray")}
+    assert set(on_ray) == {"slab.obj", "rod.obj"}
+    for key, row in on_ray.items():
+        assert row["ok"] and (tmp_path / "ray" / row["program"]).read_text() == \
+            (tmp_path / "local" / local[key]["program"]).read_text()
+        for figure in ("iou", "cd", "fscore", "normal_consistency", "literals"):
+            assert row[figure] == local[key][figure]
+    assert (tmp_path / "ray" / "previews" / "slab.obj.npz").exists()
+    assert "--ray local" in json.loads((tmp_path / "ray" / "run.json").read_text())["command"]

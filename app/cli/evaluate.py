@@ -52,6 +52,9 @@ def _common(p: argparse.ArgumentParser, level: str, limit_help: str) -> None:
                    help="points per surface for the Chamfer distance (default: 100000, the paper's)")
     p.add_argument("--voxels", type=positive_int, default=32, metavar="R", help="voxel grid for IoU (default: 32)")
     p.add_argument("-o", "--output", type=Path, required=True, metavar="REPORT_DIR", help="report folder")
+    p.add_argument("--ray", metavar="ADDRESS", default=None,
+                   help="run the samples on a Ray cluster, --workers actors ('local' starts one here); needs the "
+                        "'ray' extra")
     p.add_argument("--timeout", type=positive_float, default=60.0, metavar="S",
                    help="time limit for each program's execution, seconds (default: 60); programs always run "
                         "in the sandbox")
@@ -63,6 +66,7 @@ def handle(args: argparse.Namespace) -> int:
     from inference.evaluate.results import read_results, start_run
     from inference.evaluate.samples import SampleError, dataset_ids, dataset_samples, mesh_files, mesh_samples
     from inference.evaluate.summary import running_text, summarise
+    from inference.ray_cluster import RayError
 
     level = args.level
     config = {"level": level, "method": args.method, "data": str(args.data) if level != "meshes" else None,
@@ -94,18 +98,27 @@ def handle(args: argparse.Namespace) -> int:
             bar.set_postfix_str(running_text(summarise(rows)))
 
         try:
-            evaluate(samples, method, args.output, workers=args.workers, timeout=args.timeout,
-                     cd_points=args.cd_points, voxels=args.voxels, on_result=progress)
+            if args.ray:
+                from inference.evaluate.on_ray import evaluate_on_ray
+
+                evaluate_on_ray(samples, args.ray, args.workers, args.output, args.method, level, args.budget,
+                                args.seed, getattr(args, "up", "y"), args.timeout, args.cd_points, args.voxels,
+                                on_result=progress)
+            else:
+                evaluate(samples, method, args.output, workers=args.workers, timeout=args.timeout,
+                         cd_points=args.cd_points, voxels=args.voxels, on_result=progress)
         finally:
             bar.close()
             pools.close()
         report = write_report(args.output)
     except (EvaluationError, SampleError) as exc:
         raise InputError(str(exc)) from None
+    except RayError as exc:
+        raise InputError(f"eval: {exc}") from None
     total = summarise(rows)
     cd = "-" if total.cd is None else f"{total.cd:.3e}"
-    print(f"{report}: {total.samples} samples, IoU {100 * total.iou:.2f} %, CD {cd}, "
-          f"{total.failures} failures, median {total.seconds_median or 0:.2f} s per sample")
+    print(f"{report}: {total.samples} samples, IoU {100 * total.iou:.2f} %, F-score {100 * total.fscore:.2f} %, "
+          f"CD {cd}, {total.failures} failures, median {total.seconds_median or 0:.2f} s per sample")
     return 0
 
 
@@ -121,5 +134,5 @@ def _command(args: argparse.Namespace) -> str:
         words += ["--limit", str(args.limit)]
     if args.cd_points != 100_000 or args.voxels != 32:
         words += ["--cd-points", str(args.cd_points), "--voxels", str(args.voxels)]
-    words += ["--workers", str(args.workers), "-o", str(args.output)]
+    words += ["--workers", str(args.workers)] + (["--ray", args.ray] if args.ray else []) + ["-o", str(args.output)]
     return " ".join(shlex.quote(w) for w in words)

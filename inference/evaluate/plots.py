@@ -73,12 +73,13 @@ def _save(plt, fig, path: Path, dpi: int = 100) -> Path:
     return path
 
 
-def plot_gallery(path: Path, rows: list[dict], previews: Path, key: str, n: int = 8) -> Path:
-    """The ``n`` worst samples, each as two 3D scatter panels: input points | reconstruction."""
+def plot_gallery(path: Path, rows: list[dict], previews: Path, key: str, n: int = 8, by: str = "iou") -> Path:
+    """The ``n`` worst samples by ``by`` (see :func:`worst`), each as two 3D scatter panels: input points |
+    reconstruction."""
     from inference.evaluate.samples import file_name
 
     plt = _pyplot()
-    chosen = worst(rows, n)
+    chosen = worst(rows, n, by=by)
     nrows = max(1, -(-len(chosen) // GALLERY_COLUMNS))
     fig = plt.figure(figsize=(4.2 * 2 * GALLERY_COLUMNS, 3.6 * nrows))
     for i, row in enumerate(chosen):
@@ -102,7 +103,8 @@ def plot_gallery(path: Path, rows: list[dict], previews: Path, key: str, n: int 
             if j == 0:
                 ax.set_title(f"{row['id']} ({row[key]})", fontsize=8)
             else:
-                figure = (f"IoU {100 * (row.get('iou') or 0):.1f} %, CD {row['cd']:.2e}" if row.get("ok")
+                figure = (f"IoU {100 * (row.get('iou') or 0):.1f} %, F {100 * (row.get('fscore') or 0):.1f} %, "
+                          f"CD {row['cd']:.2e}" if row.get("ok")
                           else "failed: " + (row.get("error") or "")[:60])
                 ax.set_title(figure, fontsize=8)
     return _save(plt, fig, path, dpi=90)

@@ -1,6 +1,7 @@
 """``report.md`` of a report folder: the paper's Table 4 layout for parts, Table 1 layout for objects, a
-per-file table for meshes, time per sample, failures with their error, the worst samples and the plots;
-published figures in a table of their own."""
+per-file table for meshes (each with F-score, normal consistency and program size), time per sample, failures
+with their error, the worst samples by IoU and by F-score and the plots; published figures in a table of their
+own."""
 
 from __future__ import annotations
 
@@ -10,16 +11,22 @@ from inference.evaluate import plots
 from inference.evaluate.published import FAMILY_TITLES, NOT_AVAILABLE, OBJECTS, PARTS, Published
 from inference.evaluate.results import read_results, read_run
 from inference.evaluate.runner import PREVIEWS
-from inference.evaluate.summary import Summary, by_group, group_key, summarise, worst
+from inference.evaluate.summary import RANKINGS, Summary, by_group, group_key, summarise, worst
 
 REPORT = "report.md"
+GALLERIES = {"iou": "gallery_worst.png", "fscore": "gallery_worst_fscore.png"}
+RANKED = {"iou": "IoU", "fscore": "F-score at 1 %"}
 PROTOCOL = ("Voxel IoU at 32³ on one grid over both shapes (solid occupancy, the surface's voxels plus "
             "those whose centre is inside, when both are closed meshes, surface occupancy otherwise; the "
             "mode of each sample is in results.jsonl). L2 Chamfer distance: "
             "{points:,} area-uniform points on each surface, both shapes scaled by the ground truth's bounding box "
             "into [-1,1]³, mean squared nearest-neighbour distance both ways, summed. A program that does not "
             "execute scores IoU 0 and is a failure. IoU means count failures as 0; CD means are over executed "
-            "programs. All = mean over samples.")
+            "programs. F-score at 1 % of the longest side (τ = 0.02 in [-1,1]³) on the same points: precision = "
+            "share of the program's surface within τ of the ground truth, recall = the other way; failures count 0. "
+            "Normal consistency: mean |cos| between nearest-neighbour normals, both ways. Program size: numeric "
+            "literals, characters, parts and calls (medians), and the literals' ratio to the reference program where "
+            "one exists (a dataset sample's ground truth, a published program beside a mesh). All = mean over samples.")
 
 
 def write_report(out_dir: str | Path) -> Path:
@@ -47,11 +54,12 @@ def write_report(out_dir: str | Path) -> Path:
         lines += _published(PARTS if level == "parts" else OBJECTS, list(groups), level)
     lines += _timing(groups, total, key)
     lines += _failures(rows, key)
-    lines += _worst(rows, key)
+    lines += _worst(rows, key, "iou") + _worst(rows, key, "fscore")
     plots.plot_groups(out / "by_group.png", groups, key)
     plots.plot_cd_histogram(out / "cd_histogram.png", rows)
     plots.plot_time(out / "time_per_sample.png", rows)
-    plots.plot_gallery(out / "gallery_worst.png", rows, out / PREVIEWS, key)
+    for by in RANKINGS:
+        plots.plot_gallery(out / GALLERIES[by], rows, out / PREVIEWS, key, by=by)
     lines += ["## Plots", "", f"![IoU and CD per {key}](by_group.png)", "", "![CD histogram](cd_histogram.png)", "",
               "![time per sample](time_per_sample.png)", ""]
     path = out / REPORT
@@ -81,6 +89,14 @@ def _cd(value: float | None) -> str:
     return "-" if value is None else f"{100 * value:.3g}"
 
 
+def _ratio(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}"
+
+
+def _count(value: float | None) -> str:
+    return "-" if value is None else f"{value:g}"
+
+
 def _seconds(value: float | None) -> str:
     return "-" if value is None else f"{value:.2f}"
 
@@ -102,6 +118,11 @@ def _metric_table(groups: dict[str, Summary], total: Summary, level: str) -> lis
     head = "| | " + " | ".join(_title(g, level) for g in names) + " | All |"
     rule = "|---" * (len(names) + 2) + "|"
     cells = [("IoU % ↑", lambda s: _pct(s.iou)), ("CD ×10⁻² ↓", lambda s: _cd(s.cd)),
+             ("F-score@1% % ↑", lambda s: _pct(s.fscore)),
+             ("normal consistency ↑", lambda s: _ratio(s.normal_consistency)),
+             ("literals (median)", lambda s: _count(s.literals_median)),
+             ("characters (median)", lambda s: _count(s.characters_median)),
+             ("literals ÷ reference (median)", lambda s: _ratio(s.literals_ratio_median)),
              ("samples", lambda s: str(s.samples)), ("failures", lambda s: str(s.failures)),
              ("occupancy (solid/surface)", lambda s: f"{s.modes.get('solid', 0)}/{s.modes.get('surface', 0)}")]
     body = [f"| {label} | " + " | ".join(cell(groups[g]) for g in names) + f" | {cell(total)} |"
@@ -131,12 +152,18 @@ def _published(references: tuple[Published, ...], names: list[str], level: str) 
 
 def _file_table(rows: list[dict], total: Summary) -> list[str]:
     lines = ["## Meshes: each file against its own surface (or its own points)", "",
-             "| file | IoU % | CD ×10⁻² | parts | seconds | occupancy | ok |", "|---|---|---|---|---|---|---|"]
+             "| file | IoU % | F-score@1% % | normal cons. | CD ×10⁻² | parts | literals | characters | calls "
+             "| literals ÷ ref. | seconds | occupancy | ok |", "|---" * 13 + "|"]
     for r in rows:
-        lines.append(f"| {r['file']} | {_pct(r.get('iou') or 0.0)} | {_cd(r.get('cd'))} | {r.get('parts', 0)} | "
-                     f"{_seconds(r.get('seconds'))} | {r.get('iou_mode') or '-'} | {'yes' if r.get('ok') else 'no'} |")
-    lines.append(f"| **All** | {_pct(total.iou)} | {_cd(total.cd)} | | {_seconds(total.seconds_median)} (median) "
-                 f"| | {total.samples - total.failures}/{total.samples} |")
+        lines.append(f"| {r['file']} | {_pct(r.get('iou') or 0.0)} | {_pct(r.get('fscore') or 0.0)} | "
+                     f"{_ratio(r.get('normal_consistency'))} | {_cd(r.get('cd'))} | {r.get('parts', 0)} | "
+                     f"{_count(r.get('literals'))} | {_count(r.get('characters'))} | {_count(r.get('calls'))} | "
+                     f"{_ratio(r.get('literals_ratio'))} | {_seconds(r.get('seconds'))} | {r.get('iou_mode') or '-'} "
+                     f"| {'yes' if r.get('ok') else 'no'} |")
+    lines.append(f"| **All** | {_pct(total.iou)} | {_pct(total.fscore)} | {_ratio(total.normal_consistency)} | "
+                 f"{_cd(total.cd)} | | {_count(total.literals_median)} (median) | "
+                 f"{_count(total.characters_median)} (median) | | {_ratio(total.literals_ratio_median)} (median) | "
+                 f"{_seconds(total.seconds_median)} (median) | | {total.samples - total.failures}/{total.samples} |")
     return lines + [""]
 
 
@@ -162,12 +189,12 @@ def _failures(rows: list[dict], key: str) -> list[str]:
     return lines + [""]
 
 
-def _worst(rows: list[dict], key: str) -> list[str]:
-    lines = ["## The 8 worst samples", "", f"| rank | id | {key} | IoU % | CD ×10⁻² | program |",
-             "|---|---|---|---|---|---|"]
-    for rank, r in enumerate(worst(rows), 1):
+def _worst(rows: list[dict], key: str, by: str) -> list[str]:
+    lines = [f"## The 8 worst samples by {RANKED[by]}", "",
+             f"| rank | id | {key} | IoU % | F-score@1% % | CD ×10⁻² | literals | program |", "|---" * 8 + "|"]
+    for rank, r in enumerate(worst(rows, by=by), 1):
         program = f"[{r['program']}]({r['program']})" if r.get("program") else "-"
-        lines.append(f"| {rank} | {r['id']} | {r[key]} | {_pct(r.get('iou') or 0.0)} | {_cd(r.get('cd'))} "
-                     f"| {program} |")
+        lines.append(f"| {rank} | {r['id']} | {r[key]} | {_pct(r.get('iou') or 0.0)} | {_pct(r.get('fscore') or 0.0)} "
+                     f"| {_cd(r.get('cd'))} | {_count(r.get('literals'))} | {program} |")
     return lines + ["", "Input points (blue) beside points on the reconstruction (orange):", "",
-                    "![the worst samples](gallery_worst.png)", ""]
+                    f"![the worst samples by {RANKED[by]}]({GALLERIES[by]})", ""]

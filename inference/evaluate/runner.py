@@ -9,6 +9,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -19,13 +20,17 @@ from inference.evaluate.protocol import CD_POINTS, VOXELS, score, surface_points
 from inference.evaluate.results import append_result
 from inference.evaluate.samples import Sample, file_name
 from shape_api.executor.result import merge_parts
+from shape_api.program import ProgramStats, program_stats
+
+SIZE_FIGURES = tuple(f.name for f in fields(ProgramStats))
 
 PROGRAMS = "programs"
 PREVIEWS = "previews"
 PREVIEW_POINTS = 2048
 
 
-def _executor(timeout: float):
+def sample_executor(timeout: float):
+    """The executor that runs and scores the programs of one evaluation thread (untrusted: the sandbox)."""
     from shape_api.executor import Executor
 
     return Executor(timeout=timeout, trusted=False, incremental=False)
@@ -37,7 +42,7 @@ def evaluate(samples: Iterable[Sample], method: Method, out_dir: str | Path, wor
     """Evaluate every sample into ``out_dir`` (records appended to results.jsonl as they finish, in
     completion order); ``on_result(record)`` after each. Returns the number of samples evaluated."""
     out = Path(out_dir)
-    executors = PerThread(lambda: _executor(timeout))  # one executor per worker thread
+    executors = PerThread(lambda: sample_executor(timeout))  # one executor per worker thread
     done = 0
     try:
         with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="evaluate") as threads:
@@ -68,10 +73,15 @@ def _completed(threads: ThreadPoolExecutor, samples: Iterable[Sample], window: i
 
 def run_sample(sample: Sample, method: Method, executor, out: Path, cd_points: int = CD_POINTS,
                voxels: int = VOXELS) -> dict:
-    """One sample's record: ``id``, its family/category/file, ``iou``, ``cd``, ``seconds`` (reconstruction
-    plus one execution of the program), ``parts``, ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
-    ``error``. Failures have ``ok`` false, IoU 0 and CD null. Also writes the program and a gallery preview."""
-    row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "seconds": None, "parts": 0,
+    """One sample's record: ``id``, its family/category/file, ``iou``, ``cd``, ``fscore`` (at TAU) with its
+    ``precision`` and ``recall``, ``normal_consistency``, ``seconds`` (reconstruction plus one execution of the
+    program), ``parts``, the program's ``literals``, ``characters`` and ``calls`` with their ``*_ratio`` to the
+    sample's reference program (null without one), ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
+    ``error``. Failures have ``ok`` false, IoU and F-score 0 and CD null. Also writes the program and a
+    gallery preview."""
+    row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "fscore": 0.0,
+           "precision": 0.0, "recall": 0.0, "normal_consistency": None, "seconds": None, "parts": 0,
+           "literals": None, "characters": None, "calls": None, **{f"{k}_ratio": None for k in SIZE_FIGURES},
            "ok": False, "program": None, "iou_mode": None, "error": None}
     for folder in (PROGRAMS, PREVIEWS):
         (out / folder).mkdir(parents=True, exist_ok=True)
@@ -91,7 +101,7 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
         return None
     relative = f"{PROGRAMS}/{file_name(sample.id)}.py"
     (out / relative).write_text(program.code, encoding="utf-8")
-    row.update(program=relative, parts=program.parts)
+    row.update(program=relative, parts=program.parts, **_sizes(program.code, sample.reference_program))
     result = executor.run(program.code)
     row["seconds"] = time.perf_counter() - start
     if not result.ok:
@@ -106,8 +116,26 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
     except (ValueError, RuntimeError) as exc:
         row["error"] = f"scoring failed: {exc}"
         return None
-    row.update(iou=measured.iou, cd=measured.cd, iou_mode=measured.iou_mode, ok=True)
+    row.update(iou=measured.iou, cd=measured.cd, iou_mode=measured.iou_mode, fscore=measured.fscore,
+               precision=measured.precision, recall=measured.recall,
+               normal_consistency=measured.normal_consistency, ok=True)
     return prediction
+
+
+def _sizes(code: str, reference: str | None) -> dict:
+    """The program's literals, characters and calls, and each size figure's ratio to ``reference``'s."""
+    try:
+        stats = program_stats(code)
+    except (SyntaxError, ValueError):
+        return {}  # the executor reports why it does not parse
+    out = {"literals": stats.literals, "characters": stats.characters, "calls": stats.calls}
+    if reference is not None:
+        try:
+            ratios = stats.ratios(program_stats(reference))
+        except (SyntaxError, ValueError):
+            return out
+        out.update({f"{k}_ratio": v for k, v in ratios.items()})
+    return out
 
 
 def _reference(sample: Sample, executor) -> tuple[np.ndarray, np.ndarray | None]:

@@ -32,7 +32,8 @@ class SampleError(ValueError):
 @dataclass
 class Sample:
     """One input cloud and its ground truth: ``reference_code`` (a program to execute) or ``reference``
-    (vertices, faces), faces None for a point-cloud ground truth."""
+    (vertices, faces), faces None for a point-cloud ground truth. ``published_code`` is a program written for
+    a mesh file (``table.py`` beside ``table.glb``), compared with the reconstruction's size only."""
 
     id: str
     group_key: str  # 'family', 'category' or 'file'
@@ -41,6 +42,12 @@ class Sample:
     normals: np.ndarray | None
     reference_code: str | None = None
     reference: tuple[np.ndarray, np.ndarray | None] | None = None
+    published_code: str | None = None
+
+    @property
+    def reference_program(self) -> str | None:
+        """The program the reconstruction's size is compared with, None without one."""
+        return self.reference_code if self.reference_code is not None else self.published_code
 
 
 def _table(folder: str | Path, level: str, columns: list[str]):
@@ -128,7 +135,8 @@ def mesh_files(inputs: Sequence[str | Path]) -> list[tuple[str, Path]]:
 def mesh_samples(inputs: Sequence[str | Path], limit: int | None = None, n_points: int = INPUT_POINTS,
                  seed: int = 0, skip: frozenset[str] = frozenset()) -> Iterator[Sample]:
     """Meshes sampled to ``n_points`` (with face normals) and compared with their own surface; point files
-    subsampled to ``n_points`` and compared with all their points."""
+    subsampled to ``n_points`` and compared with all their points. A mesh's published program is the ``.py``
+    file of the same stem beside it, when there is one."""
     for sample_id, path in mesh_files(inputs)[:limit]:
         if sample_id in skip:
             continue
@@ -136,12 +144,18 @@ def mesh_samples(inputs: Sequence[str | Path], limit: int | None = None, n_point
             if is_mesh_file(path):
                 vertices, faces = load_mesh(path)
                 points, normals = sample_surface(vertices, faces, n_points, seed=seed)
-                yield Sample(sample_id, "file", sample_id, points, normals, reference=(vertices, faces))
+                yield Sample(sample_id, "file", sample_id, points, normals, reference=(vertices, faces),
+                             published_code=_published_program(path))
                 continue
             cloud, every = load_points(path, n_points, seed=seed), read_cloud(path)
         except (PointCloudError, OSError, ValueError) as exc:
             raise SampleError(str(exc) if str(path) in str(exc) else f"{path}: {exc}") from None
         yield Sample(sample_id, "file", sample_id, cloud.points, cloud.normals, reference=(every.points, None))
+
+
+def _published_program(mesh: Path) -> str | None:
+    program = mesh.with_suffix(".py")
+    return program.read_text(encoding="utf-8") if program.is_file() else None
 
 
 def file_name(sample_id: str) -> str:

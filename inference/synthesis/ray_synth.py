@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from inference.ray_cluster import RayError, connect, disconnect
 from inference.synthesis.dataset import DatasetError
 from inference.synthesis.pipeline import executor_runner, synthesize
 
@@ -34,19 +35,10 @@ class RaySynth:
 
     def __init__(self, address: str, workers: int, **executor_kwargs: object) -> None:
         try:
-            import ray
-        except ImportError:
-            raise DatasetError("dataset: --ray needs the optional 'ray' package "
-                               "(pip install 'meshcoder-studio[ray]')") from None
-        self.ray = ray
-        self._started = not ray.is_initialized()
-        if self._started:
-            try:
-                ray.init(address=address, include_dashboard=False, logging_level="WARNING",
-                         **({"num_cpus": workers} if address == "local" else {}))
-            except (ConnectionError, ValueError, RuntimeError) as exc:
-                raise DatasetError(f"dataset: cannot reach the Ray cluster at {address!r}: {exc}") from exc
-        actor = ray.remote(num_cpus=1)(SynthesisWorker)
+            self.ray, self._started = connect(address, workers)
+        except RayError as exc:
+            raise DatasetError(f"dataset: {exc}") from exc
+        actor = self.ray.remote(num_cpus=1)(SynthesisWorker)
         self.actors = [actor.remote(**executor_kwargs) for _ in range(workers)]
 
     def __call__(self, kind: str, jobs: Sequence[tuple[str, int]], n_points: int) -> list:
@@ -63,6 +55,5 @@ class RaySynth:
         for a in self.actors:
             self.ray.get(a.close.remote())
         self.actors = []
-        if self._started:
-            self.ray.shutdown()
+        disconnect(self.ray, self._started)
 
