@@ -102,11 +102,11 @@ def _check(entry: Entry, where: str) -> None:
     for name, allowed in (("source", SOURCES), ("split", SPLITS), ("up", UP_AXES)):
         if getattr(entry, name) not in allowed:
             raise DevsetError(f"{where}: {name} {getattr(entry, name)!r} is not one of {', '.join(allowed)}")
+    if (entry.copy_of is None) != (entry.rotation is None):
+        raise DevsetError(f"{where}: a copy names both copy_of and rotation, an original neither")
     expected = split_of(entry.copy_of or entry.name)
     if entry.split != expected:
         raise DevsetError(f"{where}: split {entry.split!r} breaks the hash rule (expected {expected!r})")
-    if (entry.copy_of is None) != (entry.rotation is None):
-        raise DevsetError(f"{where}: a copy names both copy_of and rotation, an original neither")
 
 
 def mesh_path(folder: str | Path, entry: Entry, shared: str | Path | None) -> Path:
