@@ -38,12 +38,13 @@ def disconnect(ray: Any, started: bool) -> None:
 
 
 class ActorPool:
-    """``workers`` Ray actors of class ``body`` (built with ``init``), each taking one item at a time.
+    """``workers`` Ray actors of class ``body`` (built with keyword arguments ``init``), each taking one item at a
+    time.
 
     ``body`` has a ``run(item)`` method and a ``close()`` method; :meth:`close` calls it on every actor.
     """
 
-    def __init__(self, address: str, workers: int, body: type, **init: Any) -> None:
+    def __init__(self, address: str, workers: int, body: type, init: dict[str, Any]) -> None:
         self.ray, self._started = connect(address, workers)
         actor = self.ray.remote(num_cpus=1)(body)
         self.actors = [actor.remote(**init) for _ in range(workers)]

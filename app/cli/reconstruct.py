@@ -38,7 +38,9 @@ def register(subparsers) -> None:
                         help="write the program in the working frame (Y up, centred, longest side 1)")
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
     parser.add_argument("--workers", type=positive_int, default=2, metavar="K",
-                        help="Blender worker processes (default: 2)")
+                        help="Blender worker processes (default: 2); with --ray, Ray actors")
+    parser.add_argument("--ray", metavar="ADDRESS", default=None,
+                        help="reconstruct the inputs on a Ray cluster ('local' starts one here); needs the 'ray' extra")
     parser.set_defaults(handler=handle, command="reconstruct")
 
 
@@ -72,23 +74,32 @@ def handle(args: argparse.Namespace) -> int:
         raise InputError(f"{args.glb}: --glb needs a .glb file name")
     budget = args.budget if args.budget is not None else (2.0 if args.single_part else 20.0)
     summaries = []
-    pool = make_pool(args.workers, wait=False)  # Blender boots while the first input is read
+    if args.ray and args.glb is not None:
+        raise InputError("--glb takes one input, reconstructed here: leave out --ray")
+    options = {"up": args.up, "budget_s": budget, "method": args.method, "single_part": args.single_part,
+               "normalized": args.normalized}
+    if args.ray:
+        from app.cli.reconstruct_ray import reconstruct_on_ray
+
+        on_ray = iter(reconstruct_on_ray(args.inputs, args.ray, args.workers, args.seed, **options))
+    pool = None if args.ray else make_pool(args.workers, wait=False)  # Blender boots while the first input is read
     try:
         for path, target in zip(args.inputs, targets, strict=True):
-            try:
-                loaded = load_input(path, seed=args.seed)
-            except (PointCloudError, ValueError) as exc:
-                raise InputError(str(exc)) from None
-            with tqdm(total=100, desc=path.name, file=sys.stderr, disable=None, leave=False,
-                      bar_format="{desc}: {percentage:3.0f}% {elapsed} {postfix}") as bar:
-                progress = _progress_bar(bar)
+            if args.ray:
+                result = next(on_ray)
+            else:
                 try:
-                    result = reconstruct(loaded.points, loaded.normals, up=args.up, budget_s=budget,
-                                         method=args.method, single_part=args.single_part,
-                                         normalized=args.normalized, seed=args.seed, progress=progress,
-                                         pool=pool, part_ids=loaded.part_ids)
-                except ReconstructionError as exc:
-                    raise InputError(f"{path}: {exc}") from None
+                    loaded = load_input(path, seed=args.seed)
+                except (PointCloudError, ValueError) as exc:
+                    raise InputError(str(exc)) from None
+                with tqdm(total=100, desc=path.name, file=sys.stderr, disable=None, leave=False,
+                          bar_format="{desc}: {percentage:3.0f}% {elapsed} {postfix}") as bar:
+                    try:
+                        result = reconstruct(loaded.points, loaded.normals, seed=args.seed,
+                                             progress=_progress_bar(bar), pool=pool, part_ids=loaded.part_ids,
+                                             **options)
+                    except ReconstructionError as exc:
+                        raise InputError(f"{path}: {exc}") from None
             _write(result.code, target)
             if args.glb is not None:
                 _write_glb(pool, result.code, args.glb)
@@ -96,7 +107,8 @@ def handle(args: argparse.Namespace) -> int:
             for warning in result.warnings:
                 print(f"meshcoder reconstruct: {path.name}: warning: {warning}", file=sys.stderr)
     finally:
-        pool.close()
+        if pool is not None:
+            pool.close()
     if args.json:
         print(json.dumps(summaries[0] if len(summaries) == 1 else summaries, indent=2))
     elif targets[0] is None:

@@ -48,8 +48,9 @@ def evaluate_on_ray(samples: Iterable[Sample], address: str, workers: int, out_d
     records are appended as they finish. Returns the number of samples evaluated. Raises RayError when Ray is
     missing or the cluster cannot be reached."""
     out = Path(out_dir)
-    pool = ActorPool(address, workers, EvaluationWorker, method=method, level=level, budget_s=budget_s, seed=seed,
-                     up=up, timeout=timeout, cd_points=cd_points, voxels=voxels)
+    pool = ActorPool(address, workers, EvaluationWorker, {
+        "method": method, "level": level, "budget_s": budget_s, "seed": seed, "up": up, "timeout": timeout,
+        "cd_points": cd_points, "voxels": voxels})
     done = 0
     try:
         for _, (row, files) in pool.run_unordered(samples):
