@@ -53,7 +53,9 @@ def sample_of(entry: Entry, data: Path, shared: Path | None, seed: int) -> Sampl
 
 
 def _fmt(value: float | None, spec: str) -> str:
-    return "-" if value is None else format(value, spec)
+    """``value`` formatted by ``spec``, or a dash as wide as the spec's width."""
+    width = int(spec.split(".")[0].rstrip("de") or 0)
+    return "-".rjust(width) if value is None else format(value, spec)
 
 
 def print_table(rows: list[dict], entries: dict[str, Entry]) -> None:
