@@ -47,7 +47,9 @@ def register(subparsers) -> None:
                         help="write the program in the working frame (Y up, centred, longest side 1)")
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
     parser.add_argument("--workers", type=positive_int, default=2, metavar="K",
-                        help="Blender worker processes, at most one per CPU core (default: 2)")
+                        help="Blender worker processes, at most one per CPU core (default: 2); with --ray, Ray actors")
+    parser.add_argument("--ray", metavar="ADDRESS", default=None,
+                        help="reconstruct the inputs on a Ray cluster ('local' starts one here); needs the 'ray' extra")
     parser.set_defaults(handler=handle, command="reconstruct")
 
 
@@ -80,30 +82,40 @@ def handle(args: argparse.Namespace) -> int:
     targets = _targets(args)
     glb = output_file(args.glb, (".glb",), "--glb") if args.glb is not None else None
     budget = args.budget if args.budget is not None else (2.0 if args.single_part else 20.0)
+    if args.ray and glb is not None:
+        raise InputError("--glb takes one input, reconstructed here: leave out --ray")
+    options = {"up": args.up, "budget_s": budget, "method": args.method, "single_part": args.single_part,
+               "normalized": args.normalized}
     results = []
-    pool = make_pool(worker_count(args), wait=False)  # Blender boots while the first input is read
+    if args.ray:
+        from app.cli.reconstruct_ray import reconstruct_on_ray
+
+        on_ray = iter(reconstruct_on_ray(args.inputs, args.ray, args.workers, args.seed, **options))
+    pool = None if args.ray else make_pool(worker_count(args), wait=False)  # boots while the first input is read
     try:
         for path in args.inputs:
-            try:
-                loaded = load_input(path, seed=args.seed)
-            except (PointCloudError, ValueError) as exc:
-                raise InputError(str(exc)) from None
-            with tqdm(total=100, desc=path.name, file=sys.stderr, disable=None, leave=False,
-                      bar_format="{desc}: {percentage:3.0f}% {elapsed} {postfix}") as bar:
-                progress = _progress_bar(bar)
+            if args.ray:
+                result = next(on_ray)
+            else:
                 try:
-                    result = reconstruct(loaded.points, loaded.normals, up=args.up, budget_s=budget,
-                                         method=args.method, single_part=args.single_part,
-                                         normalized=args.normalized, seed=args.seed, progress=progress,
-                                         pool=pool, part_ids=loaded.part_ids)
-                except ReconstructionError as exc:
-                    raise InputError(f"{path}: {exc}") from None
+                    loaded = load_input(path, seed=args.seed)
+                except (PointCloudError, ValueError) as exc:
+                    raise InputError(str(exc)) from None
+                with tqdm(total=100, desc=path.name, file=sys.stderr, disable=None, leave=False,
+                          bar_format="{desc}: {percentage:3.0f}% {elapsed} {postfix}") as bar:
+                    try:
+                        result = reconstruct(loaded.points, loaded.normals, seed=args.seed,
+                                             progress=_progress_bar(bar), pool=pool, part_ids=loaded.part_ids,
+                                             **options)
+                    except ReconstructionError as exc:
+                        raise InputError(f"{path}: {exc}") from None
             for warning in result.warnings:
                 print(f"meshcoder reconstruct: {path.name}: warning: {warning}", file=sys.stderr)
             _check_executed(path, result)
             results.append(result)
     finally:
-        pool.close()
+        if pool is not None:
+            pool.close()
     _write_all(results, targets, glb)
     summaries = [_summary(path, target, result)
                  for path, target, result in zip(args.inputs, targets, results, strict=True)]

@@ -25,7 +25,9 @@ class SampleError(ValueError):
 class Sample:
     """One input cloud and its ground truth: ``reference_code`` (a program to execute) or ``reference``
     (vertices, faces), faces None for a point-cloud ground truth. ``part_ids``: the input's proposed parts (a
-    mesh file's pieces, as :func:`inference.loading.load_input` reads them), or None."""
+    mesh file's pieces, as :func:`inference.loading.load_input` reads them), or None. ``published_code`` is a
+    program written for a mesh file (``table.py`` beside ``table.glb``), compared with the reconstruction's size
+    only."""
 
     id: str
     group_key: str  # 'family', 'category' or 'file'
@@ -35,6 +37,12 @@ class Sample:
     reference_code: str | None = None
     reference: tuple[np.ndarray, np.ndarray | None] | None = None
     part_ids: np.ndarray | None = None
+    published_code: str | None = None
+
+    @property
+    def reference_program(self) -> str | None:
+        """The program the reconstruction's size is compared with, None without one."""
+        return self.reference_code if self.reference_code is not None else self.published_code
 
 
 def _table(folder: str | Path, level: str, columns: list[str]):
@@ -123,17 +131,24 @@ def mesh_samples(inputs: Sequence[str | Path], limit: int | None = None, n_point
                  seed: int = 0, skip: frozenset[str] = frozenset()) -> Iterator[Sample]:
     """Each file's input as ``meshcoder reconstruct`` and the studio read it (:func:`inference.loading.load_input`:
     meshes sampled to ``n_points`` with their pieces as part ids, point files whole), compared with the mesh's
-    own surface or with all the file's points."""
+    own surface or with all the file's points. A mesh's published program is the ``.py`` file of the same stem
+    beside it, when there is one."""
     for sample_id, path in mesh_files(inputs)[:limit]:
         if sample_id in skip:
             continue
         try:
             loaded = load_input(path, n_points, seed=seed)
             reference = load_mesh(path) if is_mesh_file(path) else (loaded.points, None)
+            published = _published_program(path) if is_mesh_file(path) else None
         except (PointCloudError, OSError, ValueError) as exc:
             raise SampleError(str(exc) if str(path) in str(exc) else f"{path}: {exc}") from None
         yield Sample(sample_id, "file", sample_id, loaded.points, loaded.normals, reference=reference,
-                     part_ids=loaded.part_ids)
+                     part_ids=loaded.part_ids, published_code=published)
+
+
+def _published_program(mesh: Path) -> str | None:
+    program = mesh.with_suffix(".py")
+    return program.read_text(encoding="utf-8") if program.is_file() else None
 
 
 def file_name(sample_id: str) -> str:
