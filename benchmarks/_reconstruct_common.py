@@ -10,7 +10,7 @@ import numpy as np
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct import reconstruct
-from inference.reconstruct.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import merged_mesh
 from inference.synthesis.pipeline import synthesize
 
 CD_POINTS = 16384

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from inference.pointcloud import sample_surface
-from inference.reconstruct.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import merged_mesh
 from shape_api.program import HEADER
 
 

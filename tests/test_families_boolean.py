@@ -12,8 +12,8 @@ import pytest
 from benchmarks.proposers import best_proposal, ground_truth, score, synthesized
 from inference.reconstruct.families import boolean
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import PrimitiveFit, prepare, primitive_fits
-from inference.reconstruct.families.sdf_fit import best_fits, distance, refit, surface_samples
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit, prepare, primitive_fits
+from inference.reconstruct.geometry.sdf_fits import best_fits, distance, refit, surface_samples
 from inference.synthesis.codegen import N, PartCalls, call
 
 TURN = [0.95, 0.1, 0.2, 0.2]

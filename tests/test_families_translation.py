@@ -7,8 +7,8 @@ import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
 from inference.reconstruct.families import translation
-from inference.reconstruct.families.fitting import prepare
-from inference.reconstruct.families.skeleton import point_to_polyline, resample
+from inference.reconstruct.geometry.moment_fits import prepare
+from inference.reconstruct.geometry.skeleton import point_to_polyline, resample
 from inference.synthesis.codegen import N, PartCalls, call
 
 PATH = np.array([[-0.45, -0.3, 0.0], [-0.1, 0.05, 0.1], [0.2, 0.0, -0.15], [0.42, 0.3, 0.0]])

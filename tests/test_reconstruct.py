@@ -17,13 +17,13 @@ from executed_clouds import executed_mesh
 from inference.metrics import voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct import Candidate, ReconstructionError, fit_part, reconstruct
-from inference.reconstruct.decompose import decompose
+from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
-from inference.reconstruct.fit import NEAR_PERFECT, near_perfect, propose, solve, stages
-from inference.reconstruct.inputs import estimate_normals, prepare
+from inference.reconstruct.fit.scoring import Scorer, merged_mesh
+from inference.reconstruct.fit.search import NEAR_PERFECT, near_perfect, propose, solve, stages
+from inference.reconstruct.inputs.cloud import estimate_normals, prepare
 from inference.reconstruct.pools import make_pool
-from inference.reconstruct.scoring import Scorer, merged_mesh
 
 TWO_BOXES = """\
 create_primitive(name='base', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.15, 0.25, 0.15])

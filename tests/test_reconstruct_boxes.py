@@ -8,9 +8,9 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from inference.pointcloud import sample_surface
-from inference.reconstruct.boxes import box_labels, manhattan_frame
-from inference.reconstruct.decompose import decompose
-from inference.reconstruct.inputs import prepare
+from inference.reconstruct.decompose.boxes import box_labels, manhattan_frame
+from inference.reconstruct.decompose.chunks import decompose
+from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
 

@@ -7,10 +7,10 @@ import pytest
 from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.inputs import prepare
-from inference.reconstruct.label_groups import join_label_groups, label_groups
+from inference.reconstruct.decompose.label_groups import join_label_groups, label_groups
+from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
-from inference.reconstruct.scoring import merged_mesh
 from shape_api.program import HEADER
 
 POLE = """\

@@ -8,10 +8,10 @@ from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
 from inference.reconstruct import reconstruct
-from inference.reconstruct.inputs import prepare
+from inference.reconstruct.decompose.whole import revolved_core, whole_revolution
+from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
-from inference.reconstruct.scoring import merged_mesh
-from inference.reconstruct.whole import revolved_core, whole_revolution
 from shape_api.program import HEADER
 
 VASE = """\

@@ -9,12 +9,12 @@ import torch
 from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
-from inference.reconstruct.segment import SegmenterError, load_segmenter, segmenter
-from inference.reconstruct.segment.data import label_of, load_objects
-from inference.reconstruct.segment.instances import ClusterParams, cluster
-from inference.reconstruct.segment.network import NetConfig, SegNet
-from inference.reconstruct.segment.scores import instance_match
-from inference.reconstruct.segment.train import Encoded, RunConfig, loss_of, make_batch, train
+from inference.reconstruct.decompose.segmenter import SegmenterError, load_segmenter, segmenter
+from inference.reconstruct.decompose.segmenter.data import label_of, load_objects
+from inference.reconstruct.decompose.segmenter.instances import ClusterParams, cluster
+from inference.reconstruct.decompose.segmenter.network import NetConfig, SegNet
+from inference.reconstruct.decompose.segmenter.scores import instance_match
+from inference.reconstruct.decompose.segmenter.train import Encoded, RunConfig, loss_of, make_batch, train
 from inference.synthesis import dataset
 from inference.synthesis.pipeline import executor_runner, local_synth, synthesize
 

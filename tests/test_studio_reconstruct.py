@@ -39,7 +39,7 @@ def test_command_line_reconstruct_flag():
 
 def test_fit_as_offers_only_families_the_engine_fits():
     from app.reconstruct_panel import FAMILIES
-    from inference.reconstruct.fit import families_for
+    from inference.reconstruct.fit.search import families_for
 
     for family in FAMILIES:
         assert families_for(family), family

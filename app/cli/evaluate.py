@@ -10,7 +10,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from app.cli._common import InputError, positive_float, positive_int
-from inference.reconstruct.inputs import UP_ROTATIONS
+from inference.reconstruct.inputs.cloud import UP_ROTATIONS
 
 
 def register(subparsers) -> None:

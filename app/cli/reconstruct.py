@@ -10,7 +10,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from app.cli._common import InputError, input_file, positive_float, positive_int
-from inference.reconstruct.inputs import UP_ROTATIONS
+from inference.reconstruct.inputs.cloud import UP_ROTATIONS
 
 
 def register(subparsers) -> None:
@@ -62,7 +62,7 @@ def _targets(args: argparse.Namespace) -> list[Path | None]:
 def handle(args: argparse.Namespace) -> int:
     from inference.pointcloud import SUFFIXES, PointCloudError
     from inference.reconstruct import ReconstructionError, reconstruct
-    from inference.reconstruct.loading import load_input
+    from inference.reconstruct.inputs.files import load_input
     from inference.reconstruct.pools import make_pool
 
     targets = _targets(args)

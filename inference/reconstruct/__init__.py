@@ -1,7 +1,7 @@
 """Point cloud or mesh to an executed, part-segmented MeshCoder program, on a CPU."""
 
 from inference.reconstruct.engine import reconstruct
-from inference.reconstruct.fit import fit_part
+from inference.reconstruct.fit.search import fit_part
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 
 __all__ = ["reconstruct", "fit_part", "Reconstruction", "ReconstructedPart", "Candidate", "ReconstructionError"]

@@ -18,19 +18,19 @@ from inference.assembly import PartCode, assemble, rename_part
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
-from inference.reconstruct.decompose import decompose
+from inference.reconstruct.decompose.chunks import decompose
+from inference.reconstruct.decompose.label_groups import join_label_groups
+from inference.reconstruct.decompose.learned import learned_hint
+from inference.reconstruct.decompose.whole import whole_revolution
 from inference.reconstruct.families.primitive import fallback_box
-from inference.reconstruct.fit import check_method, solve
-from inference.reconstruct.inputs import WorkCloud, check_points, prepare
-from inference.reconstruct.label_groups import join_label_groups
-from inference.reconstruct.linked import linked_sets, median_spacing
-from inference.reconstruct.model_source import model_available
+from inference.reconstruct.fit.model_source import model_available
+from inference.reconstruct.fit.scoring import Scored, Scorer, merged_mesh
+from inference.reconstruct.fit.search import check_method, solve
+from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
+from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
-from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
-from inference.reconstruct.segmentation import learned_hint
-from inference.reconstruct.whole import whole_revolution
 from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 

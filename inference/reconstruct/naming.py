@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from inference.reconstruct.shapes import pca_axes
+from inference.reconstruct.geometry.closed_form import pca_axes
 
 FAMILY_WORDS = {"sphere": "ball", "cone": "cone", "torus": "ring", "revolution": "body", "translation": "tube",
                 "bridge_loop": "shell", "array": "array", "boolean": "block", "fill_grid": "panel"}

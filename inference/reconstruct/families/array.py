@@ -8,9 +8,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import guarded, primitive_fits, principal_axes, vec
-from inference.reconstruct.families.sdf_fit import distance
-from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.geometry.moment_fits import guarded, primitive_fits, principal_axes, vec
+from inference.reconstruct.geometry.neighbourhoods import linked_sets
+from inference.reconstruct.geometry.sdf_fits import distance
 
 FAMILY = "array"
 MAX_POINTS = 16384  # all of a part: subsampled, the gaps between close pieces close up

@@ -13,9 +13,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import PrimitiveFit, guarded
-from inference.reconstruct.families.sdf_fit import KINDS, TOL, best_fits, distance, surface_samples, unit_sdf
-from inference.reconstruct.linked import linked_sets
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit, guarded
+from inference.reconstruct.geometry.neighbourhoods import linked_sets
+from inference.reconstruct.geometry.sdf_fits import KINDS, TOL, best_fits, distance, surface_samples, unit_sdf
 
 FAMILY = "boolean"
 MAX_POINTS = 3000

@@ -11,8 +11,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import guarded, vec
-from inference.reconstruct.families.skeleton import sector_edges
 from inference.reconstruct.families.translation import (
     Skeleton,
     cap_options,
@@ -21,6 +19,8 @@ from inference.reconstruct.families.translation import (
     section_points,
     skeletons,
 )
+from inference.reconstruct.geometry.moment_fits import guarded, vec
+from inference.reconstruct.geometry.skeleton import sector_edges
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each

@@ -13,9 +13,9 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import guarded, num, principal_axes, vec
-from inference.reconstruct.families.skeleton import greedy_knots
-from inference.reconstruct.linked import median_spacing
+from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, vec
+from inference.reconstruct.geometry.neighbourhoods import median_spacing
+from inference.reconstruct.geometry.skeleton import greedy_knots
 
 FAMILY = "fill_grid"
 MAX_POINTS = 3000

@@ -7,7 +7,7 @@ from scipy.spatial import cKDTree
 
 from inference.oriented_box import oriented_box_code
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.shapes import (
+from inference.reconstruct.geometry.closed_form import (
     Box,
     Cylinder,
     axis_frame,

@@ -10,10 +10,10 @@ import functools
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families import bezier_profile
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import frame_with_z, guarded, num, principal_axes, quat, vec
-from inference.reconstruct.families.skeleton import greedy_knots, ordered_curve
+from inference.reconstruct.geometry import bezier_profile
+from inference.reconstruct.geometry.moment_fits import frame_with_z, guarded, num, principal_axes, quat, vec
+from inference.reconstruct.geometry.skeleton import greedy_knots, ordered_curve
 
 FAMILY = "revolution"
 MAX_POINTS = 2000

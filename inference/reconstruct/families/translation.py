@@ -14,8 +14,9 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import guarded, num, principal_axes, vec
-from inference.reconstruct.families.skeleton import (
+from inference.reconstruct.geometry.closed_form import fit_circle
+from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, vec
+from inference.reconstruct.geometry.skeleton import (
     antipodes,
     arc_length,
     contract,
@@ -26,7 +27,6 @@ from inference.reconstruct.families.skeleton import (
     sector_edges,
     smooth,
 )
-from inference.reconstruct.shapes import fit_circle
 
 FAMILY = "translation"
 MAX_POINTS = 1500

@@ -11,8 +11,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.families.fitting import guarded, num, principal_axes, quat, vec
-from inference.reconstruct.families.sdf_fit import solve_small
+from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, quat, vec
+from inference.reconstruct.geometry.sdf_fits import solve_small
 
 MAX_POINTS = 16384  # all of a part: the anchors read off a random subset vary with it
 BINS = 50

@@ -17,8 +17,8 @@ from scipy.spatial import cKDTree
 
 from inference.pointcloud import sample_surface
 from inference.reconstruct.families import revolution
-from inference.reconstruct.scoring import Scorer
-from inference.reconstruct.shapes import cylinder_axes, pca_axes
+from inference.reconstruct.fit.scoring import Scorer
+from inference.reconstruct.geometry.closed_form import cylinder_axes, pca_axes
 
 CELLS = 40  # (height, radius) cells along the object's size
 SECTORS = 12  # angular sectors a cell's points are counted in

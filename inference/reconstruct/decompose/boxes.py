@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.linked import linked_sets, median_spacing
+from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 
 FRAME_COS = 0.97  # normals within ~14 degrees count towards a frame direction
 FRAME_SHARE = 0.3  # share of the normals along the frame's axes needed to look for boxes at all

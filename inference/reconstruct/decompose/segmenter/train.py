@@ -1,7 +1,8 @@
 """Train the segmenter on object datasets in a bounded, resumable CPU run, then tune and score it held out.
 
-    python -m inference.reconstruct.segment.train --data DIR [DIR ...] --out RUN_DIR [--weights OUT.safetensors]
-        [--minutes 40] [--steps N] [--batch 16] [--points 1024] [--width 64] [--lr 3e-3] [--seed 0]
+    python -m inference.reconstruct.decompose.segmenter.train --data DIR [DIR ...] --out RUN_DIR
+        [--weights OUT.safetensors] [--minutes 40] [--steps N] [--batch 16] [--points 1024] [--width 64]
+        [--lr 3e-3] [--seed 0]
 
 The run stops at ``--steps`` or after ``--minutes`` of training, whichever comes first; the learning rate
 follows a cosine over that budget. ``RUN_DIR/checkpoint.pt`` is written every ``--checkpoint-minutes`` and at
@@ -26,12 +27,12 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from inference.reconstruct.segment.data import Objects, load_objects, part_centres
-from inference.reconstruct.segment.evaluate import evaluate, tune_clustering
-from inference.reconstruct.segment.frame import augment
-from inference.reconstruct.segment.instances import ClusterParams
-from inference.reconstruct.segment.network import NetConfig, SegNet
-from inference.reconstruct.segment.segmenter import Segmenter
+from inference.reconstruct.decompose.segmenter.data import Objects, load_objects, part_centres
+from inference.reconstruct.decompose.segmenter.evaluate import evaluate, tune_clustering
+from inference.reconstruct.decompose.segmenter.frame import augment
+from inference.reconstruct.decompose.segmenter.instances import ClusterParams
+from inference.reconstruct.decompose.segmenter.network import NetConfig, SegNet
+from inference.reconstruct.decompose.segmenter.segmenter import Segmenter
 
 OFFSET_WEIGHT = 5.0
 CATEGORY_WEIGHT = 0.5
@@ -167,7 +168,7 @@ def train(data: Encoded, labels: list[str], categories: list[str], run: RunConfi
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m inference.reconstruct.segment.train", description=__doc__,
+    ap = argparse.ArgumentParser(prog="python -m inference.reconstruct.decompose.segmenter.train", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--data", nargs="+", required=True, help="object dataset folders (generator >= 1.1)")
     ap.add_argument("--out", required=True, help="run folder: checkpoint.pt, train.log, metrics.json")

@@ -13,7 +13,7 @@ import numpy as np
 
 from inference.metrics import surface_area
 from inference.pointcloud import PointCloudError, is_mesh_file, load_points, sample_surface
-from inference.reconstruct.inputs import MAX_POINTS
+from inference.reconstruct.inputs.cloud import MAX_POINTS
 
 MAX_HINT_PARTS = 64
 

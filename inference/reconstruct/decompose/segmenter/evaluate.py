@@ -1,6 +1,7 @@
 """Held-out figures of a segmenter on object datasets, and the choice of its clustering radius.
 
-    python -m inference.reconstruct.segment.evaluate [--weights W] --data DIR [DIR ...] [--split test] [--limit N]
+    python -m inference.reconstruct.decompose.segmenter.evaluate [--weights W] --data DIR [DIR ...]
+        [--split test] [--limit N]
 """
 
 from __future__ import annotations
@@ -12,10 +13,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from inference.reconstruct.segment.data import Objects, load_objects
-from inference.reconstruct.segment.instances import ClusterParams
-from inference.reconstruct.segment.scores import Scores
-from inference.reconstruct.segment.segmenter import Inference, Segmenter, load_segmenter
+from inference.reconstruct.decompose.segmenter.data import Objects, load_objects
+from inference.reconstruct.decompose.segmenter.instances import ClusterParams
+from inference.reconstruct.decompose.segmenter.scores import Scores
+from inference.reconstruct.decompose.segmenter.segmenter import Inference, Segmenter, load_segmenter
 
 RADII = (0.02, 0.03, 0.05, 0.08)
 # Candidate clusterings tried on the val split: each radius, clustering per label or all labels together.
@@ -52,7 +53,8 @@ def tune_clustering(seg: Segmenter, objects: Objects,
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m inference.reconstruct.segment.evaluate", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m inference.reconstruct.decompose.segmenter.evaluate",
+                                 description=__doc__)
     ap.add_argument("--weights", help="segmenter weights (default: the shipped ones)")
     ap.add_argument("--data", nargs="+", required=True, help="object dataset folders")
     ap.add_argument("--split", default="test", choices=["train", "val", "test"])

@@ -18,8 +18,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.boxes import box_labels, fold_normals
-from inference.reconstruct.shapes import best_fit
+from inference.reconstruct.decompose.boxes import box_labels, fold_normals
+from inference.reconstruct.geometry.closed_form import best_fit
 
 SEGMENT_POINTS = 2000
 CHUNK_POINTS = 45  # target size of an over-segmentation chunk

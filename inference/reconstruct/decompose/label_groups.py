@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from inference.reconstruct.decompose.whole import explained_by, whole_revolution
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
-from inference.reconstruct.linked import linked_sets, median_spacing
-from inference.reconstruct.scoring import Scorer
-from inference.reconstruct.whole import explained_by, whole_revolution
+from inference.reconstruct.fit.scoring import Scorer
+from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 
 GROUP_POINTS = 3000  # points of a label's parts linked to find its connected sets
 LINK = 4.0  # link distance, in spacings of those points

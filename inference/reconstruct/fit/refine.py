@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import cma
 import numpy as np
 
-from inference.reconstruct.scoring import Scored, Scorer
+from inference.reconstruct.fit.scoring import Scored, Scorer
 
 # How far CMA-ES may move each literal, by the argument it belongs to: a fraction of the literal itself plus a
 # fraction of the part's size. Sizes stay near their sign (a thin side must not flip through zero); positions

@@ -12,12 +12,12 @@ import numpy as np
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
-from inference.reconstruct.inputs import check_points, estimate_normals
-from inference.reconstruct.model_source import model_codes
+from inference.reconstruct.fit.model_source import model_codes
+from inference.reconstruct.fit.refine import refine
+from inference.reconstruct.fit.scoring import Scored, Scorer
+from inference.reconstruct.inputs.cloud import check_points, estimate_normals
 from inference.reconstruct.pools import pool_or_own
-from inference.reconstruct.refine import refine
 from inference.reconstruct.result import Candidate, ReconstructionError
-from inference.reconstruct.scoring import Scored, Scorer
 from shape_api.transform import transform_code
 
 METHODS = ("hybrid", "fit", "model")

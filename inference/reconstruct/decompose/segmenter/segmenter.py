@@ -10,9 +10,9 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.segment.frame import to_frame
-from inference.reconstruct.segment.instances import ClusterParams, cluster
-from inference.reconstruct.segment.network import NetConfig, SegNet
+from inference.reconstruct.decompose.segmenter.frame import to_frame
+from inference.reconstruct.decompose.segmenter.instances import ClusterParams, cluster
+from inference.reconstruct.decompose.segmenter.network import NetConfig, SegNet
 
 FORMAT = "meshcoder-segmenter/1"
 DEFAULT_WEIGHTS = Path(__file__).parent / "weights" / "segmenter.safetensors"

@@ -35,7 +35,7 @@ class Hint:
 def learned_hint(points: np.ndarray, normals: np.ndarray, warnings: list[str]) -> Hint | None:
     """The segmenter's prediction, or None when no segmenter (or no weights) is installed."""
     try:
-        from inference.reconstruct.segment import load_segmenter
+        from inference.reconstruct.decompose.segmenter import load_segmenter
     except ImportError:
         return None
     try:

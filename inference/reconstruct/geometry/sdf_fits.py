@@ -13,7 +13,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families.fitting import PrimitiveFit, frame_with_z, principal_axes
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit, frame_with_z, principal_axes
 
 KINDS = ("cube", "cylinder", "uv_sphere", "cone", "torus")
 TORUS_MINOR = 0.25
