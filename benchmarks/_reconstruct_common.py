@@ -10,7 +10,7 @@ import numpy as np
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct import reconstruct
-from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import run_mesh
 from inference.synthesis.pipeline import synthesize
 
 CD_POINTS = 16384
@@ -58,7 +58,7 @@ def measure(points: np.ndarray, normals: np.ndarray | None, vertices: np.ndarray
                          marks.append((stage, time.perf_counter() - start)), **options)
     stage_seconds = _stage_seconds(marks, result.seconds)
     run = pool.map([result.code])[0]
-    mesh = merged_mesh(run.parts) if run.ok else None
+    mesh = run_mesh(run.parts) if run.ok else None
     if mesh is None:
         return Figures(0.0, float("inf"), result.seconds, len(result.parts), False, "", stage_seconds)
     truth = np.asarray(vertices, dtype=np.float64)

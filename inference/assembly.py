@@ -25,9 +25,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from inference.metrics import chamfer_distance
 from inference.part_order import part_order
-from inference.pointcloud import sample_surface
+from inference.scoring import score
 from shape_api.api import SCENE_FUNCTIONS
 from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER, name_stem, part_name, render_program, script_body
@@ -187,8 +186,7 @@ def part_reconstruction_cd(part: PartCode, executor, seed: int = 0) -> float:
     verts, faces = merge_parts(result.parts)
     if len(faces) == 0:
         return float("inf")
-    sampled, _ = sample_surface(verts, faces, len(points), seed=seed, normals=False)
-    return chamfer_distance(sampled, points)
+    return score((verts, faces), points, normalize="none", n_points=len(points), seed=seed).cd
 
 
 def filter_by_cd(objects: Sequence[Sequence[PartCode]], executor=None,

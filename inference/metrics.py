@@ -3,6 +3,7 @@ normal consistency."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -25,13 +26,48 @@ def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
 
 
+@dataclass(frozen=True)
+class Matches:
+    """Nearest neighbours both ways between point sets ``a`` (a program's surface) and ``b`` (the reference):
+    each point's distance to the other set and the index of its nearest point there. Chamfer distance, F-score
+    and normal consistency are read off one pair of KD-tree queries."""
+
+    a_to_b: np.ndarray
+    a_nearest: np.ndarray
+    b_to_a: np.ndarray
+    b_nearest: np.ndarray
+
+    def chamfer(self) -> float:
+        """L2 Chamfer distance: mean squared nearest-neighbour distance a->b plus b->a."""
+        return float(np.mean(self.a_to_b ** 2) + np.mean(self.b_to_a ** 2))
+
+    def f_score(self, tau: float) -> tuple[float, float, float]:
+        """(f, precision, recall) at distance ``tau`` (see :func:`f_score`)."""
+        precision = float(np.mean(self.a_to_b <= tau))
+        recall = float(np.mean(self.b_to_a <= tau))
+        total = precision + recall
+        return (2.0 * precision * recall / total if total > 0 else 0.0), precision, recall
+
+    def normal_consistency(self, a_normals: np.ndarray, b_normals: np.ndarray) -> float:
+        """Mean |cos| between each point's unit normal and its nearest neighbour's, both ways."""
+        cos_ab = np.abs(np.einsum("ij,ij->i", a_normals, b_normals[self.a_nearest]))
+        cos_ba = np.abs(np.einsum("ij,ij->i", b_normals, a_normals[self.b_nearest]))
+        return float(0.5 * (cos_ab.mean() + cos_ba.mean()))
+
+
+def matches(a: np.ndarray, b: np.ndarray, b_tree: cKDTree | None = None) -> Matches:
+    """The nearest neighbours both ways between ``a`` and ``b``; ``b_tree``: a KD-tree over ``b`` already
+    built (a caller scoring many surfaces against one reference keeps it)."""
+    a = _points("matches", "a", a)
+    b = _points("matches", "b", b)
+    d_ab, i_ab = (_tree(b) if b_tree is None else b_tree).query(a, workers=-1)
+    d_ba, i_ba = _tree(a).query(b, workers=-1)
+    return Matches(d_ab, i_ab, d_ba, i_ba)
+
+
 def chamfer_distance(a: np.ndarray, b: np.ndarray) -> float:
     """L2 Chamfer distance: mean squared nearest-neighbour distance a->b plus b->a."""
-    a = _points("chamfer_distance", "a", a)
-    b = _points("chamfer_distance", "b", b)
-    d_ab, _ = _tree(b).query(a, workers=-1)
-    d_ba, _ = _tree(a).query(b, workers=-1)
-    return float(np.mean(d_ab ** 2) + np.mean(d_ba ** 2))
+    return matches(_points("chamfer_distance", "a", a), _points("chamfer_distance", "b", b)).chamfer()
 
 
 def _tree(points: np.ndarray) -> cKDTree:
@@ -129,14 +165,13 @@ def f_score(a: np.ndarray, b: np.ndarray, tau: float) -> tuple[float, float, flo
     """
     a = _points("f_score", "a", a)
     b = _points("f_score", "b", b)
+    return matches(a, b).f_score(check_tau("f_score", tau))
+
+
+def check_tau(func: str, tau: float) -> float:
     if not tau > 0:
-        raise ValueError(f"f_score(): argument 'tau' must be positive, got {tau!r}")
-    d_ab, _ = _tree(b).query(a, workers=-1)
-    d_ba, _ = _tree(a).query(b, workers=-1)
-    precision = float(np.mean(d_ab <= tau))
-    recall = float(np.mean(d_ba <= tau))
-    total = precision + recall
-    return (2.0 * precision * recall / total if total > 0 else 0.0), precision, recall
+        raise ValueError(f"{func}(): argument 'tau' must be positive, got {tau!r}")
+    return float(tau)
 
 
 def normal_consistency(a: np.ndarray, a_normals: np.ndarray, b: np.ndarray, b_normals: np.ndarray) -> float:
@@ -147,13 +182,9 @@ def normal_consistency(a: np.ndarray, a_normals: np.ndarray, b: np.ndarray, b_no
     """
     a = _points("normal_consistency", "a", a)
     b = _points("normal_consistency", "b", b)
-    na = _unit_rows("normal_consistency", "a_normals", a_normals, len(a))
-    nb = _unit_rows("normal_consistency", "b_normals", b_normals, len(b))
-    _, ab = _tree(b).query(a, workers=-1)
-    _, ba = _tree(a).query(b, workers=-1)
-    cos_ab = np.abs(np.einsum("ij,ij->i", na, nb[ab]))
-    cos_ba = np.abs(np.einsum("ij,ij->i", nb, na[ba]))
-    return float(0.5 * (cos_ab.mean() + cos_ba.mean()))
+    na = unit_rows("normal_consistency", "a_normals", a_normals, len(a))
+    nb = unit_rows("normal_consistency", "b_normals", b_normals, len(b))
+    return matches(a, b).normal_consistency(na, nb)
 
 
 # ---------------------------------------------------------------------------------------------- helpers
@@ -345,7 +376,8 @@ def _iou(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.count_nonzero(a & b) / union) if union else 0.0
 
 
-def _unit_rows(func: str, arg: str, value: Any, count: int) -> np.ndarray:
+def unit_rows(func: str, arg: str, value: Any, count: int) -> np.ndarray:
+    """(count, 3) rows scaled to unit length (zero rows kept); ValueError naming ``func`` and ``arg`` otherwise."""
     rows = np.asarray(value, dtype=np.float64)
     if rows.shape != (count, 3):
         raise ValueError(f"{func}(): argument '{arg}' must have shape ({count}, 3), got {rows.shape}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from inference.pointcloud import sample_surface
-from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import run_mesh
 from shape_api.program import HEADER
 
 
@@ -13,7 +13,7 @@ def executed_mesh(pool, code: str):
     """The merged mesh of ``code`` (API calls, the header added) run on ``pool``."""
     result = pool.map([HEADER + code])[0]
     assert result.ok, result.error
-    return merged_mesh(result.parts)
+    return run_mesh(result.parts)
 
 
 def executed_cloud(pool, code: str, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:

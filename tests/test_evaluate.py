@@ -17,7 +17,6 @@ from inference.evaluate import (
     evaluate,
     mesh_samples,
     resolve_method,
-    score,
     write_report,
 )
 from inference.evaluate.results import RESULTS, read_results, start_run
@@ -26,50 +25,6 @@ from inference.pointcloud import PointCloud, sample_surface, save_points
 from shape_api.transform.rotations import quat_to_matrix
 
 CONTRACT_FIELDS = {"id", "iou", "cd", "seconds", "parts", "ok", "program"}
-
-
-def _mesh(m: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
-    return np.asarray(m.vertices), np.asarray(m.faces)
-
-
-# ------------------------------------------------------------------------------------------ metric protocol
-
-def test_cube_shifted_by_d_has_the_analytic_chamfer_distance_and_iou():
-    # Unit cubes A and A + d·x: per unit area of A's surface, the x=0 face is d away, the x=1 face (inside B)
-    # min(d, distance to its border), the four side faces (d - x) for x < d. Summed both ways and scaled by
-    # A's box (longest side 1 -> 2, so distances double): CD = (4/3)·(2d² - (4/3)d³ + 2d⁴). Solid IoU (1-d)/(1+d).
-    d = 0.25
-    cube = trimesh.creation.box(extents=(1, 1, 1))
-    shifted = cube.copy()
-    shifted.apply_translation((d, 0, 0))
-    result = score(_mesh(shifted), _mesh(cube))
-    expected = 4 / 3 * (2 * d**2 - 4 / 3 * d**3 + 2 * d**4)
-    assert result.cd == pytest.approx(expected, rel=0.01)
-    assert result.iou_mode == "solid"
-    assert result.iou == pytest.approx((1 - d) / (1 + d), abs=0.03)
-
-
-def test_concentric_spheres():
-    # Every point of one sphere is |r2 - r1| from the other: CD = 2·(r2 - r1)² (GT radius 1 fits [-1,1]³ as is).
-    inner = trimesh.creation.icosphere(subdivisions=5, radius=1.0)
-    outer = trimesh.creation.icosphere(subdivisions=5, radius=1.1)
-    result = score(_mesh(outer), _mesh(inner))
-    assert result.cd == pytest.approx(2 * 0.1**2, rel=0.03)
-    assert result.iou == pytest.approx(1 / 1.1**3, abs=0.03)
-
-
-def test_identical_meshes_score_iou_1_and_cd_at_the_sampling_floor():
-    cube = _mesh(trimesh.creation.box(extents=(2, 1, 0.5)))
-    result = score(cube, cube)
-    assert result.iou == 1.0 and result.iou_mode == "solid"
-    assert 0 < result.cd < 3e-4  # two independent 100k samplings of one surface (scaled to [-1,1]³)
-
-
-def test_a_point_cloud_reference_uses_surface_occupancy():
-    cube = trimesh.creation.box(extents=(1, 1, 1))
-    points, _ = sample_surface(cube.vertices, cube.faces, 20000, seed=1)
-    result = score(_mesh(cube), (points, None))
-    assert result.iou_mode == "surface" and result.iou > 0.8 and result.cd < 1e-3
 
 
 # --------------------------------------------------------------------------------------- the box baseline

@@ -20,7 +20,7 @@ from inference.reconstruct import Candidate, ReconstructionError, fit_part, reco
 from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
-from inference.reconstruct.fit.scoring import Scorer, merged_mesh
+from inference.reconstruct.fit.scoring import Scorer, run_mesh
 from inference.reconstruct.fit.search import NEAR_PERFECT, near_perfect, propose, solve, stages
 from inference.reconstruct.inputs.cloud import estimate_normals, prepare
 from inference.reconstruct.pools import make_pool
@@ -222,7 +222,7 @@ def test_end_to_end_table_iou_at_least_0_8(pool, table):
     assert any(part is not None and part.code for s, part in stages if s == "parts")
     out = pool.map([result.code])[0]
     assert out.ok, out.error
-    got = merged_mesh(out.parts)
+    got = run_mesh(out.parts)
     iou, _ = voxel_iou((got.vertices, got.faces), (mesh.vertices, mesh.faces))
     assert iou >= 0.8, result.code
     assert result.code.startswith("import bpy")
@@ -242,12 +242,12 @@ def test_units_and_frame_round_trip_millimetres_z_up(pool, table):
     result = reconstruct(mm, up="z", budget_s=5.0, pool=pool)
     out = pool.map([result.code])[0]
     assert out.ok
-    got = merged_mesh(out.parts)
+    got = run_mesh(out.parts)
     assert np.allclose(got.vertices.min(axis=0), mm.min(axis=0), atol=30.0)
     assert np.allclose(got.vertices.max(axis=0), mm.max(axis=0), atol=30.0)
     assert result.cd < 0.01
     normalized = reconstruct(mm, up="z", budget_s=5.0, pool=pool, normalized=True)
-    box = merged_mesh(pool.map([normalized.code])[0].parts).vertices
+    box = run_mesh(pool.map([normalized.code])[0].parts).vertices
     assert np.isclose(np.ptp(box, axis=0).max(), 1.0, atol=0.05) and np.argmax(np.ptp(box, axis=0)) == 0
 
 

@@ -8,7 +8,7 @@ from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.decompose.label_groups import join_label_groups, label_groups
-from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import run_mesh
 from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
@@ -66,7 +66,7 @@ def test_a_shade_cut_into_patches_comes_back_as_one_closed_revolution(pool):
     assert np.all(out.ids[~from_shade] == 7)  # the pole is left alone
     run = pool.map([HEADER + code])[0]
     assert run.ok, run.error
-    mesh = merged_mesh(run.parts)
+    mesh = run_mesh(run.parts)
     assert _closed(mesh)  # one closed wall, not open strips
     dist, _ = cKDTree(mesh.vertices).query(work.points[from_shade])
     assert np.percentile(dist, 90) < 0.02
@@ -84,7 +84,7 @@ def test_faces_of_one_box_come_back_as_the_box(pool):
     assert len(out.verified) == 1
     (new, (family, code)), = out.verified.items()
     assert family == "box" and np.mean(out.ids == new) >= 0.98
-    mesh = merged_mesh(pool.map([HEADER + code])[0].parts)
+    mesh = run_mesh(pool.map([HEADER + code])[0].parts)
     extent = np.ptp(mesh.vertices, axis=0)
     assert np.allclose(np.sort(extent), np.sort(np.ptp(work.points, axis=0)), rtol=0.03)
 

@@ -9,7 +9,7 @@ from scipy.spatial import cKDTree
 
 from inference.reconstruct import reconstruct
 from inference.reconstruct.decompose.whole import revolved_core, whole_revolution
-from inference.reconstruct.fit.scoring import merged_mesh
+from inference.reconstruct.fit.scoring import run_mesh
 from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
@@ -107,7 +107,7 @@ def test_mug_is_a_revolved_body_and_a_handle(pool):
     assert result.iou >= 0.7
     run = pool.map([HEADER + body.code])[0]
     assert run.ok, run.error
-    vertices = merged_mesh(run.parts).vertices
+    vertices = run_mesh(run.parts).vertices
     centre = (vertices.min(axis=0) + vertices.max(axis=0)) / 2
     assert abs(centre[0] + 0.137) < 0.01 and abs(centre[2]) < 0.01  # about the body's own axis
 

@@ -119,6 +119,6 @@ def _plain(exc: Exception) -> str:
 
 
 def _points(geometry: Geometry, n: int, seed: int) -> np.ndarray:
-    from inference.evaluate.protocol import surface_points
+    from inference.scoring import surface_points
 
     return surface_points((geometry.vertices, geometry.faces), n, seed)

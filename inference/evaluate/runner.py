@@ -15,9 +15,9 @@ import numpy as np
 
 from inference.evaluate.methods import Method
 from inference.evaluate.per_thread import PerThread
-from inference.evaluate.protocol import CD_POINTS, VOXELS, score, surface_points
 from inference.evaluate.results import append_result
 from inference.evaluate.samples import Sample, file_name
+from inference.scoring import CD_POINTS, VOXELS, score, surface_points
 from shape_api.executor.result import merge_parts
 
 PROGRAMS = "programs"
@@ -68,10 +68,13 @@ def _completed(threads: ThreadPoolExecutor, samples: Iterable[Sample], window: i
 
 def run_sample(sample: Sample, method: Method, executor, out: Path, cd_points: int = CD_POINTS,
                voxels: int = VOXELS) -> dict:
-    """One sample's record: ``id``, its family/category/file, ``iou``, ``cd``, ``seconds`` (reconstruction
+    """One sample's record: ``id``, its family/category/file, ``iou``, ``cd``, ``fscore`` (with ``precision``
+    and ``recall``), ``normal_consistency`` (null against a cloud without normals), ``seconds`` (reconstruction
     plus one execution of the program), ``parts``, ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
-    ``error``. Failures have ``ok`` false, IoU 0 and CD null. Also writes the program and a gallery preview."""
-    row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "seconds": None, "parts": 0,
+    ``error``. Failures have ``ok`` false, IoU 0 and the other figures null. Also writes the program and a
+    gallery preview."""
+    row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "fscore": None,
+           "precision": None, "recall": None, "normal_consistency": None, "seconds": None, "parts": 0,
            "ok": False, "program": None, "iou_mode": None, "error": None}
     for folder in (PROGRAMS, PREVIEWS):
         (out / folder).mkdir(parents=True, exist_ok=True)
@@ -102,11 +105,11 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
         return None
     prediction = merge_parts(result.parts, sorted(result.parts), canonical=True)
     try:
-        measured = score(prediction, _reference(sample, executor), cd_points, voxels)
+        measured = score(prediction, _reference(sample, executor), n_points=cd_points, resolution=voxels)
     except (ValueError, RuntimeError) as exc:
         row["error"] = f"scoring failed: {exc}"
         return None
-    row.update(iou=measured.iou, cd=measured.cd, iou_mode=measured.iou_mode, ok=True)
+    row.update(measured.as_dict(), ok=True)
     return prediction
 
 

@@ -7,9 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from inference.metrics import chamfer_distance, voxel_iou
-from inference.pointcloud import sample_surface
-from shape_api.executor.result import merge_parts
+from inference.scoring import score
 
 FAILED_CD = 1.0  # the Chamfer distance charged to a program that does not execute (for ranking only)
 
@@ -23,16 +21,15 @@ class Score:
 
 
 def score_program(executor, code: str, points: np.ndarray, n_points: int = 2048) -> Score:
-    """Run ``code`` and compare the union of its meshes with ``points`` (same frame)."""
+    """Run ``code`` and compare the union of its meshes with ``points`` (same frame) by the one scorer: both
+    mapped by the points' bounding box, ``n_points`` surface samples against as many of the points."""
     result = executor.run(code)
     if not result.ok:
         return Score(False, FAILED_CD, 0.0, str(result.error))
-    verts, faces = merge_parts(result.parts, sorted(result.parts), canonical=True)
-    if not len(faces):
+    if not any(len(part.faces) for part in result.parts.values()):
         return Score(False, FAILED_CD, 0.0, "the program made no mesh")
-    sampled, _ = sample_surface(verts, faces, n_points, seed=0, normals=False)
-    iou, _ = voxel_iou((verts, faces), np.asarray(points, np.float64))
-    return Score(True, chamfer_distance(sampled, points), float(iou))
+    figures = score(result.parts, np.asarray(points, np.float64), n_points=n_points)
+    return Score(True, figures.cd, figures.iou)
 
 
 def best_of(executor, codes: list[str], points: np.ndarray) -> tuple[int, list[Score]]:

@@ -15,7 +15,6 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.assembly import PartCode, assemble, rename_part
-from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
 from inference.reconstruct.decompose.chunks import decompose
@@ -24,13 +23,14 @@ from inference.reconstruct.decompose.learned import learned_hint
 from inference.reconstruct.decompose.whole import whole_revolution
 from inference.reconstruct.families.primitive import fallback_box
 from inference.reconstruct.fit.model_source import model_available
-from inference.reconstruct.fit.scoring import Scored, Scorer, merged_mesh
+from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
 from inference.reconstruct.fit.search import check_method, solve
 from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
+from inference.scoring import score
 from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
@@ -347,16 +347,8 @@ def _assign(all_points: np.ndarray, kept: np.ndarray, ids: np.ndarray) -> np.nda
 
 
 def _object_figures(final, reference: np.ndarray, seed: int) -> tuple[float, float]:
-    """(CD, IoU) of the final run's mesh against the points, both mapped by the points' bounding box."""
-    mesh = merged_mesh(final.parts) if final.ok else None
-    if mesh is None:
+    """(CD, IoU) of the final run's meshes against the points by the one scorer (bbox-normalised)."""
+    if not final.ok or run_mesh(final.parts) is None:
         return float("inf"), 0.0
-    samples, _ = sample_surface(mesh.vertices, mesh.faces, OBJECT_POINTS, seed=seed, normals=False)
-    rng = np.random.default_rng(seed)
-    pick = rng.choice(len(reference), OBJECT_POINTS, replace=False) if len(reference) > OBJECT_POINTS else \
-        np.arange(len(reference))
-    cd = chamfer_distance(normalize_by_bbox(samples.astype(np.float64), reference),
-                          normalize_by_bbox(reference[pick], reference))
-    iou, _ = voxel_iou((normalize_by_bbox(mesh.vertices, reference), mesh.faces),
-                       normalize_by_bbox(reference, reference))
-    return cd, float(iou)
+    figures = score(final.parts, reference, n_points=OBJECT_POINTS, seed=seed)
+    return figures.cd, figures.iou

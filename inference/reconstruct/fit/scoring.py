@@ -9,9 +9,10 @@ from functools import cached_property
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.metrics import bbox_frame, voxel_iou
+from inference.metrics import bbox_frame, matches, voxel_iou
 from inference.pointcloud import sample_surface
 from shape_api.executor import ExecutorPool
+from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER
 
 SCORE_POINTS = 1024
@@ -36,17 +37,12 @@ class Scored:
     voxel_iou: float | None = None  # Scorer.scored_iou's value, once measured
 
 
-def merged_mesh(parts: dict) -> Mesh | None:
-    """All MESH objects of a run as one mesh (None when there is no face)."""
-    verts, faces, offset = [], [], 0
-    for part in parts.values():
-        if len(part.faces):
-            verts.append(np.asarray(part.vertices, dtype=np.float64))
-            faces.append(np.asarray(part.faces, dtype=np.int64) + offset)
-            offset += len(part.vertices)
-    if not faces:
+def run_mesh(parts: dict) -> Mesh | None:
+    """The MESH objects of a run that have faces, in the run's order, as one mesh (None when there is none)."""
+    vertices, faces = merge_parts(parts, [name for name, part in parts.items() if len(part.faces)])
+    if not len(faces):
         return None
-    return Mesh(np.concatenate(verts), np.concatenate(faces))
+    return Mesh(vertices.astype(np.float64), faces.astype(np.int64))
 
 
 class Scorer:
@@ -83,7 +79,7 @@ class Scorer:
     def _score(self, code: str, result) -> Scored:
         if not result.ok:
             return Scored(code, float("inf"), None, result.seconds, str(result.error))
-        mesh = merged_mesh(result.parts)
+        mesh = run_mesh(result.parts)
         if mesh is None:
             return Scored(code, float("inf"), None, result.seconds, "the program makes no mesh")
         try:
@@ -93,11 +89,8 @@ class Scorer:
         return Scored(code, self.cd(samples), mesh, result.seconds)
 
     def cd(self, samples: np.ndarray) -> float:
-        """L2 Chamfer distance of surface samples (caller's coordinates) to the target."""
-        mine = self.normalise(samples)
-        there, _ = self.tree.query(mine)
-        back, _ = cKDTree(mine).query(self.target)
-        return float(np.mean(there ** 2) + np.mean(back ** 2))
+        """L2 Chamfer distance of surface samples (caller's coordinates) to the target (its KD-tree kept)."""
+        return matches(self.normalise(samples), self.target, b_tree=self.tree).chamfer()
 
     def scored_iou(self, scored: Scored) -> float:
         """:meth:`iou` of an executed program's mesh, measured once and kept on ``scored``."""
