@@ -11,8 +11,8 @@ import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, score, synthesized
 from inference.reconstruct.families import boolean
-from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.geometry.moment_fits import PrimitiveFit, prepare, primitive_fits
+from inference.reconstruct.families.base import Proposal, prepare
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit, primitive_fits
 from inference.reconstruct.geometry.sdf_fits import best_fits, distance, refit, surface_samples
 from inference.synthesis.codegen import N, PartCalls, call
 

@@ -7,7 +7,7 @@ import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
 from inference.reconstruct.families import translation
-from inference.reconstruct.geometry.moment_fits import prepare
+from inference.reconstruct.families.base import prepare
 from inference.reconstruct.geometry.skeleton import point_to_polyline, resample
 from inference.synthesis.codegen import N, PartCalls, call
 

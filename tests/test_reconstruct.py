@@ -22,7 +22,8 @@ from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
 from inference.reconstruct.fit.scoring import Scorer, run_mesh
 from inference.reconstruct.fit.search import NEAR_PERFECT, near_perfect, propose, solve, stages
-from inference.reconstruct.inputs.cloud import estimate_normals, prepare
+from inference.reconstruct.geometry.normals import estimate_normals
+from inference.reconstruct.inputs.cloud import prepare
 from inference.reconstruct.pools import make_pool
 
 TWO_BOXES = """\

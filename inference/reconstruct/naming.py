@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from inference.reconstruct.geometry.closed_form import pca_axes
+from inference.reconstruct.geometry.frames import principal_axes
 
 FAMILY_WORDS = {"sphere": "ball", "cone": "cone", "torus": "ring", "revolution": "body", "translation": "tube",
                 "bridge_loop": "shell", "array": "array", "boolean": "block", "fill_grid": "panel"}
@@ -14,7 +14,7 @@ THIN = 0.15  # ... else smallest / middle extent under which it is a plate (or a
 
 def shape_word(family: str, points: np.ndarray) -> str:
     """A noun for the part's shape (the label of an unlabelled part)."""
-    local = points @ pca_axes(points).T
+    local = points @ principal_axes(points)[1].T
     ext = np.sort(np.ptp(local, axis=0))[::-1]
     ext = np.maximum(ext, 1e-12)
     long, thin = ext[0] / ext[1] > LONG, ext[2] / ext[1] < THIN

@@ -18,7 +18,8 @@ from scipy.spatial import cKDTree
 from inference.pointcloud import sample_surface
 from inference.reconstruct.families import revolution
 from inference.reconstruct.fit.scoring import Scorer
-from inference.reconstruct.geometry.closed_form import cylinder_axes, pca_axes
+from inference.reconstruct.geometry.closed_form import cylinder_axes
+from inference.reconstruct.geometry.frames import principal_axes
 
 CELLS = 40  # (height, radius) cells along the object's size
 SECTORS = 12  # angular sectors a cell's points are counted in
@@ -151,7 +152,7 @@ def _meeting_point(points: np.ndarray, normals: np.ndarray | None, axis: np.ndar
 
 def _nearest(core: np.ndarray, axis: np.ndarray) -> np.ndarray:
     """The core's principal direction nearest ``axis`` (a handle tilts the whole object's)."""
-    axes = pca_axes(core)
+    axes = principal_axes(core)[1]
     nearest = axes[int(np.argmax(np.abs(axes @ axis)))]
     return nearest * np.sign(nearest @ axis)
 

@@ -7,10 +7,12 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.geometry.moment_fits import guarded, primitive_fits, principal_axes, vec
+from inference.reconstruct.families.base import Proposal, guarded
+from inference.reconstruct.geometry.frames import principal_axes
+from inference.reconstruct.geometry.moment_fits import primitive_fits
 from inference.reconstruct.geometry.neighbourhoods import linked_sets
 from inference.reconstruct.geometry.sdf_fits import distance
+from inference.reconstruct.literals import vec
 
 FAMILY = "array"
 MAX_POINTS = 16384  # all of a part: subsampled, the gaps between close pieces close up

@@ -12,8 +12,8 @@ import copy
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.geometry.moment_fits import PrimitiveFit, guarded
+from inference.reconstruct.families.base import Proposal, guarded
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit
 from inference.reconstruct.geometry.neighbourhoods import linked_sets
 from inference.reconstruct.geometry.sdf_fits import KINDS, TOL, best_fits, distance, surface_samples, unit_sdf
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from inference.reconstruct.families.base import Proposal
+from inference.reconstruct.families.base import Proposal, guarded
 from inference.reconstruct.families.translation import (
     Skeleton,
     cap_options,
@@ -19,8 +19,8 @@ from inference.reconstruct.families.translation import (
     section_points,
     skeletons,
 )
-from inference.reconstruct.geometry.moment_fits import guarded, vec
 from inference.reconstruct.geometry.skeleton import sector_edges
+from inference.reconstruct.literals import vec
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each

@@ -12,10 +12,11 @@ import functools
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, vec
+from inference.reconstruct.families.base import Proposal, guarded
+from inference.reconstruct.geometry.frames import principal_axes
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.geometry.skeleton import greedy_knots
+from inference.reconstruct.literals import num, vec
 
 FAMILY = "fill_grid"
 MAX_POINTS = 3000

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from inference.reconstruct.families.base import Proposal
+from inference.reconstruct.families.base import Proposal, guarded
 from inference.reconstruct.families.translation import FAMILY, Skeleton, section_calls, section_points
 from inference.reconstruct.geometry.closed_form import fit_circle
-from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, quat, vec
+from inference.reconstruct.geometry.frames import principal_axes, quat
 from inference.reconstruct.geometry.skeleton import arc_length
+from inference.reconstruct.literals import num, vec
 
 MAX_POINTS = 2000
 FLAT = 0.5           # spread across the plane over the smaller in-plane extent, at most

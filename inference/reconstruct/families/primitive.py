@@ -10,17 +10,15 @@ from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.geometry.closed_form import (
     Box,
     Cylinder,
-    axis_frame,
     cylinder_axes,
     fit_box,
     fit_circle,
     fit_cylinder,
     fit_sphere,
-    pca_axes,
-    proper,
     slab_box,
     two_sided,
 )
+from inference.reconstruct.geometry.frames import axes_with_z, principal_axes, proper
 from shape_api.transform import canonical_frame
 from shape_api.transform.rotations import matrix_to_quat
 
@@ -45,7 +43,7 @@ def box_code(box: Box) -> str:
 
 
 def cylinder_code(cyl: Cylinder) -> str:
-    return primitive_call("cylinder", cyl.centre, [cyl.radius, cyl.radius, cyl.half_height], axis_frame(cyl.axis))
+    return primitive_call("cylinder", cyl.centre, [cyl.radius, cyl.radius, cyl.half_height], axes_with_z(cyl.axis))
 
 
 OBB_POINTS = 400  # the hull-face search of the minimum-volume box grows with the points: an even subset does
@@ -76,7 +74,7 @@ def _along(box: Box, k: int) -> tuple[np.ndarray, np.ndarray]:
 
 def propose_box(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     proposals = []
-    for note, axes in (("min-volume box", obb_axes(points)), ("principal axes", pca_axes(points)),
+    for note, axes in (("min-volume box", obb_axes(points)), ("principal axes", principal_axes(points)[1]),
                        ("world axes", np.eye(3))):
         code = box_code(fit_box(points, axes))
         if all(p.code != code for p in proposals):
@@ -137,7 +135,7 @@ def propose_cone(points: np.ndarray, normals: np.ndarray | None, rng: np.random.
 def propose_torus(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     """A round ring: axis = least-spread direction, a circle fit of the meridian section (radial distance,
     height); and elliptic rings inscribed in the oriented box."""
-    axis = pca_axes(points)[2]
+    axis = principal_axes(points)[1][2]
     centre = points.mean(axis=0)
     t = (points - centre) @ axis
     rho = np.linalg.norm(points - centre - t[:, None] * axis, axis=1)
@@ -145,7 +143,7 @@ def propose_torus(points: np.ndarray, normals: np.ndarray | None, rng: np.random
     out = []
     if major > 0 and minor > 0:
         scale = [major, major, minor / TORUS_MINOR]
-        out.append(Proposal("torus", primitive_call("torus", centre + height * axis, scale, axis_frame(axis)),
+        out.append(Proposal("torus", primitive_call("torus", centre + height * axis, scale, axes_with_z(axis)),
                             "meridian circle"))
     # a primitive's scale need not be uniform: an elliptic ring (or a flat washer) inscribed in the oriented
     # box, its axis along each of the box's axes (Blender's torus spans 1 + 0.25 across, 0.25 along its axis)

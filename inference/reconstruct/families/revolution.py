@@ -10,10 +10,11 @@ import functools
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families.base import Proposal
+from inference.reconstruct.families.base import Proposal, guarded
 from inference.reconstruct.geometry import bezier_profile
-from inference.reconstruct.geometry.moment_fits import frame_with_z, guarded, num, principal_axes, quat, vec
+from inference.reconstruct.geometry.frames import frame_with_z, principal_axes, quat
 from inference.reconstruct.geometry.skeleton import greedy_knots, ordered_curve
+from inference.reconstruct.literals import num, vec
 
 FAMILY = "revolution"
 MAX_POINTS = 2000

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from inference.reconstruct.families.base import Proposal
+from inference.reconstruct.families.base import Proposal, guarded
 from inference.reconstruct.geometry.closed_form import fit_circle
-from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, vec
+from inference.reconstruct.geometry.frames import principal_axes
 from inference.reconstruct.geometry.skeleton import (
     antipodes,
     arc_length,
@@ -27,6 +27,7 @@ from inference.reconstruct.geometry.skeleton import (
     sector_edges,
     smooth,
 )
+from inference.reconstruct.literals import num, vec
 
 FAMILY = "translation"
 MAX_POINTS = 1500

@@ -10,9 +10,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.families.base import Proposal
-from inference.reconstruct.geometry.moment_fits import guarded, num, principal_axes, quat, vec
+from inference.reconstruct.families.base import Proposal, guarded
+from inference.reconstruct.geometry.frames import principal_axes, quat
 from inference.reconstruct.geometry.sdf_fits import solve_small
+from inference.reconstruct.literals import num, vec
 
 MAX_POINTS = 16384  # all of a part: the anchors read off a random subset vary with it
 BINS = 50

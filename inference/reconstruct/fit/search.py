@@ -15,7 +15,8 @@ from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallba
 from inference.reconstruct.fit.model_source import model_codes
 from inference.reconstruct.fit.refine import refine
 from inference.reconstruct.fit.scoring import Scored, Scorer
-from inference.reconstruct.inputs.cloud import check_points, estimate_normals
+from inference.reconstruct.geometry.normals import estimate_normals
+from inference.reconstruct.inputs.cloud import check_points
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructionError
 from shape_api.transform import transform_code

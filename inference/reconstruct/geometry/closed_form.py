@@ -8,39 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from inference.reconstruct.geometry.frames import axes_with_z, cross, principal_axes, proper
+
 LOW, HIGH = 0.5, 99.5  # robust extent percentiles
 LATERAL = 0.35  # |n·axis| under which a point counts as on a cylinder's side
-
-
-def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product of two 3-vectors (np.cross's generality costs more than the product here)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
-def proper(axes: np.ndarray) -> np.ndarray:
-    """Rows made orthonormal and right-handed (the third row recomputed)."""
-    a = np.asarray(axes, dtype=float).copy()
-    a[0] /= np.linalg.norm(a[0])
-    a[1] -= a[0] * (a[0] @ a[1])
-    a[1] /= np.linalg.norm(a[1])
-    a[2] = cross(a[0], a[1])
-    return a
-
-
-def pca_axes(points: np.ndarray) -> np.ndarray:
-    """Principal directions as rows, largest spread first, right-handed."""
-    centred = points - points.mean(axis=0)
-    _, vecs = np.linalg.eigh(centred.T @ centred)
-    return proper(vecs[:, ::-1].T)
-
-
-def axis_frame(axis: np.ndarray) -> np.ndarray:
-    """Rows (u, v, axis): a right-handed frame whose third row is ``axis``."""
-    axis = axis / np.linalg.norm(axis)
-    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
-    u = cross(helper, axis)
-    u /= np.linalg.norm(u)
-    return np.array([u, cross(axis, u), axis])
 
 
 def pick_weighted(weights: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
@@ -96,7 +67,7 @@ class Cylinder:
         angle = rng.uniform(0, 2 * np.pi, n)
         radial = np.where(kind == 0, r, r * np.sqrt(rng.random(n)))
         height = np.where(kind == 0, rng.uniform(-hh, hh, n), np.where(kind == 1, hh, -hh))
-        frame = axis_frame(self.axis)
+        frame = axes_with_z(self.axis)
         local = np.stack([radial * np.cos(angle), radial * np.sin(angle), height], axis=1)
         return local @ frame + self.centre
 
@@ -125,7 +96,7 @@ Shape = Box | Cylinder | Ellipsoid
 
 def fit_box(points: np.ndarray, axes: np.ndarray | None = None) -> Box:
     """Box along ``axes`` (default: the smaller of the PCA box and the world-axis box) from robust extents."""
-    options = [axes] if axes is not None else [pca_axes(points), np.eye(3)]
+    options = [axes] if axes is not None else [principal_axes(points)[1], np.eye(3)]
     best = None
     for a in options:
         local = points @ a.T
@@ -166,7 +137,7 @@ def slab_box(points: np.ndarray, normals: np.ndarray, bins: int = 64, significan
     inside = (proj >= lo) & (proj <= hi)
     if inside.sum() < 10:
         return None
-    frame = axis_frame(n)
+    frame = axes_with_z(n)
     u = min_area_direction(points[inside] @ frame[:2].T)
     axes = proper(np.array([u @ frame[:2], cross(n, u @ frame[:2]), n]))
     local = points[inside] @ axes.T
@@ -181,7 +152,7 @@ def cylinder_axes(points: np.ndarray, normals: np.ndarray | None) -> list[np.nda
     if normals is not None and len(normals) >= 3:
         _, vecs = np.linalg.eigh(normals.T @ normals)
         axes.append(vecs[:, 0])
-    axes.extend(pca_axes(points))
+    axes.extend(principal_axes(points)[1])
     unique: list[np.ndarray] = []
     for a in axes:
         if all(abs(a @ b) < 0.995 for b in unique):
@@ -207,7 +178,7 @@ def fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def fit_cylinder(points: np.ndarray, normals: np.ndarray | None, axis: np.ndarray) -> Cylinder:
-    frame = axis_frame(axis)
+    frame = axes_with_z(axis)
     local = (points - points.mean(axis=0)) @ frame.T
     side = np.ones(len(points), dtype=bool)
     if normals is not None:
@@ -224,7 +195,7 @@ def fit_cylinder(points: np.ndarray, normals: np.ndarray | None, axis: np.ndarra
 
 
 def fit_ellipsoid(points: np.ndarray) -> Ellipsoid:
-    axes = pca_axes(points)
+    axes = principal_axes(points)[1]
     local = points @ axes.T
     lo, hi = np.percentile(local, [LOW, HIGH], axis=0)
     return Ellipsoid(((lo + hi) / 2) @ axes, axes, np.maximum((hi - lo) / 2, 1e-6))

@@ -1,127 +1,21 @@
-"""Numpy helpers shared by the analytic proposers: input checks, normals, frames, number formatting."""
+"""Blender primitives placed on points from their moments: ``PrimitiveFit`` (a primitive by centre, half-extents
+and rotation, the form the signed-distance fits refine) and ``primitive_fits`` (box, ellipsoid, torus, cylinders
+and cones in the principal frame, half-extents from robust percentiles)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import QhullError, cKDTree
 
-from shape_api.transform.rotations import matrix_to_quat
-
-MIN_POINTS = 30
-NORMAL_NEIGHBOURS = 12
-
-
-def prepare(points: np.ndarray, normals: np.ndarray | None, max_points: int,
-            rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray] | None:
-    """Finite float64 points (subsampled to ``max_points``) with unit normals (estimated when missing or
-    unusable), or None when the cloud is too small, non-finite or has no extent."""
-    try:
-        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    except (ValueError, TypeError):
-        return None
-    n = None
-    if normals is not None:
-        try:
-            n = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
-        except (ValueError, TypeError):
-            n = None
-        if n is not None and len(n) != len(p):
-            n = None
-    keep = np.all(np.isfinite(p), axis=1)
-    if n is not None:
-        keep &= np.all(np.isfinite(n), axis=1)
-    p = p[keep]
-    n = n[keep] if n is not None else None
-    if len(p) < MIN_POINTS or not np.ptp(p, axis=0).max() > 1e-9:
-        return None
-    if len(p) > max_points:
-        idx = rng.choice(len(p), max_points, replace=False)
-        p, n = p[idx], (n[idx] if n is not None else None)
-    if n is not None:
-        length = np.linalg.norm(n, axis=1)
-        if np.median(length) < 0.5:
-            n = None
-        else:
-            n = n / np.maximum(length, 1e-12)[:, None]
-    return p, (n if n is not None else estimate_normals(p))
-
-
-Fit = Callable[[np.ndarray, np.ndarray, np.random.Generator], list]
-FAILURES = (ValueError, IndexError, FloatingPointError, np.linalg.LinAlgError, QhullError)
-
-
-def guarded(fit: Fit, points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
-            max_points: int) -> list:
-    """``fit(p, n, rng)`` on the prepared cloud; [] when the cloud is unusable or the numbers break down
-    (a proposer never raises on odd input)."""
-    try:
-        prep = prepare(points, normals, max_points, rng)
-        return [] if prep is None else fit(prep[0], prep[1], rng)
-    except FAILURES:
-        return []
-
-
-def estimate_normals(p: np.ndarray) -> np.ndarray:
-    """k-neighbour PCA normals, turned to point away from the centroid."""
-    k = min(NORMAL_NEIGHBOURS, len(p))
-    _, idx = cKDTree(p).query(p, k)
-    nb = p[idx] - p[idx].mean(axis=1, keepdims=True)
-    _, vecs = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb))
-    n = vecs[:, :, 0]
-    flip = np.einsum("ni,ni->n", n, p - p.mean(axis=0)) < 0
-    n[flip] *= -1
-    return n
-
-
-def principal_axes(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Centroid, axes as rows by decreasing spread (right-handed), and the variances."""
-    c = p.mean(axis=0)
-    d = p - c
-    vals, vecs = np.linalg.eigh(d.T @ d / max(len(p) - 1, 1))  # np.cov, but a single point gives zeros, not NaN
-    axes = vecs[:, ::-1].T.copy()
-    if np.linalg.det(axes) < 0:
-        axes[2] *= -1
-    return c, axes, vals[::-1]
-
-
-def frame_with_z(z: np.ndarray, x_hint: np.ndarray | None = None) -> np.ndarray:
-    """A rotation matrix (columns = local X, Y, Z in world) whose local Z is ``z``."""
-    z = np.asarray(z, dtype=float) / np.linalg.norm(z)
-    if x_hint is None or np.linalg.norm(np.cross(z, x_hint)) < 1e-6:
-        x_hint = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = x_hint - z * np.dot(x_hint, z)
-    x /= np.linalg.norm(x)
-    return np.stack([x, np.cross(z, x), z], axis=1)
-
-
-def quat(m: np.ndarray) -> list[float]:
-    """The [w, x, y, z] quaternion of rotation matrix ``m`` (columns = local axes in world)."""
-    return [round(float(v), 6) for v in matrix_to_quat(m)]
-
-
-def num(x: float) -> str:
-    """A literal for the code: 4 decimals, or 4 significant digits below 0.1."""
-    x = float(x)
-    if not np.isfinite(x):
-        raise ValueError(f"num(): cannot write non-finite value {x!r}")
-    v = round(x, 4) if abs(x) >= 0.1 else float(f"{x:.4g}")
-    return repr(v if v != 0 else 0.0)
-
-
-def vec(v: object) -> str:
-    """A (nested) list literal of numbers."""
-    arr = np.asarray(v, dtype=float)
-    if arr.ndim == 0:
-        return num(float(arr))
-    return "[" + ", ".join(vec(x) for x in arr) + "]"
+from inference.reconstruct.geometry.frames import principal_axes, quat
+from inference.reconstruct.literals import vec
 
 
 @dataclass(frozen=True)
 class PrimitiveFit:
-    """A Blender primitive placed by ``centre``, half-extent ``scale`` and rotation ``frame`` (columns)."""
+    """A Blender primitive placed by ``centre``, half-extent ``scale`` and rotation matrix ``frame`` (columns =
+    local axes, see geometry.frames)."""
 
     kind: str
     centre: np.ndarray

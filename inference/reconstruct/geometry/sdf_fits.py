@@ -13,7 +13,8 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.geometry.moment_fits import PrimitiveFit, frame_with_z, principal_axes
+from inference.reconstruct.geometry.frames import frame_with_z, principal_axes
+from inference.reconstruct.geometry.moment_fits import PrimitiveFit
 
 KINDS = ("cube", "cylinder", "uv_sphere", "cone", "torus")
 TORUS_MINOR = 0.25

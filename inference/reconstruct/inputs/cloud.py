@@ -11,13 +11,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from inference.reconstruct.geometry.normals import estimate_normals
 from inference.reconstruct.result import ReconstructionError
 from shape_api.transform import Similarity
 
 MAX_POINTS = 16384
 MIN_POINTS = 10
 FLAT_RATIO = 1e-4  # smallest / largest principal extent under which a cloud is a plane (or a line), not a solid
-NORMAL_NEIGHBOURS = 16
 OUTLIER_NEIGHBOURS = 8
 OUTLIER_MADS = 8.0
 
@@ -83,28 +83,6 @@ def check_points(points: object, normals: object = None) -> tuple[np.ndarray, np
     if not np.all(np.isfinite(nrm)) or np.mean(length > 1e-9) < 0.9:
         return pts, None  # unusable normals: estimate them instead
     return pts, nrm / np.maximum(length, 1e-12)[:, None]
-
-
-def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS) -> np.ndarray:
-    """Unit normals from the PCA of each point's k neighbours, turned away from the neighbourhood's centre
-    (a wider one, so both faces of a thin plate point outwards) or else from the cloud's centre."""
-    k = min(k, len(points))
-    tree = cKDTree(points)
-    _, near = tree.query(points, k=k)
-    nbrs = points[near]
-    centred = nbrs - nbrs.mean(axis=1, keepdims=True)
-    cov = np.einsum("nki,nkj->nij", centred, centred)
-    _, vecs = np.linalg.eigh(cov)
-    normals = vecs[:, :, 0]
-    _, wide = tree.query(points, k=min(4 * k, len(points)))
-    away = points - points[wide].mean(axis=1)
-    scale = np.linalg.norm(away, axis=1)
-    fallback = points - points.mean(axis=0)
-    use_wide = scale > 1e-3 * np.ptp(points, axis=0).max()
-    direction = np.where(use_wide[:, None], away, fallback)
-    flip = np.einsum("ij,ij->i", normals, direction) < 0
-    normals[flip] *= -1
-    return normals
 
 
 def drop_outliers(points: np.ndarray) -> np.ndarray:
