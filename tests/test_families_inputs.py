@@ -49,7 +49,7 @@ def test_degenerate_shapes_never_raise(family, case):
 
 
 def test_principal_axes_of_a_single_point_are_finite():
-    from inference.reconstruct.geometry.moment_fits import principal_axes
+    from inference.reconstruct.geometry.frames import principal_axes
 
     with np.errstate(all="raise"):
         c, axes, variances = principal_axes(np.array([[0.5, -1.0, 2.0]]))

@@ -33,7 +33,7 @@ def test_axis_and_profile_of_a_tilted_vase(executor):
     """A solid-walled vase about a tilted axis: the fitted axis is the true one within 3°."""
     axis = np.array([0.3, 0.8, 0.52])
     axis /= np.linalg.norm(axis)
-    from inference.reconstruct.geometry.moment_fits import frame_with_z, quat
+    from inference.reconstruct.geometry.frames import frame_with_z, quat
     outline = [[0, 0, 0], [0.25, 0, 0], [0.35, 0.3, 0], [0.18, 0.7, 0], [0.25, 0.9, 0]]
     part = PartCalls("vase", [call("create_curve", name=N("curve"), control_points=outline, handle_type=[1] * 10),
                          call("bezier_rotation", name=N(), profile_name=N("curve"), location=[0.0, -0.4, 0.0],
