@@ -9,6 +9,8 @@ from benchmarks.proposers import best_proposal, ground_truth, synthesized
 from inference.reconstruct.families import translation
 from inference.reconstruct.families.base import prepare
 from inference.reconstruct.geometry.skeleton import point_to_polyline, resample
+from inference.reconstruct.sweeps import sections as sweep_sections
+from inference.reconstruct.sweeps import skeleton as sweep_skeleton
 from inference.synthesis.codegen import N, PartCalls, call
 
 PATH = np.array([[-0.45, -0.3, 0.0], [-0.1, 0.05, 0.1], [0.2, 0.0, -0.15], [0.42, 0.3, 0.0]])
@@ -29,7 +31,7 @@ def tube(executor):
 def test_swept_tube_recovers_its_path(tube):
     rng = np.random.default_rng(0)
     p, n = prepare(tube.points, tube.normals, translation.MAX_POINTS, rng)
-    sk = translation.recentre(p, translation.skeleton(p, n, translation.medial_curve(p, n, rng)))
+    sk = sweep_skeleton.recentre(p, sweep_skeleton.skeleton(p, n, sweep_skeleton.medial_curve(p, n, rng)))
     assert not sk.closed
     truth = resample(PATH, 200)
     to_fit, _ = point_to_polyline(truth, sk.curve)
@@ -119,8 +121,8 @@ def test_arc_swept_tube_recovers_its_circle(executor):
     best = best_proposal(executor, gt, props)
     assert best is not None and "circular arc" in best.proposal.note and best.iou > 0.85
     fitted = np.array(_calls(best.proposal.code)["create_arc_by_3Dpoints"]["control_points"])
-    truth = translation.arc_skeleton(ends[::-1])  # the call runs from its third point to its first
-    d, _ = point_to_polyline(translation.arc_skeleton(fitted[::-1]).curve, truth.curve)
+    truth = sweep_skeleton.arc_skeleton(ends[::-1])  # the call runs from its third point to its first
+    d, _ = point_to_polyline(sweep_skeleton.arc_skeleton(fitted[::-1]).curve, truth.curve)
     assert d.max() < 0.03
     # the taper keeps its direction and size: radii[0] belongs to the third point, 1.3 / 0.8 at the truth's
     radii = _calls(best.proposal.code)["create_arc_by_3Dpoints"]["points_radius"]
@@ -164,12 +166,12 @@ def test_section_calls_find_polygons_not_circles():
         v = 0.1 * np.stack([np.cos(a), np.sin(a)], axis=1)
         k, t = rng.integers(0, sides, 2000), rng.random(2000)
         q = v[k] + (np.roll(v, -1, axis=0)[k] - v[k]) * t[:, None]
-        corners = translation.polygon_corners(translation._outline(q, 48), q)
+        corners = sweep_sections.polygon_corners(sweep_sections._outline(q, 48), q)
         assert corners is not None and len(corners) == sides
         assert np.linalg.norm(corners[:, None] - v[None], axis=2).min(axis=1).max() < 0.004
     angle = rng.random(2000) * 2 * np.pi
     circle = 0.1 * np.stack([np.cos(angle), np.sin(angle)], axis=1)
-    assert translation.section_calls(circle)[0][1] == "circle"
+    assert sweep_sections.section_calls(circle)[0][1] == "circle"
 
 
 def _capped_tube(executor, caps: str):
@@ -186,8 +188,8 @@ def test_sweep_caps_follow_the_points(executor, caps):
     gt = _capped_tube(executor, caps)
     rng = np.random.default_rng(0)
     p, n = prepare(gt.points, gt.normals, translation.MAX_POINTS, rng)
-    sk = translation.recentre(p, translation.skeleton(p, n, translation.medial_curve(p, n, rng)))
-    q, s = translation.section_points(p, sk)
+    sk = sweep_skeleton.recentre(p, sweep_skeleton.skeleton(p, n, sweep_skeleton.medial_curve(p, n, rng)))
+    q, s = sweep_skeleton.section_points(p, sk)
     readings = translation.cap_options(n, q, s, sk, float(np.median(np.linalg.norm(q, axis=1))))
     assert len(readings) == 1
     start_at_first = np.linalg.norm(sk.curve[0] - PATH[0]) < np.linalg.norm(sk.curve[-1] - PATH[0])

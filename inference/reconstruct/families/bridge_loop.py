@@ -11,16 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from inference.reconstruct.families.base import Proposal, guarded
-from inference.reconstruct.families.translation import (
-    Skeleton,
-    cap_options,
-    fill_caps,
-    recentre,
-    section_points,
-    skeletons,
-)
+from inference.reconstruct.families.translation import cap_options, fill_caps
 from inference.reconstruct.geometry.skeleton import sector_edges
 from inference.reconstruct.literals import vec
+from inference.reconstruct.sweeps.skeleton import Skeleton, recentre, section_points, skeletons
 
 FAMILY = "bridge_loop"
 MAX_POINTS = 4000   # thin slices need the points: a few per sector of each

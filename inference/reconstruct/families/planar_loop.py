@@ -9,11 +9,13 @@ from __future__ import annotations
 import numpy as np
 
 from inference.reconstruct.families.base import Proposal, guarded
-from inference.reconstruct.families.translation import FAMILY, Skeleton, section_calls, section_points
+from inference.reconstruct.families.translation import FAMILY
 from inference.reconstruct.geometry.closed_form import fit_circle
 from inference.reconstruct.geometry.frames import principal_axes, quat
 from inference.reconstruct.geometry.skeleton import arc_length
 from inference.reconstruct.literals import num, vec
+from inference.reconstruct.sweeps.sections import section_calls
+from inference.reconstruct.sweeps.skeleton import Skeleton, section_points
 
 MAX_POINTS = 2000
 FLAT = 0.5           # spread across the plane over the smaller in-plane extent, at most
