@@ -1,7 +1,7 @@
-"""The cross-section of a sweep read along its path: each point in its section's 2D profile coordinates, the
-section as a circle, a turned rectangle, a polar outline, a polygon with sharp corners or an open arc (a strip,
-solidified when its points spread across it), each written as the profile call 'part_section', and the section
-size at each knot."""
+"""The cross-section of a sweep read along its path (the points in profile coordinates come from
+``sweeps.skeleton.section_points``): the section as a circle, a turned rectangle, a polar outline, a polygon with
+sharp corners or an open arc (a strip, solidified when its points spread across it), each written as the profile
+call 'part_section', and the section size at each knot."""
 
 from __future__ import annotations
 
