@@ -100,11 +100,27 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
                 part_ids: np.ndarray | None = None, refine_literals: bool = True) -> Reconstruction:
-    """An executed, part-by-part program for a point cloud (see inference/reconstruct/__init__.py).
+    """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
-    Beyond the shared contract: ``pool`` an ExecutorPool to run on (a warm one for many inputs);
-    ``part_ids`` a starting decomposition (one id per point, e.g. a mesh's components or named nodes);
-    ``refine_literals=False`` skips the literal refinement (for the ablation).
+    ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
+    k-neighbour PCA, turned outwards); bad input raises ReconstructionError naming the problem. ``up``: the
+    input's up axis (y, -y, z, -z, x, -x), turned onto +Y for the working frame. ``budget_s``: seconds per
+    object the work is planned for (the part searches' literal refinement); the same input and seed give the
+    same program, the clock only cutting refinement short when the machine runs far slower than planned (a
+    warning says so). ``method``: candidate sources, 'fit' (analytic proposers), 'model' (the learned part
+    model) or 'hybrid' (both). ``single_part``: the whole input as one part (no decomposition; sweeps may
+    leave ends open). ``normalized``: write the program in the working frame (Y up, centred, longest side 1)
+    instead of the caller's coordinates and units. ``seed``: subsampling and proposal randomness.
+    ``progress``: called as ``progress(stage, fraction, message, part)`` with stages 'input',
+    'decomposition', 'parts' (once per solved part, ``part`` its provisional ReconstructedPart in the
+    caller's frame) and 'assembly'. ``cancel``: a threading.Event; once set, the remaining parts keep their
+    executed oriented box. ``pool``: an ExecutorPool to run on (a warm one for many inputs; else one is
+    started and closed). ``part_ids``: a starting decomposition, one id per point (a mesh's pieces or named
+    nodes). ``refine_literals=False`` skips the literal refinement (the ablation).
+
+    Returns a Reconstruction: the program, its parts (names, labels, families, per-part figures, the input
+    points each explains), the object's CD and IoU against the input (``inference.scoring.score``),
+    the seconds taken, the category a segmenter named, and the warnings.
     """
     start = time.perf_counter()
     report = progress or _noop
