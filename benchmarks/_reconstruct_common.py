@@ -7,10 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
-from inference.pointcloud import sample_surface
 from inference.reconstruct import reconstruct
 from inference.reconstruct.fit.scoring import run_mesh
+from inference.scoring import score
 from inference.synthesis.pipeline import synthesize
 
 CD_POINTS = 16384
@@ -61,12 +60,6 @@ def measure(points: np.ndarray, normals: np.ndarray | None, vertices: np.ndarray
     mesh = run_mesh(run.parts) if run.ok else None
     if mesh is None:
         return Figures(0.0, float("inf"), result.seconds, len(result.parts), False, "", stage_seconds)
-    truth = np.asarray(vertices, dtype=np.float64)
-    ref = normalize_by_bbox(truth)
-    got = normalize_by_bbox(mesh.vertices, truth)
-    iou, _ = voxel_iou((got, mesh.faces), (ref, faces))
-    a, _ = sample_surface(got, mesh.faces, CD_POINTS, seed=1, normals=False)
-    b, _ = sample_surface(ref, faces, CD_POINTS, seed=2, normals=False)
+    figures = score((mesh.vertices, mesh.faces), (vertices, faces), n_points=CD_POINTS, seed=1)
     families = "+".join(sorted({p.family for p in result.parts}))
-    return Figures(float(iou), chamfer_distance(a, b), result.seconds, len(result.parts), True, families,
-                   stage_seconds)
+    return Figures(figures.iou, figures.cd, result.seconds, len(result.parts), True, families, stage_seconds)

@@ -11,7 +11,7 @@ import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, score, synthesized
 from inference.reconstruct.families import boolean
-from inference.reconstruct.families.base import Proposal, prepare
+from inference.reconstruct.families.base import Proposal, part_cloud
 from inference.reconstruct.geometry.moment_fits import PrimitiveFit, primitive_fits
 from inference.reconstruct.geometry.sdf_fits import best_fits, distance, refit, surface_samples
 from inference.synthesis.codegen import N, PartCalls, call
@@ -113,7 +113,7 @@ def test_sphere_united_with_a_cylinder_is_fitted_round(executor):
                scale=[0.3, 0.3, 0.25], rotation=[0.7071, 0.0, 0.7071, 0.0])
     gt = _combined(executor, sphere, rod, "UNION")
     rng = np.random.default_rng(0)
-    p, n = prepare(gt.points, gt.normals, boolean.MAX_POINTS, rng)
+    p, n = part_cloud(gt.points, gt.normals, boolean.MAX_POINTS, rng)
     sub = rng.choice(len(p), boolean.FIT_POINTS, replace=False)
     (fit, share), = best_fits(p[sub], ("uv_sphere",), keep=1, normals=n[sub], rng=rng, round_spheres=True)
     assert np.allclose(fit.scale, 0.36, rtol=0.05) and np.linalg.norm(fit.centre - [-0.2, 0.0, 0.0]) < 0.03

@@ -7,7 +7,7 @@ import pytest
 
 from benchmarks.proposers import best_proposal, ground_truth, synthesized
 from inference.reconstruct.families import translation
-from inference.reconstruct.families.base import prepare
+from inference.reconstruct.families.base import part_cloud
 from inference.reconstruct.geometry.skeleton import point_to_polyline, resample
 from inference.reconstruct.sweeps import sections as sweep_sections
 from inference.reconstruct.sweeps import skeleton as sweep_skeleton
@@ -30,7 +30,7 @@ def tube(executor):
 
 def test_swept_tube_recovers_its_path(tube):
     rng = np.random.default_rng(0)
-    p, n = prepare(tube.points, tube.normals, translation.MAX_POINTS, rng)
+    p, n = part_cloud(tube.points, tube.normals, translation.MAX_POINTS, rng)
     sk = sweep_skeleton.recentre(p, sweep_skeleton.skeleton(p, n, sweep_skeleton.medial_curve(p, n, rng)))
     assert not sk.closed
     truth = resample(PATH, 200)
@@ -187,7 +187,7 @@ def test_sweep_caps_follow_the_points(executor, caps):
     rim; the capped end of a one-cap tube is the end the cap's points are at."""
     gt = _capped_tube(executor, caps)
     rng = np.random.default_rng(0)
-    p, n = prepare(gt.points, gt.normals, translation.MAX_POINTS, rng)
+    p, n = part_cloud(gt.points, gt.normals, translation.MAX_POINTS, rng)
     sk = sweep_skeleton.recentre(p, sweep_skeleton.skeleton(p, n, sweep_skeleton.medial_curve(p, n, rng)))
     q, s = sweep_skeleton.section_points(p, sk)
     readings = translation.cap_options(n, q, s, sk, float(np.median(np.linalg.norm(q, axis=1))))

@@ -1,4 +1,4 @@
-"""What a proposer takes and returns: its prepared cloud (``prepare``, ``guarded``) and candidate code for one
+"""What a proposer takes and returns: its prepared cloud (``part_cloud``, ``guarded``) and candidate code for one
 part (``Proposal``), not yet executed."""
 
 from __future__ import annotations
@@ -30,8 +30,8 @@ class Proposal:
     note: str = ""
 
 
-def prepare(points: np.ndarray, normals: np.ndarray | None, max_points: int,
-            rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray] | None:
+def part_cloud(points: np.ndarray, normals: np.ndarray | None, max_points: int,
+               rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray] | None:
     """The cloud as the engine's input check (:func:`inference.reconstruct.inputs.cloud.check_points`) accepts
     it, subsampled to ``max_points``, with unit normals (estimated when missing, of another shape or unusable);
     None when the check refuses it or it has under MIN_POINTS points or no extent."""
@@ -58,7 +58,7 @@ def guarded(fit: Fit, points: np.ndarray, normals: np.ndarray | None, rng: np.ra
     """``fit(p, n, rng)`` on the prepared cloud; [] when the cloud is unusable or the numbers break down
     (a proposer never raises on odd input)."""
     try:
-        prep = prepare(points, normals, max_points, rng)
+        prep = part_cloud(points, normals, max_points, rng)
         return [] if prep is None else fit(prep[0], prep[1], rng)
     except FAILURES:
         return []
