@@ -1,2 +1,2 @@
-"""Numpy geometry the stages and proposers share: neighbourhoods, closed-form and signed-distance primitive
-fits, skeletons, Bezier profiles."""
+"""Numpy geometry the stages and proposers share: frames and PCA (one convention), normals, neighbourhoods,
+closed-form, moment and signed-distance primitive fits, curve skeletons, Bezier profiles."""
