@@ -158,8 +158,8 @@ def test_a_desk_with_both_leg_frames_in_one_piece_is_not_one_block(tmp_path):
 
 def test_the_decomposition_verifies_proposed_parts_instead_of_keeping_them():
     from inference.pointcloud import sample_surface
-    from inference.reconstruct.decompose import decompose
-    from inference.reconstruct.inputs import prepare
+    from inference.reconstruct.decompose.chunks import decompose
+    from inference.reconstruct.inputs.cloud import prepare
 
     left, right = trimesh.creation.box(extents=(0.2, 1.0, 0.2)), trimesh.creation.box(extents=(0.2, 1.0, 0.2))
     left.apply_translation((-0.6, 0.0, 0.0))

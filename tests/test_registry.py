@@ -10,7 +10,7 @@ from inference import registry
 
 def test_the_engine_has_one_proposer_per_registry_name_and_nothing_else():
     from inference.reconstruct.families import GROUPS, PROPOSERS
-    from inference.reconstruct.fit import families_for
+    from inference.reconstruct.fit.search import families_for
 
     assert set(PROPOSERS) == set(registry.PROPOSER_NAMES)
     assert GROUPS == {"primitive": ("box", "cylinder", "sphere", "cone", "torus"),

@@ -19,7 +19,7 @@ from app.cli._common import (
     positive_int,
     worker_count,
 )
-from inference.reconstruct.inputs import UP_ROTATIONS
+from inference.reconstruct.inputs.cloud import UP_ROTATIONS
 
 
 def register(subparsers) -> None:

@@ -10,11 +10,11 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 
 from inference.evaluate.methods import WarmPools, resolve_method
-from inference.evaluate.protocol import CD_POINTS, VOXELS
 from inference.evaluate.results import append_result
 from inference.evaluate.runner import run_sample, sample_executor
 from inference.evaluate.samples import Sample
 from inference.ray_cluster import ActorPool
+from inference.scoring import CD_POINTS, VOXELS
 from shape_api.atomic import write_bytes
 
 

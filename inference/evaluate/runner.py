@@ -16,9 +16,9 @@ import numpy as np
 
 from inference.evaluate.methods import Method
 from inference.evaluate.per_thread import PerThread
-from inference.evaluate.protocol import CD_POINTS, VOXELS, score, surface_points
 from inference.evaluate.results import append_result
 from inference.evaluate.samples import Sample, file_name
+from inference.scoring import CD_POINTS, VOXELS, score, surface_points
 from shape_api.executor.result import merge_parts
 from shape_api.program import ProgramStats, program_stats
 
@@ -112,13 +112,11 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
         return None
     prediction = merge_parts(result.parts, sorted(result.parts), canonical=True)
     try:
-        measured = score(prediction, _reference(sample, executor), cd_points, voxels)
+        measured = score(prediction, _reference(sample, executor), n_points=cd_points, resolution=voxels)
     except (ValueError, RuntimeError) as exc:
         row["error"] = f"scoring failed: {exc}"
         return None
-    row.update(iou=measured.iou, cd=measured.cd, iou_mode=measured.iou_mode, fscore=measured.fscore,
-               precision=measured.precision, recall=measured.recall,
-               normal_consistency=measured.normal_consistency, ok=True)
+    row.update(measured.as_dict(), ok=True)
     return prediction
 
 

@@ -15,22 +15,22 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.assembly import PartCode, assemble, rename_part
-from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
-from inference.reconstruct.decompose import decompose
+from inference.reconstruct.decompose.chunks import decompose
+from inference.reconstruct.decompose.label_groups import join_label_groups
+from inference.reconstruct.decompose.learned import learned_hint
+from inference.reconstruct.decompose.whole import whole_revolution
 from inference.reconstruct.families.primitive import fallback_box
-from inference.reconstruct.fit import check_method, solve
-from inference.reconstruct.inputs import WorkCloud, check_points, prepare
-from inference.reconstruct.label_groups import join_label_groups
-from inference.reconstruct.linked import linked_sets, median_spacing
-from inference.reconstruct.model_source import model_available
+from inference.reconstruct.fit.model_source import model_available
+from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
+from inference.reconstruct.fit.search import check_method, solve
+from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
+from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import shape_word
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
-from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
-from inference.reconstruct.segmentation import learned_hint
-from inference.reconstruct.whole import whole_revolution
+from inference.scoring import score
 from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
@@ -100,11 +100,28 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
                 part_ids: np.ndarray | None = None, refine_literals: bool = True) -> Reconstruction:
-    """An executed, part-by-part program for a point cloud (see inference/reconstruct/__init__.py).
+    """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
-    Beyond the shared contract: ``pool`` an ExecutorPool to run on (a warm one for many inputs);
-    ``part_ids`` proposed parts (one id per point, e.g. a mesh's pieces), verified like the engine's own splits;
-    ``refine_literals=False`` skips the literal refinement (for the ablation).
+    ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
+    k-neighbour PCA, turned outwards); bad input raises ReconstructionError naming the problem. ``up``: the
+    input's up axis (y, -y, z, -z, x, -x), turned onto +Y for the working frame. ``budget_s``: seconds per
+    object the work is planned for (the part searches' literal refinement); the same input and seed give the
+    same program, the clock only cutting refinement short when the machine runs far slower than planned (a
+    warning says so). ``method``: candidate sources, 'fit' (analytic proposers), 'model' (the learned part
+    model) or 'hybrid' (both). ``single_part``: the whole input as one part (no decomposition; sweeps may
+    leave ends open). ``normalized``: write the program in the working frame (Y up, centred, longest side 1)
+    instead of the caller's coordinates and units. ``seed``: subsampling and proposal randomness.
+    ``progress``: called as ``progress(stage, fraction, message, part)`` with stages 'input',
+    'decomposition', 'parts' (once per solved part, ``part`` its provisional ReconstructedPart in the
+    caller's frame) and 'assembly'. ``cancel``: a threading.Event; once set, the remaining parts keep their
+    executed oriented box. ``pool``: an ExecutorPool to run on (a warm one for many inputs; else one is
+    started and closed). ``part_ids``: proposed parts, one id per point (a mesh's pieces or named nodes),
+    verified like the engine's own splits, never kept as they are. ``refine_literals=False`` skips the
+    literal refinement (the ablation).
+
+    Returns a Reconstruction: the program, its parts (names, labels, families, per-part figures, the input
+    points each explains), the object's CD and IoU against the input (``inference.scoring.score``),
+    the seconds taken, the category a segmenter named, and the warnings.
     """
     start = time.perf_counter()
     report = progress or _noop
@@ -345,16 +362,8 @@ def _assign(all_points: np.ndarray, kept: np.ndarray, ids: np.ndarray) -> np.nda
 
 
 def _object_figures(final, reference: np.ndarray, seed: int) -> tuple[float, float]:
-    """(CD, IoU) of the final run's mesh against the points, both mapped by the points' bounding box."""
-    mesh = merged_mesh(final.parts) if final.ok else None
-    if mesh is None:
+    """(CD, IoU) of the final run's meshes against the points by the one scorer (bbox-normalised)."""
+    if not final.ok or run_mesh(final.parts) is None:
         return float("inf"), 0.0
-    samples, _ = sample_surface(mesh.vertices, mesh.faces, OBJECT_POINTS, seed=seed, normals=False)
-    rng = np.random.default_rng(seed)
-    pick = rng.choice(len(reference), OBJECT_POINTS, replace=False) if len(reference) > OBJECT_POINTS else \
-        np.arange(len(reference))
-    cd = chamfer_distance(normalize_by_bbox(samples.astype(np.float64), reference),
-                          normalize_by_bbox(reference[pick], reference))
-    iou, _ = voxel_iou((normalize_by_bbox(mesh.vertices, reference), mesh.faces),
-                       normalize_by_bbox(reference, reference))
-    return cd, float(iou)
+    figures = score(final.parts, reference, n_points=OBJECT_POINTS, seed=seed)
+    return figures.cd, figures.iou

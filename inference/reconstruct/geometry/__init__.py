@@ -1,0 +1,2 @@
+"""Numpy geometry the stages and proposers share: frames and PCA (one convention), normals, neighbourhoods,
+closed-form, moment and signed-distance primitive fits, curve skeletons, Bezier profiles."""
