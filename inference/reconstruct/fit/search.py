@@ -9,6 +9,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from inference.reconstruct.design_cost import literal_count, rank_by_design
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
@@ -25,7 +26,8 @@ MODEL_SAMPLES = 4
 REFINE_TOP = 2  # how many distinct families get refined
 KEEP = 3  # candidates reported per part
 IOU_CHECKED = 5  # best candidates by CD whose voxel IoU is measured
-CD_TIE = 1.3  # within this factor of the best CD, the higher IoU wins
+CD_TIE = 1.3  # within this factor of the best CD, the higher IoU wins...
+TIE_LITERALS = 10  # ...among programs at most this many literals longer than the best
 EVAL_SECONDS = 0.08  # planning figure for one execution + scoring, per worker
 # A closed-form primitive whose CD is within NEAR_PERFECT of the sampling floor (the CD of a perfect program,
 # Scorer.floor) and whose voxel IoU reaches NEAR_PERFECT_IOU explains the part: the costlier families are
@@ -115,7 +117,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     workers = len(pool.executors)
     evaluations = int(budget_s * workers / EVAL_SECONDS) - len(entries)
     if refine_literals and evaluations > 0 and not explained:
-        ranked = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)
+        ranked = _by_design(entries, scorer)
         chosen, seen = [], set()
         for e in ranked:
             if e[0] not in seen:
@@ -132,7 +134,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
             better = refine(base, scorer, share, seed + i, size, cancel, deadline=start + 2 * budget_s)
             if better is not base:
                 entries.append((fam, "refined", better))
-    good = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)
+    good = _by_design(entries, scorer)
     unique, codes = [], set()
     for e in good:
         if e[2].code not in codes:
@@ -143,12 +145,19 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     elapsed = time.perf_counter() - start
     scored_top = [(Candidate(fam, s.code, s.cd, scorer.scored_iou(s), elapsed, source), s)
                   for fam, source, s in unique[:IOU_CHECKED]]
-    # near-ties in CD (thin parts, where CD barely sees the thickness) go to the better voxel overlap
-    best_cd = scored_top[0][0].cd
-    close = [c for c in scored_top if c[0].cd <= CD_TIE * best_cd]
-    rest = [c for c in scored_top if c[0].cd > CD_TIE * best_cd]
+    # near-ties in CD among programs of the cheapest size (thin parts, where CD barely sees the thickness) go
+    # to the better voxel overlap
+    best = scored_top[0][0]
+    best_size = literal_count(best.code)
+    close = [c for c in scored_top
+             if c[0].cd <= CD_TIE * best.cd and literal_count(c[0].code) <= best_size + TIE_LITERALS]
+    rest = [c for c in scored_top if c not in close]
     close.sort(key=lambda c: -c[0].iou)
     return (close + rest)[:KEEP]
+
+
+def _by_design(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> list[tuple[str, str, Scored]]:
+    return rank_by_design(entries, lambda e: e[0], lambda e: e[2].code, lambda e: e[2].cd, scorer.floor)
 
 
 def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: str | None = None,

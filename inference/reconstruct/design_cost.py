@@ -1,0 +1,56 @@
+"""Which executed candidate a designer would keep: geometric error plus the price of the program's size.
+
+Choosing by distance alone lets a free-form family (bridge loops of traced sections, many-knot sweeps with
+per-knot radii, polygon sections) win on any point set, and the program comes out crumpled and several times
+longer than a person's. The cost here is a description length: ``log(CD) + LITERAL_PRICE * literals``, with
+the CD clamped at the part's sampling floor (below it the difference is sampling noise, so the shorter program
+wins). On top of that a free-form candidate must beat the best closed-form one (a primitive or the box) by
+FREE_FORM_MARGIN in CD, or it is not kept at all.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import TypeVar
+
+from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
+from shape_api.program import call_sites
+
+# lambda: 100 more numeric literals must buy a factor e (2.7x) lower CD. A stated prior, checked on the
+# reference GLBs and the synthetic val objects (docs/reconstruct.md), not fitted to an object.
+LITERAL_PRICE = 0.01
+FREE_FORM_MARGIN = 2.0  # a free-form program is kept only when its CD is under half the best closed form's
+FREE_FORM_LITERALS = 60  # a sweep or section with more literals than this is free-form too
+FREE_FORM_FAMILIES = frozenset({"bridge_loop"})
+CLOSED_FORM_FAMILIES = frozenset(PRIMITIVE_PROPOSERS) | {"box"}
+_TINY_CD = 1e-12
+
+Entry = TypeVar("Entry")
+
+
+def literal_count(code: str) -> int:
+    """Numeric literals in the calls of ``code`` (every list element counts, as a person editing it sees)."""
+    return sum(len(site.literals) for site in call_sites(code))
+
+
+def design_cost(cd: float, floor: float, literals: int) -> float:
+    """``log(max(cd, floor)) + LITERAL_PRICE * literals`` (inf for a failed run)."""
+    if not math.isfinite(cd):
+        return math.inf
+    return math.log(max(cd, floor, _TINY_CD)) + LITERAL_PRICE * literals
+
+
+def is_free_form(family: str, literals: int) -> bool:
+    return family in FREE_FORM_FAMILIES or (family not in CLOSED_FORM_FAMILIES and literals > FREE_FORM_LITERALS)
+
+
+def rank_by_design(entries: Sequence[Entry], family_of, code_of, cd_of, floor: float) -> list[Entry]:
+    """``entries`` that executed, cheapest description first; free-form ones that do not beat the best closed
+    form by FREE_FORM_MARGIN are left out (all are kept when no closed form executed)."""
+    finite = [e for e in entries if math.isfinite(cd_of(e))]
+    literals = {id(e): literal_count(code_of(e)) for e in finite}
+    closed = [cd_of(e) for e in finite if family_of(e) in CLOSED_FORM_FAMILIES]
+    bar = min(closed) / FREE_FORM_MARGIN if closed else math.inf
+    kept = [e for e in finite if not is_free_form(family_of(e), literals[id(e)]) or cd_of(e) < bar]
+    return sorted(kept, key=lambda e: design_cost(cd_of(e), floor, literals[id(e)]))
