@@ -36,7 +36,7 @@ def test_below_the_sampling_floor_the_shorter_program_wins():
 
 
 def test_a_free_form_program_must_beat_the_closed_form_by_the_margin():
-    assert is_free_form("bridge_loop", 10) and not is_free_form("box", 500) and is_free_form("translation", 61)
+    assert is_free_form("bridge_loop", 10) and not is_free_form("box", 500) and is_free_form("translation", 41)
     box = ("box", BOX, 1e-3)
     close_loops = ("bridge_loop", LOOPS, 1e-3 / (0.9 * FREE_FORM_MARGIN))
     far_better_loops = ("bridge_loop", LOOPS, 1e-3 / 100)

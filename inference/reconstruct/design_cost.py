@@ -21,7 +21,7 @@ from shape_api.program import call_sites
 # reference GLBs and the synthetic val objects (docs/reconstruct.md), not fitted to an object.
 LITERAL_PRICE = 0.01
 FREE_FORM_MARGIN = 2.0  # a free-form program is kept only when its CD is under half the best closed form's
-FREE_FORM_LITERALS = 60  # a sweep or section with more literals than this is free-form too
+FREE_FORM_LITERALS = 40  # more literals than a 6-knot sweep with per-knot radii (the published paths have 2-6 knots)
 FREE_FORM_FAMILIES = frozenset({"bridge_loop"})
 CLOSED_FORM_FAMILIES = frozenset(PRIMITIVE_PROPOSERS) | {"box"}
 _TINY_CD = 1e-12
