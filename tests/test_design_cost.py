@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from inference.reconstruct.design_cost import (
+from inference.reconstruct.fit.design_cost import (
     FREE_FORM_MARGIN,
     LITERAL_PRICE,
     design_cost,

@@ -9,10 +9,10 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from inference.reconstruct.design_cost import literal_count, rank_by_design
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
+from inference.reconstruct.fit.design_cost import literal_count, rank_by_design
 from inference.reconstruct.fit.model_source import model_codes
 from inference.reconstruct.fit.refine import refine
 from inference.reconstruct.fit.scoring import Scored, Scorer
