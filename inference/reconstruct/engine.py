@@ -28,7 +28,7 @@ from inference.reconstruct.fit.scoring import Scored, Scorer, merged_mesh
 from inference.reconstruct.fit.search import check_method, solve
 from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
-from inference.reconstruct.naming import shape_word
+from inference.reconstruct.naming import part_label
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from shape_api.program import block_code, parse_blocks
@@ -248,7 +248,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
                 pts = job.work.points[index]
         candidates = [c for c, _ in runs]
         best = candidates[0]
-        label = labels_of.get(int(ids[index[0]]), shape_word(best.family, runs[0][1].mesh.vertices))
+        label = part_label(labels_of.get(int(ids[index[0]])), best.family, runs[0][1].mesh.vertices)
         labels.append(label)
         solved.append(candidates)
         preview, _ = rename_part(best.code, label, k + 1)

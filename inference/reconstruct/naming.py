@@ -1,4 +1,5 @@
-"""Shape words for parts without a semantic label: plate, bar, rod, disc, ring, ... from family and extents."""
+"""Part labels: the segmenter's semantic label where the part's shape agrees with it, else a shape word
+(plate, bar, rod, disc, ring, ...) from the family and the extents."""
 
 from __future__ import annotations
 
@@ -10,13 +11,40 @@ FAMILY_WORDS = {"sphere": "ball", "cone": "cone", "torus": "ring", "revolution":
                 "bridge_loop": "shell", "array": "array", "boolean": "block", "fill_grid": "panel"}
 LONG = 4.0  # largest / middle extent over which a part is a bar (or a rod) ...
 THIN = 0.15  # ... else smallest / middle extent under which it is a plate (or a disc)
+# Semantic labels that promise a shape: a board-like word needs a flat part (smallest / middle extent under
+# FLAT_AT_MOST), a post-like word an elongated one (largest / middle extent at least LONG_AT_LEAST). A round leg
+# the segmenter called 'seat' is neither a seat's shape nor any board's, so it is named by its shape instead.
+FLAT_WORDS = ("top", "seat", "shelf", "board", "panel", "door leaf", "sill", "tray")
+LONG_WORDS = ("leg", "post", "rail", "stretcher", "spindle", "pole", "spoke", "muntin", "jamb", "gas lift")
+FLAT_AT_MOST = 0.5
+LONG_AT_LEAST = 2.0
 
 
-def shape_word(family: str, points: np.ndarray) -> str:
-    """A noun for the part's shape (the label of an unlabelled part)."""
+def part_label(semantic: str | None, family: str, points: np.ndarray) -> str:
+    """The segmenter's ``semantic`` label when the part's shape fits what the word promises, else a noun for
+    the part's shape (also the label of an unlabelled part, ``semantic=None``)."""
+    ext = _extents(points)
+    if semantic is not None and _shape_fits(semantic, ext):
+        return semantic
+    return _shape_word(family, ext)
+
+
+def _extents(points: np.ndarray) -> np.ndarray:
+    """The principal extents, largest first (never zero)."""
     local = points @ pca_axes(points).T
-    ext = np.sort(np.ptp(local, axis=0))[::-1]
-    ext = np.maximum(ext, 1e-12)
+    return np.maximum(np.sort(np.ptp(local, axis=0))[::-1], 1e-12)
+
+
+def _shape_fits(semantic: str, ext: np.ndarray) -> bool:
+    word = semantic.lower()
+    if any(w in word for w in FLAT_WORDS):
+        return ext[2] / ext[1] <= FLAT_AT_MOST
+    if any(w in word for w in LONG_WORDS):
+        return ext[0] / ext[1] >= LONG_AT_LEAST
+    return True
+
+
+def _shape_word(family: str, ext: np.ndarray) -> str:
     long, thin = ext[0] / ext[1] > LONG, ext[2] / ext[1] < THIN
     if family in ("box", "fallback"):
         return "bar" if long else "plate" if thin else "block"
