@@ -9,7 +9,7 @@ import time
 from collections import Counter
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -30,6 +30,7 @@ from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_sp
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import part_label
 from inference.reconstruct.pools import pool_or_own
+from inference.reconstruct.relations import share_sizes
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
@@ -270,6 +271,10 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     """The object program in the caller's frame, run once more, with per-part figures."""
     work, to_caller = job.work, job.to_caller
     job.report("assembly", 0.0, "assembling the object program")
+    if not job.cancelled():
+        shared = share_sizes([c[0].code for c in solved], [work.points[g] for g in groups], job.pool, job.seed)
+        solved = [c if code == c[0].code else [replace(c[0], code=code), *c[1:]]
+                  for c, code in zip(solved, shared, strict=True)]
     asm = assemble([PartCode(label, c[0].code, None, work.points[g])
                     for label, g, c in zip(labels, groups, solved, strict=True)],
                    job.category or "object", digits=DIGITS)
