@@ -292,6 +292,18 @@ def _named_calls(source: str | bytes) -> tuple[list[ast.Call], list[int], bytes]
     return sorted(calls, key=lambda n: (n.lineno, n.col_offset)), line_starts(data), data
 
 
+def call_sites(source: str | bytes, signatures: dict[str, PositionalNames] | None = None) -> list[CallSite]:
+    """Every named call of ``source`` in source order, with its numeric literals; [] if the code does not parse.
+
+    ``signatures`` (e.g. :data:`shape_api.api.API`) name the parameters positional literals bind to.
+    """
+    found = _named_calls(source)
+    if found is None:
+        return []
+    calls, starts, data = found
+    return [_site(c, starts, data, (signatures or {}).get(_func_name(c) or "")) for c in calls]
+
+
 def call_at(source: str | bytes, offset: int,
             signatures: dict[str, PositionalNames] | None = None) -> CallSite | None:
     """The innermost named call whose source range holds byte ``offset``; None if none or the code does not parse."""
