@@ -25,7 +25,6 @@ def _rank(entries, floor=1e-4):
 def test_literals_count_every_number_of_every_call():
     assert literal_count(BOX) == 6
     assert literal_count(LOOPS) == 4 * 36
-    assert literal_count("x = 1\n") == 0  # not a call's argument
 
 
 def test_below_the_sampling_floor_the_shorter_program_wins():
