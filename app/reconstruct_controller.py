@@ -20,10 +20,10 @@ from app.editor import CodeEditor
 from app.parts_panel import PartsPanel
 from app.reconstruct_panel import ReconstructPanel, engine, rename_part
 from app.runner import Runner
-from app.session import Session, part_body
+from app.session import Session
 from app.views import ViewPair
 from app.workers import Job, JobThread
-from shape_api.program import HEADER
+from shape_api.program import HEADER, part_body
 from viewer.colors import part_color
 
 REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget

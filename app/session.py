@@ -13,9 +13,10 @@ from typing import Any
 import numpy as np
 
 from app import code_blocks
+from shape_api.program import render_header
 from viewer.colors import part_color
 
-NEW_SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', " \
+NEW_SCRIPT = render_header() + "\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
 UP_AXES = ("y", "z", "x")
 METHODS = ("hybrid", "fit", "model")
@@ -278,12 +279,3 @@ class Session:
                 return folder / name
         raise ValueError(f"no free export name for {stem!r} in {folder}")
 
-
-def part_body(code: str) -> str:
-    """A part program's body: without ``from bpy_lib import *``, ``delete_all()`` and its comment headers."""
-    keep = [line for line in code.strip("\n").split("\n")
-            if not line.startswith("from bpy_lib import") and line.strip() != "delete_all()"
-            and not line.lstrip().startswith(("# part_", "# object name:"))]
-    while keep and not keep[0].strip():
-        keep.pop(0)
-    return "\n".join(keep)

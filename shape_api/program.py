@@ -1,11 +1,14 @@
-"""What a MeshCoder program looks like (no bpy, no Qt): the script header, ``# object name:`` / ``# part_i: label``
-blocks (parsed and rendered), part and object names, number formatting, and the numeric literals of its calls.
+"""What a MeshCoder program looks like (no bpy, no Qt): the script header and the frame it records,
+``# object name:`` / ``# part_i: label`` blocks (parsed and rendered), part and object names, number formatting, and
+the numeric literals of its calls.
 
 A program::
 
     import bpy
     from math import radians, pi
     from bpy_lib import *
+    # up: z
+    # units: m
 
     delete_all()
 
@@ -15,6 +18,10 @@ A program::
 
     # part_2: leg
     ...
+
+The ``# up:`` / ``# units:`` lines record the frame the numbers are written in: the up axis (one of
+``UP_AXES``) and the length unit (free text, ``input`` for the input file's own units). Without them a program
+is in the published convention: Y up, normalised (longest side about 1).
 
 The part object of block ``i`` is named ``<label>_<i>``, its helper objects ``<stem>_<i>``; Blender names
 duplicates ``<name>.001``. Literal offsets are UTF-8 byte offsets into the script (what ``ast`` column offsets
@@ -35,13 +42,73 @@ import numpy as np
 from shape_api.api import RESET_FUNCTION
 from shape_api.script_limits import parse_script
 
-HEADER = f"import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n\n{RESET_FUNCTION}()\n"
+_IMPORTS = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"
+UP_AXES = ("y", "-y", "z", "-z", "x", "-x")
+DEFAULT_UP = "y"
 
 _PART_COMMENT = re.compile(r"^\s*#\s*part_(\d+)\s*:\s*(.*?)\s*$")
 _OBJECT_COMMENT = re.compile(r"^\s*#\s*object name\s*:\s*(.*?)\s*$")
 _DUPLICATE_SUFFIX = re.compile(r"\.\d{3,}$")
 _PART_NUMBER = re.compile(r"^(.*?)_\d+$")
 _IMPORT_LINE = re.compile(r"\s*(import |from \S+ import )")
+_FRAME_COMMENT = re.compile(r"^\s*#\s*(up|units)\s*:\s*(.*?)\s*$")
+
+
+# --- the header --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ProgramFrame:
+    """The frame a program's numbers are written in: its up axis and length unit (None: normalised)."""
+
+    up: str = DEFAULT_UP
+    units: str | None = None
+
+    @property
+    def published(self) -> bool:
+        """Whether this is the published convention (Y up, normalised), which the header leaves unsaid."""
+        return self.up == DEFAULT_UP and self.units is None
+
+
+def check_up(up: str) -> str:
+    """``up`` as one of UP_AXES (``+z`` and ``Z`` read as ``z``); ValueError naming the value otherwise."""
+    key = str(up).strip().lower().lstrip("+")
+    if key not in UP_AXES:
+        raise ValueError(f"up axis {up!r} is not one of {', '.join(UP_AXES)}")
+    return key
+
+
+def render_header(frame: ProgramFrame | None = None) -> str:
+    """The script header: the imports, the frame lines (none for the published convention), ``delete_all()``."""
+    frame = frame or ProgramFrame()
+    lines = [] if frame.up == DEFAULT_UP else [f"# up: {check_up(frame.up)}"]
+    if frame.units is not None:
+        if not str(frame.units).strip() or "\n" in str(frame.units):
+            raise ValueError(f"units must be one line of text, got {frame.units!r}")
+        lines.append(f"# units: {str(frame.units).strip()}")
+    return _IMPORTS + "".join(line + "\n" for line in lines) + f"\n{RESET_FUNCTION}()\n"
+
+
+HEADER = render_header()  # the published convention's header
+
+
+def parse_frame(source: str) -> ProgramFrame:
+    """The frame recorded in ``source``'s header (the comments before its first call); ValueError naming the line
+    for an up axis that is not one of UP_AXES."""
+    up, units = DEFAULT_UP, None
+    for number, line in enumerate(source.splitlines(), 1):
+        stripped = line.strip()
+        if stripped.startswith(f"{RESET_FUNCTION}(") or stripped.startswith("# part_") \
+                or (stripped and not stripped.startswith("#") and not _IMPORT_LINE.match(line)):
+            break
+        match = _FRAME_COMMENT.match(line)
+        if match and match.group(1) == "up":
+            try:
+                up = check_up(match.group(2))
+            except ValueError as exc:
+                raise ValueError(f"line {number}: {exc}") from None
+        elif match:
+            units = match.group(2) or None
+    return ProgramFrame(up, units)
 
 
 # --- names -------------------------------------------------------------------------------------------------
@@ -131,22 +198,40 @@ def block_code(source: str, block: CodeBlock) -> str:
 
 
 def script_body(code: str) -> str:
-    """The calls of a script: what follows its ``delete_all()`` line (all but import lines if it has none)."""
+    """The calls of a script: what follows its ``delete_all()`` line (all but import lines and the header's frame
+    lines if it has none)."""
     lines = code.splitlines()
     for i, line in enumerate(lines):
         if line.strip() == f"{RESET_FUNCTION}()":
             return "\n".join(lines[i + 1:]).strip("\n")
-    return "\n".join(line for line in lines if not _IMPORT_LINE.match(line)).strip("\n")
+    return "\n".join(line for line in lines
+                     if not _IMPORT_LINE.match(line) and not _FRAME_COMMENT.match(line)).strip("\n")
 
 
-def render_program(blocks: Sequence[tuple[str, str]], object_name: str | None = None) -> str:
-    """A runnable program from ``(label, code)`` blocks numbered 1.. in order: the header, then (for an object)
-    ``# object name:`` and one ``# part_i: label`` block each. Without ``object_name`` (a lone part) the code
-    follows the header with no comments."""
+def part_body(code: str) -> str:
+    """A part program's calls: its body without the ``# object name:`` and ``# part_i:`` comments."""
+    keep = [line for line in script_body(code).split("\n")
+            if not _PART_COMMENT.match(line) and not _OBJECT_COMMENT.match(line)]
+    while keep and not keep[0].strip():
+        keep.pop(0)
+    return "\n".join(keep)
+
+
+def render_program(blocks: Sequence[tuple[str, str]], object_name: str | None = None,
+                   frame: ProgramFrame | None = None) -> str:
+    """A runnable program from ``(label, code)`` blocks numbered 1.. in order: the header (recording ``frame``),
+    then (for an object) ``# object name:`` and one ``# part_i: label`` block each. Without ``object_name`` (a lone
+    part) the code follows the header with no comments."""
+    header = render_header(frame)
     if object_name is None:
-        return HEADER + "\n" + "\n".join(code for _, code in blocks) + "\n"
+        return header + "\n" + "\n".join(code for _, code in blocks) + "\n"
     parts = [f"# part_{i}: {label}\n{code}" for i, (label, code) in enumerate(blocks, 1)]
-    return HEADER + f"\n# object name: {object_name}\n" + "\n\n".join(parts) + "\n"
+    return header + f"\n# object name: {object_name}\n" + "\n\n".join(parts) + "\n"
+
+
+def with_frame(code: str, frame: ProgramFrame) -> str:
+    """``code`` with its header replaced by the one recording ``frame`` (the calls and comments after it kept)."""
+    return render_header(frame) + "\n" + script_body(code) + "\n"
 
 
 # --- numbers -----------------------------------------------------------------------------------------------
@@ -172,6 +257,21 @@ def format_number(value: float, digits: int = 3, style: str = "short") -> str:
     else:
         raise ValueError(f"format_number(): style must be 'short', 'significant' or 'decimals', got {style!r}")
     return "0.0" if float(text) == 0 else text
+
+
+def format_step(value: float, step: float) -> str:
+    """Literal text of ``value`` rounded to a multiple of the power of ten at or below ``step`` (the precision the
+    data supports): fixed decimals (``0.735`` for a step of 0.001, ``740.0`` for 10), scientific notation where
+    fixed decimals would be long (``7.35e-10``); -0 written as ``0.0``. ValueError for a non-finite value or a
+    step that is not positive."""
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"cannot write non-finite value {value!r} into the script")
+    if not (math.isfinite(step) and step > 0):
+        raise ValueError(f"format_step(): step must be a positive number, got {step!r}")
+    decimals = -math.floor(math.log10(step) + 1e-9)
+    rounded = round(x, decimals)
+    return "0.0" if rounded == 0 else repr(rounded)  # repr: the shortest text that reads back the same float
 
 
 def format_value(value: object, digits: int = 3, style: str = "short") -> str:

@@ -9,10 +9,11 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from app.session import ReconstructOptions, Session, error_status, part_body, suggest_up
+from app.session import ReconstructOptions, Session, error_status, suggest_up
 from inference.comparison import SurfaceCache, align_similarity, compare
 from inference.metrics import point_to_mesh_distance
 from inference.pointcloud import sample_surface
+from shape_api.program import part_body
 
 SCRIPT = """from bpy_lib import *
 

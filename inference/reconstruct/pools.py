@@ -6,6 +6,7 @@ import contextlib
 from collections.abc import Iterator
 
 from shape_api.executor import ExecutorPool
+from shape_api.program import HEADER
 
 DEFAULT_WORKERS = 2
 RUN_TIMEOUT = 10.0  # seconds per candidate program (the paper's harness alarm)
@@ -16,7 +17,7 @@ def make_pool(workers: int = DEFAULT_WORKERS, wait: bool = True) -> ExecutorPool
     ``wait`` returns only once they are ready (so that a first run is not timed with the boot)."""
     pool = ExecutorPool(int(workers), timeout=RUN_TIMEOUT, trusted=False, incremental=False)
     if wait:
-        pool.map(["from bpy_lib import *\ndelete_all()\n"] * int(workers))
+        pool.map([HEADER] * int(workers))
     return pool
 
 
