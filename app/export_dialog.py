@@ -22,13 +22,22 @@ from PySide6.QtWidgets import (
 )
 
 from app import dialogs, files
-from shape_api.export import DEFAULT_UP
+from shape_api.export import DEFAULT_UP, describe_up
+from shape_api.program import PUBLISHED_UP, parse_frame
 
 FORMATS = {"glb": "glTF binary (*.glb)", "obj": "Wavefront OBJ (*.obj)", "stl": "STL (*.stl)",
            "ply": "PLY (*.ply)", "blend": "Blender (*.blend)"}
 
 
-UP_LABELS = {"y": "Y up (the program's coordinates)", "z": "Z up (turned +90° about X)"}
+UP_LABELS = {"y": "Y up", "z": "Z up"}
+
+
+def program_up_of(script: str | None) -> str:
+    """The up axis a program's header records (Y for none); ValueError naming the header line otherwise."""
+    try:
+        return parse_frame(script or "").up
+    except ValueError as exc:
+        raise ValueError(f"the program's header: {exc}") from None
 
 
 @dataclass(frozen=True)
@@ -43,8 +52,10 @@ class ExportOptions:
         return self.path.suffix.lower().lstrip(".")
 
 
-def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str]) -> Callable[[Any], list[Path]]:
+def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str],
+               program_up: str = PUBLISHED_UP) -> Callable[[Any], list[Path]]:
     """A job for ``Runner.call``: writes the parts (minus ``hidden`` when asked) and returns the files written.
+    ``program_up`` is the up axis of the program that made them (``program_up_of`` its script).
 
     ``.blend`` saves the executor's scene of the last successful run (Executor.save_blend), always whole
     and merged: a .blend is the scene itself.
@@ -59,11 +70,11 @@ def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str
     def run(executor: Any) -> list[Path]:
         options.path.parent.mkdir(parents=True, exist_ok=True)
         if options.format == "blend":
-            executor.save_blend(options.path, up=options.up or DEFAULT_UP[".blend"])
+            executor.save_blend(options.path, up=options.up or DEFAULT_UP[".blend"], program_up=program_up)
             return [options.path]
         from shape_api.export import export_parts
 
-        return export_parts(chosen, options.path, merged=options.merged, up=options.up)
+        return export_parts(chosen, options.path, merged=options.merged, up=options.up, program_up=program_up)
 
     return run
 
@@ -71,8 +82,9 @@ def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str
 class ExportDialog(QDialog):
     """Format, file, up axis (remembered per format in the studio's settings), merged or per part, visible only."""
 
-    def __init__(self, parent: QWidget | None, default_path: Path) -> None:
+    def __init__(self, parent: QWidget | None, default_path: Path, program_up: str = PUBLISHED_UP) -> None:
         super().__init__(parent)
+        self.program_up = program_up
         self.setWindowTitle("Export meshes")
         self._settings = files.settings()
         self.up = QComboBox()
@@ -130,13 +142,14 @@ class ExportDialog(QDialog):
 
     def _describe_up(self) -> None:
         key, axis = self.format.currentData(), self.up.currentData()
+        turned = describe_up(self.program_up, axis)
         if key == "glb":
-            text = "glTF is Y-up: written as the program is."
+            text = f"glTF is Y-up: {turned}."
         elif key == "blend":
-            text = ("Opens upright in Blender: parts under one parent empty 'Z_up' turned +90° about X."
-                    if axis == "z" else "Written as the program is (lying on its back in Blender).")
+            text = (f"Opens upright in Blender ({turned})." if axis == "z"
+                    else f"{turned} (lying on its back in Blender).")
         else:
-            text = f"The program's +Y is the file's +{axis.upper()}."
+            text = f"The program's +{self.program_up.upper()} is the file's +{axis.upper()} ({turned})."
         self.up_note.setText(text)
 
     def accept(self) -> None:

@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QMenu, QWidget
 
 from app import dialogs, files
 from app.editor import CodeEditor
-from app.export_dialog import ExportDialog, ExportOptions, export_job
+from app.export_dialog import ExportDialog, ExportOptions, export_job, program_up_of
 from app.recovery import RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session
@@ -258,7 +258,8 @@ class FileController(QObject):
             dialogs.tell(self.host, "warning", "Nothing to export", "There are no part meshes yet.")
             return
         try:
-            job = export_job(options, self.session.parts, self.session.hidden)
+            job = export_job(options, self.session.parts, self.session.hidden,
+                             program_up_of(self.session.good_script))
         except ValueError as exc:
             dialogs.tell(self.host, "error", "Cannot export", str(exc))
             return
@@ -279,7 +280,12 @@ class FileController(QObject):
         self.runner.call(job, finished, name=f"Exporting {options.path.name}")
 
     def export_dialog(self) -> None:
-        dialog = ExportDialog(self.host, self.session.export_default(Path(self.last_dir())))
+        try:
+            program_up = program_up_of(self.session.good_script)
+        except ValueError as exc:
+            dialogs.tell(self.host, "error", "Cannot export", str(exc))
+            return
+        dialog = ExportDialog(self.host, self.session.export_default(Path(self.last_dir())), program_up)
         if dialog.exec():
             self.export(dialog.options())
 

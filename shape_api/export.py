@@ -1,10 +1,13 @@
 """Write executed parts to mesh files: .glb (one named node per part), .obj, .stl, .ply.
 
-MeshCoder scripts are Y-up. GLB is written as it is (glTF is Y-up). OBJ, STL and PLY have no fixed convention:
-``up="y"`` writes the script's coordinates, ``up="z"`` turns them +90° about X (script +Y becomes file +Z, a
-rotation, so handedness and face winding are kept); by default OBJ is Y-up and STL/PLY are Z-up, as their common
-readers (DCC tools; slicers, CAD, MeshLab) expect. ``scale`` multiplies STL/PLY coordinates (1000 writes metres
-as the millimetres slicers read). ``.blend`` files come from ``Executor.save_blend`` instead.
+A program's up axis is the one its header records (``shape_api.program.parse_frame``: Y for the published
+scripts, or e.g. ``# up: z``); ``program_up`` passes it here. ``up`` is the file's up axis: the program's up axis
+is turned onto it (a rotation, so handedness and face winding are kept; none when the two agree). GLB is always
+Y-up (glTF's definition); OBJ, STL and PLY have no fixed convention: by default OBJ is Y-up and STL/PLY are Z-up,
+as their common readers (DCC tools; slicers, CAD, MeshLab) expect. So a Y-up program's STL is turned +90° about X
+and a Z-up program's STL is written as it is, while its GLB and OBJ are turned -90° about X. ``scale`` multiplies
+STL/PLY coordinates (1000 writes metres as the millimetres slicers read). ``.blend`` files come from
+``Executor.save_blend`` instead (Z-up, as Blender is).
 """
 
 from __future__ import annotations
@@ -17,13 +20,13 @@ from typing import Protocol
 import numpy as np
 
 from shape_api.atomic import atomic_path
+from shape_api.program import PUBLISHED_UP, check_up
+from shape_api.transform.rotations import up_turn
 
 FORMATS = (".glb", ".obj", ".stl", ".ply")
 UP_AXES = ("y", "z")
-DEFAULT_UP = {".glb": "y", ".obj": "y", ".stl": "z", ".ply": "z", ".blend": "z"}
+DEFAULT_UP = {".glb": "y", ".obj": "y", ".stl": "z", ".ply": "z", ".blend": "z"}  # each format's usual up axis
 SCALABLE = (".stl", ".ply")
-# Script (x, y, z) -> file (x, -z, y): +90° about X, so the script's +Y is the file's +Z.
-_Y_TO_Z = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 _UNSAFE = re.compile(r'[\\/:*?"<>|\x00-\x1f]')
 
 
@@ -48,14 +51,27 @@ def check_options(path: str | Path, up: str | None = None, scale: float = 1.0) -
     return axis
 
 
+def file_turn(program_up: str, file_up: str) -> np.ndarray:
+    """The rotation from a program's coordinates (up axis ``program_up``) to a file's (up axis ``file_up``)."""
+    return up_turn(check_up(program_up), check_up(file_up))
+
+
+def describe_up(program_up: str, file_up: str) -> str:
+    """How an export turns the program: ``Z-up, as the program`` or ``Y-up, turned from the program's Z-up``."""
+    axis = check_up(file_up).upper()
+    if check_up(program_up) == check_up(file_up):
+        return f"{axis}-up, as the program"
+    return f"{axis}-up, turned from the program's {check_up(program_up).upper()}-up"
+
+
 def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool = True, up: str | None = None,
-                 scale: float = 1.0) -> list[Path]:
+                 scale: float = 1.0, program_up: str = PUBLISHED_UP) -> list[Path]:
     """Write ``parts`` to ``path`` (format from its suffix) and return the files written.
 
     ``merged=True`` writes one file: a GLB or OBJ keeps one named node / object per part, STL and PLY
     hold the concatenated triangles. ``merged=False`` writes ``<stem>_<part>.<ext>`` per part, with
-    characters that file systems reject in the part name replaced by ``_``. ``up`` and ``scale``: see the module
-    docstring and ``check_options``.
+    characters that file systems reject in the part name replaced by ``_``. ``up`` (the file's), ``scale`` and
+    ``program_up`` (the up axis of the program that made the parts): see the module docstring and ``check_options``.
     """
     import trimesh  # heavy import, needed only when writing
 
@@ -67,11 +83,11 @@ def export_parts(parts: Mapping[str, MeshPart], path: str | Path, merged: bool =
         raise ValueError(f"export_parts(): cannot write {path}: suffix must be one of {', '.join(FORMATS)}")
     try:
         axis = check_options(path, up, scale)
+        turn = file_turn(program_up, axis) * scale
     except ValueError as exc:
         raise ValueError(f"export_parts(): {exc}") from None
     if not parts:
         raise ValueError(f"export_parts(): nothing to write to {path}: no parts")
-    turn = (_Y_TO_Z if axis == "z" else np.eye(3)) * scale
     meshes = {name: _trimesh(trimesh, name, part, turn) for name, part in parts.items()}
     if not path.parent.is_dir():
         raise ValueError(f"export_parts(): cannot write {path}: folder {path.parent} does not exist")

@@ -44,7 +44,7 @@ from shape_api.script_limits import parse_script
 
 _IMPORTS = "import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n"
 UP_AXES = ("y", "-y", "z", "-z", "x", "-x")
-DEFAULT_UP = "y"
+PUBLISHED_UP = "y"
 
 _PART_COMMENT = re.compile(r"^\s*#\s*part_(\d+)\s*:\s*(.*?)\s*$")
 _OBJECT_COMMENT = re.compile(r"^\s*#\s*object name\s*:\s*(.*?)\s*$")
@@ -60,13 +60,13 @@ _FRAME_COMMENT = re.compile(r"^\s*#\s*(up|units)\s*:\s*(.*?)\s*$")
 class ProgramFrame:
     """The frame a program's numbers are written in: its up axis and length unit (None: normalised)."""
 
-    up: str = DEFAULT_UP
+    up: str = PUBLISHED_UP
     units: str | None = None
 
     @property
     def published(self) -> bool:
         """Whether this is the published convention (Y up, normalised), which the header leaves unsaid."""
-        return self.up == DEFAULT_UP and self.units is None
+        return self.up == PUBLISHED_UP and self.units is None
 
 
 def check_up(up: str) -> str:
@@ -80,7 +80,7 @@ def check_up(up: str) -> str:
 def render_header(frame: ProgramFrame | None = None) -> str:
     """The script header: the imports, the frame lines (none for the published convention), ``delete_all()``."""
     frame = frame or ProgramFrame()
-    lines = [] if frame.up == DEFAULT_UP else [f"# up: {check_up(frame.up)}"]
+    lines = [] if frame.up == PUBLISHED_UP else [f"# up: {check_up(frame.up)}"]
     if frame.units is not None:
         if not str(frame.units).strip() or "\n" in str(frame.units):
             raise ValueError(f"units must be one line of text, got {frame.units!r}")
@@ -94,7 +94,7 @@ HEADER = render_header()  # the published convention's header
 def parse_frame(source: str) -> ProgramFrame:
     """The frame recorded in ``source``'s header (the comments before its first call); ValueError naming the line
     for an up axis that is not one of UP_AXES."""
-    up, units = DEFAULT_UP, None
+    up, units = PUBLISHED_UP, None
     for number, line in enumerate(source.splitlines(), 1):
         stripped = line.strip()
         if stripped.startswith(f"{RESET_FUNCTION}(") or stripped.startswith("# part_") \

@@ -9,7 +9,8 @@ from pathlib import Path
 
 from app.cli._common import InputError, ScriptFailed, Stages, add_execution_options, output_file, positive_float
 from app.cli._geometry import read_script, run_script
-from shape_api.export import UP_AXES, check_options, export_parts
+from shape_api.export import UP_AXES, check_options, describe_up, export_parts
+from shape_api.program import parse_frame
 
 OUTPUT_SUFFIXES = (".glb", ".obj", ".stl", ".ply", ".blend")
 
@@ -25,9 +26,10 @@ def register(subparsers) -> None:
                         help="write the parts here; format from the suffix: .glb (one named node per part, "
                              "Y-up), .obj, .stl, .ply (merged) or .blend (the Blender scene)")
     parser.add_argument("--up", choices=UP_AXES, metavar="y|z",
-                        help="up axis of the written file: y keeps the program's coordinates, z turns them +90° "
-                             "about X (default: y for .obj, z for .stl/.ply and .blend; .glb is always y; a z-up "
-                             ".blend holds the parts under one parent empty 'Z_up')")
+                        help="up axis of the written file: the program's up axis (its header's '# up:', y "
+                             "without one) is turned onto it, nothing turned where they agree (default: y for "
+                             ".obj, z for .stl/.ply and .blend; .glb is always y; a turned .blend holds the parts "
+                             "under one parent empty 'Z_up' or 'Y_up')")
     parser.add_argument("--scale", type=positive_float, default=1.0, metavar="F",
                         help="multiply .stl/.ply coordinates by F (e.g. 1000: metres to the millimetres slicers "
                              "read; default 1, the program's own units)")
@@ -43,6 +45,7 @@ def handle(args: argparse.Namespace) -> int:
     source = read_script(args.script, args.max_script_size)  # checks the file before a worker starts
     out = output_file(args.output, OUTPUT_SUFFIXES, "output") if args.output else None
     up = _export_axis(args, out)
+    program_up = _program_up(args.script, source)
     with Stages(["executing", "exporting"]) as stages, \
             Executor(timeout=args.timeout, trusted=args.trusted, incremental=False,
                      max_script_chars=args.max_script_size) as executor:
@@ -58,9 +61,9 @@ def handle(args: argparse.Namespace) -> int:
                 raise ScriptFailed(f"{args.script}: the program left no mesh objects, nothing to write to {out}")
             try:
                 if out.suffix.lower() == ".blend":
-                    executor.save_blend(out, up=up)
+                    executor.save_blend(out, up=up, program_up=program_up)
                 else:
-                    export_parts(result.parts, out, up=up, scale=args.scale)
+                    export_parts(result.parts, out, up=up, scale=args.scale, program_up=program_up)
             except (OSError, RuntimeError) as exc:  # save_blend reports a refused write as RuntimeError
                 raise InputError(f"{out}: cannot be written ({getattr(exc, 'strerror', None) or exc})") from None
     summary = _summary(result)
@@ -71,7 +74,7 @@ def handle(args: argparse.Namespace) -> int:
             low, high = part["bbox"]
             print(f"{part['name']}: {part['vertices']} vertices, {part['faces']} triangles, "
                   f"bbox {_fmt(low)} .. {_fmt(high)}")
-        written = f", written to {out} ({up.upper()}-up{_scaled(args.scale)})" if out else ""
+        written = f", written to {out} ({describe_up(program_up, up)}{_scaled(args.scale)})" if out else ""
         print(f"{len(summary['parts'])} parts in {summary['seconds']:.2f} s{written}")
     return 0
 
@@ -86,6 +89,14 @@ def _export_axis(args: argparse.Namespace, out: Path | None) -> str:
         return check_options(out, args.up, args.scale)
     except ValueError as exc:
         raise InputError(str(exc).removeprefix("cannot write ")) from None
+
+
+def _program_up(script: Path, source: str) -> str:
+    """The up axis the program's header records; InputError naming the line for one that is not an axis."""
+    try:
+        return parse_frame(source).up
+    except ValueError as exc:
+        raise InputError(f"{script}: {exc}") from None
 
 
 def _scaled(scale: float) -> str:

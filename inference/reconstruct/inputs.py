@@ -13,6 +13,7 @@ from scipy.spatial import cKDTree
 
 from inference.reconstruct.result import ReconstructionError
 from shape_api.transform import Similarity
+from shape_api.transform.rotations import UP_ROTATIONS
 
 MAX_POINTS = 16384
 MIN_POINTS = 10
@@ -21,15 +22,6 @@ NORMAL_NEIGHBOURS = 16
 OUTLIER_NEIGHBOURS = 8
 OUTLIER_MADS = 8.0
 
-# Rotation taking each accepted 'up' axis of the input onto +Y (rows: the input axes' images).
-UP_ROTATIONS: dict[str, np.ndarray] = {
-    "y": np.eye(3),
-    "-y": np.diag([1.0, -1.0, -1.0]),
-    "z": np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]]),
-    "-z": np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]),
-    "x": np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 1.0]]),
-    "-x": np.array([[0, 1.0, 0], [-1.0, 0, 0], [0, 0, 1.0]]),
-}
 
 
 @dataclass

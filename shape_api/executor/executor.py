@@ -9,6 +9,8 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
+
 from shape_api.atomic import atomic_path
 from shape_api.executor import sandbox
 from shape_api.executor.incremental import Analysis, Baseline, Plan, analyse, next_baseline, plan_update
@@ -168,15 +170,21 @@ class Executor:
         return {name: arrays if sent[name] is not None else (arrays[0].copy(), arrays[1].copy())
                 for name, arrays in self._last_parts.items()}
 
-    def save_blend(self, path: str | os.PathLike, up: str = "z") -> Path:
+    def save_blend(self, path: str | os.PathLike, up: str = "z", program_up: str = "y") -> Path:
         """Write the scene of the last successful run to a .blend file.
 
-        ``up="z"`` (default) opens upright in Blender: every top-level object goes under one parent empty named
-        ``Z_up``, turned +90° about X, while the objects keep the script's Y-up coordinates; ``up="y"`` saves the
-        scene as the script left it.
+        ``up`` is the file's up axis, ``program_up`` the program's (its header's ``# up:``). Where they differ
+        (the default: a Y-up program opening upright in Z-up Blender), every top-level object goes under one
+        parent empty named ``Z_up`` (``Y_up`` for a Y-up file), turned from the program's up axis onto the
+        file's, while the objects keep the script's coordinates; where they agree the scene is saved as the
+        script left it.
         """
+        from shape_api.export import file_turn
+
         if up not in ("y", "z"):
             raise ValueError(f"Executor.save_blend(): argument 'up' must be 'y' or 'z', got {up!r}")
+        turn = file_turn(program_up, up)  # ValueError naming a program_up that is not an up axis
+        turned = None if (turn == np.eye(3)).all() else turn.tolist()  # exact: products of 0/±1 matrices
         target = Path(path).expanduser().resolve()
         if target.suffix.lower() != ".blend":
             raise ValueError(f"Executor.save_blend(): path must end in .blend, got {str(path)!r}")
@@ -188,7 +196,8 @@ class Executor:
                 raise RuntimeError("Executor.save_blend(): there is no successful run to save")
             try:
                 with atomic_path(target) as temp:
-                    reply = self._worker.request({"op": "save_blend", "path": str(temp), "up": up},
+                    reply = self._worker.request({"op": "save_blend", "path": str(temp), "up": up,
+                                                  "turn": turned},
                                                  max(self.timeout, 60.0))
                     if "internal_error" in reply or not temp.is_file() or temp.stat().st_size == 0:
                         raise RuntimeError(f"Executor.save_blend(): could not write {str(target)!r}: "

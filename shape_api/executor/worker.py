@@ -21,7 +21,7 @@ from shape_api.executor import limits, reaper
 from shape_api.executor.protocol import SCRIPT_FILENAME, ChannelClosed, recv, send
 from shape_api.executor.sandbox import ModuleSnapshot, SandboxViolation, restricted_builtins
 
-UP_EMPTY = "Z_up"  # the parent empty of a Z-up .blend; delete it (keep transforms) for the script's Y-up frame
+UP_EMPTY = "{}_up"  # the parent empty turning a .blend to its up axis; delete it (keep transforms) to undo
 
 
 def main(argv: Sequence[str]) -> int:
@@ -82,7 +82,7 @@ class WorkerSession:
             if op == "run":
                 return self.run(message)
             if op == "save_blend":
-                return self.save_blend(message["path"], message.get("up", "z"))
+                return self.save_blend(message["path"], message.get("up", "z"), message.get("turn"))
             if op == "stats":
                 return self.stats()
         except Exception as exc:  # a worker-side failure, not the script's: report it instead of dying
@@ -152,29 +152,29 @@ class WorkerSession:
                 records[index] = (sorted(after - before), sorted(before - after))
                 self.state.forget(after ^ before)
 
-    def save_blend(self, path: str, up: str = "z") -> dict:
-        """Save a copy of the scene; ``up="z"`` saves it under a parent empty turned +90° about X (Blender is Z-up),
-        which is removed again afterwards so the live scene stays as the script left it."""
-        import math
-
+    def save_blend(self, path: str, up: str = "z", turn: list | None = None) -> dict:
+        """Save a copy of the scene; with ``turn`` (a 3×3 rotation from the program's frame to the file's) it is
+        saved under a parent empty with that rotation, which is removed again afterwards so the live scene stays
+        as the script left it."""
         import bpy
+        from mathutils import Matrix
 
-        turn = roots = None
-        if up == "z":
+        empty = roots = None
+        if turn is not None:
             roots = [obj for obj in bpy.context.scene.objects if obj.parent is None]
-            turn = bpy.data.objects.new(UP_EMPTY, None)
-            bpy.context.scene.collection.objects.link(turn)
-            turn.rotation_euler = (math.pi / 2, 0.0, 0.0)
+            empty = bpy.data.objects.new(UP_EMPTY.format(up.upper()), None)
+            bpy.context.scene.collection.objects.link(empty)
+            empty.rotation_euler = Matrix(turn).to_euler("XYZ")
             for obj in roots:
-                obj.parent = turn  # parent inverse stays identity: children keep the script's coordinates
+                obj.parent = empty  # parent inverse stays identity: children keep the script's coordinates
         try:
             bpy.context.view_layer.update()
             bpy.ops.wm.save_as_mainfile(filepath=path, copy=True, check_existing=False)
         finally:
-            if turn is not None:
+            if empty is not None:
                 for obj in roots:
                     obj.parent = None
-                bpy.data.objects.remove(turn)
+                bpy.data.objects.remove(empty)
                 bpy.context.view_layer.update()
         return {"op": "save_blend", "path": path}
 

@@ -12,6 +12,23 @@ import numpy as np
 
 IDENTITY = np.eye(4)
 
+# Rotation taking each signed up axis onto +Y (rows: the images of the x, y, z axes); keys are
+# shape_api.program.UP_AXES.
+UP_ROTATIONS: dict[str, np.ndarray] = {
+    "y": np.eye(3),
+    "-y": np.diag([1.0, -1.0, -1.0]),
+    "z": np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]]),
+    "-z": np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]),
+    "x": np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 1.0]]),
+    "-x": np.array([[0, 1.0, 0], [-1.0, 0, 0], [0, 0, 1.0]]),
+}
+
+
+def up_turn(source: str, target: str) -> np.ndarray:
+    """The rotation taking a shape whose up axis is ``source`` to one whose up axis is ``target`` (``"y"`` to
+    ``"z"`` is +90° about X: +Y becomes +Z). KeyError for an axis not in UP_ROTATIONS."""
+    return UP_ROTATIONS[target].T @ UP_ROTATIONS[source]
+
 def check_similarity(R: np.ndarray, T: Sequence[float], s: float) -> tuple[np.ndarray, np.ndarray, float]:
     """(R, T, s) as float arrays; ValueError unless R is a proper rotation, T a 3-vector and s > 0."""
     R = np.asarray(R, dtype=float)
