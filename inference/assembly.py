@@ -1,5 +1,6 @@
-"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate; and the
-paper's CD filter that drops objects with a badly reconstructed part.
+"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate; write the
+object program in its input's frame and units with regular literals (:func:`write_in_frame`); and the paper's CD
+filter that drops objects with a badly reconstructed part.
 
 The assembled script follows the published template::
 
@@ -20,7 +21,8 @@ points (or an Executor is given to build them), in input order otherwise.
 from __future__ import annotations
 
 import ast
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -30,10 +32,15 @@ from inference.part_order import part_order
 from inference.pointcloud import sample_surface
 from shape_api.api import SCENE_FUNCTIONS
 from shape_api.executor.result import merge_parts
-from shape_api.program import HEADER, name_stem, part_name, render_program, script_body
-from shape_api.transform import invert_similarity, transform_code
+from shape_api.program import HEADER, ProgramFrame, name_stem, part_name, render_program, script_body, with_frame
+from shape_api.transform import Similarity, TransformError, invert_similarity, transform_code
+from shape_api.transform.literals import regular_literals
+from shape_api.transform.rotations import up_of
 
 MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
+LITERAL_PRECISION = 1e-3  # lengths are written to this share of the object's size (3 digits in the normalised frame)
+MAX_ROUNDING_CD_CHANGE = 0.05  # a rounded program is kept when its CD is within 5 % of the exact program's
+EXACT_DIGITS = 10
 _PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
 
 
@@ -161,6 +168,54 @@ def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits:
         part_codes.append(code)
     program = render_program([(parts[i].label, code) for i, code in zip(order, part_codes, strict=True)], object_name)
     return AssemblyResult(program, order, names, part_codes)
+
+
+# --- the program in its input's frame ----------------------------------------------------------------------
+
+@dataclass
+class WrittenProgram:
+    code: str
+    result: object  # the executor's result of running ``code`` exactly as written
+    step: float | None  # the precision its lengths were rounded to (None: unrounded)
+    cd: float
+
+
+def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
+                   score: Callable[[object], float], tolerance: float = 0.0, units: str = "input") -> WrittenProgram:
+    """The object program ``code`` (written in the working frame: Y up, longest side 1) rewritten in the caller's
+    frame and units (``to_caller``, None to stay normalised): every call's arguments transformed rather than
+    wrapped (``transform_code``; ``tolerance`` in the caller's units is how far an approximate rewrite may move a
+    surface), its header recording the up axis and ``units``, its lengths rounded to LITERAL_PRECISION × ``size``
+    (the object's longest side in the caller's units) and its near axis-aligned rotations snapped
+    (``regular_literals``). The rounded program and one with ten times the digits run next to the exact one on
+    ``pool``; the coarsest whose ``score`` (a CD against the input) is within MAX_ROUNDING_CD_CHANGE of the
+    exact program's is kept, else the exact program. What is returned was run in the form returned."""
+    if to_caller is None:
+        frame, exact = ProgramFrame(), script_body(code)
+    else:
+        up = up_of(to_caller.inverse().R)
+        frame = ProgramFrame(up or "y", units)
+        exact = transform_code(script_body(code), to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS)
+        try:
+            direct = transform_code(script_body(code), to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS,
+                                    tolerance=tolerance)
+        except TransformError:
+            direct = exact
+    exact = with_frame(exact, frame)
+    base = exact if to_caller is None else with_frame(direct, frame)
+    steps = [LITERAL_PRECISION * size, LITERAL_PRECISION * size / 10]
+    rounded = []
+    for step in steps:
+        try:
+            rounded.append(regular_literals(base, step))
+        except TransformError:
+            rounded.append(base)
+    results = pool.map([exact, *rounded])
+    exact_cd = score(results[0]) if results[0].ok else math.inf
+    for step, text, result in zip(steps, rounded, results[1:], strict=True):
+        if result.ok and (cd := score(result)) <= exact_cd * (1 + MAX_ROUNDING_CD_CHANGE):
+            return WrittenProgram(text, result, step, cd)
+    return WrittenProgram(exact, results[0], None, exact_cd)
 
 
 # --- the CD filter -----------------------------------------------------------------------------------------

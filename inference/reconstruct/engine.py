@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.assembly import PartCode, assemble, rename_part
+from inference.assembly import PartCode, assemble, rename_part, write_in_frame
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
@@ -273,14 +273,16 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     asm = assemble([PartCode(label, c[0].code, None, work.points[g])
                     for label, g, c in zip(labels, groups, solved, strict=True)],
                    job.category or "object", digits=DIGITS)
-    code = asm.code
-    if to_caller is not None:
-        code = transform_code(code, to_caller.R, to_caller.T, to_caller.s, digits=DIGITS)
-    final = job.pool.map([code])[0]
+    kept = job.caller_points[work.source]
+    reference = kept if to_caller is not None else work.points
+    to_units = 1.0 if to_caller is None else to_caller.s  # working-frame lengths (longest side 1) to the caller's
+    written = write_in_frame(asm.code, to_caller, to_units, job.pool,
+                             lambda result: _object_figures(result, reference, job.seed)[0],
+                             tolerance=job.spacing * to_units)
+    code, final = written.code, written.result
     if not final.ok:
         job.warnings.append(f"the assembled program failed when run again: {final.error}")
     blocks = _blocks(code)
-    kept = job.caller_points[work.source]
     assigned = _assign(job.caller_points, kept, ids)
     part_ids = np.unique(ids)
     parts = []
@@ -290,7 +292,7 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
         parts.append(ReconstructedPart(asm.names[number - 1], labels[i], best.family, best.cd, best.iou,
                                        best.seconds, blocks.get(number, ""),
                                        np.flatnonzero(assigned == int(part_ids[i])), candidates))
-    cd, iou = _object_figures(final, kept if to_caller is not None else work.points, job.seed)
+    cd, iou = _object_figures(final, reference, job.seed)
     job.report("assembly", 1.0, f"{len(parts)} parts, cd {cd:.2e}, iou {iou:.3f}")
     warnings = [w if n == 1 else f"{w} ({n} times)" for w, n in Counter(job.warnings).items()]
     return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings)

@@ -24,11 +24,14 @@ class Statement:
 class Context:
     """What a rule sees: the similarity, the frame map of every object, and emitters for helper calls."""
 
-    def __init__(self, sim: Similarity, digits: int, profile_roles: dict[tuple[int, str], bool]) -> None:
+    def __init__(self, sim: Similarity, digits: int, profile_roles: dict[tuple[int, str], bool],
+                 round_at: set[int] | None = None, tolerance: float = 0.0) -> None:
         self.sim = sim
         self.digits = digits
         self.frames: dict[str, np.ndarray] = {}
         self.profile_roles = profile_roles
+        self.round_at = round_at or set()  # statements sweeping a round profile
+        self.tolerance = tolerance  # how far an approximate rewrite may move a surface
         self.index = 0  # statement being rewritten
         self.statement: Statement | None = None
 
@@ -80,27 +83,36 @@ class Context:
         assert self.statement is not None
         getattr(self.statement, where).append(format_statement(func, self.digits, *args, **kwargs))
 
-    def place(self, names: Sequence[str], sim: Similarity, where: str = "after") -> None:
+    def explain(self, where: str, why: str) -> None:
+        """A comment saying why the next emitted call places an object instead of rewriting its arguments."""
+        assert self.statement is not None
+        if why:
+            getattr(self.statement, where).append(f"# placed, not rewritten: {why}")
+
+    def place(self, names: Sequence[str], sim: Similarity, where: str = "after", why: str = "") -> None:
         if names and not sim.identity:
+            self.explain(where, why)
             self.emit(where, "transform_object", _one_or_list(names), **sim.placement())
 
-    def keep_and_place(self, call: BoundCall, names: Sequence[str]) -> None:
+    def keep_and_place(self, call: BoundCall, names: Sequence[str], why: str = "") -> None:
         """Fallback for a creating call: run it unchanged, then move what it made by the similarity."""
         call.changes.clear()
-        self.place(names, self.sim)
+        self.place(names, self.sim, why=why)
         self.set_frame(names, IDENTITY)
 
-    def rebase_to_identity(self, name: str, call: BoundCall) -> None:
+    def rebase_to_identity(self, name: str, call: BoundCall, why: str = "") -> None:
         """Emit a rebase so that ``name``'s local data equals the original script's again (frame map I)."""
         g = self.frame(name, call)
         if not np.allclose(g, IDENTITY, atol=1e-12):
+            self.explain("before", why)
             self.emit("before", "rebase_object", name, **Similarity.from_matrix(g).placement())
             self.frames[name] = IDENTITY
 
-    def unwrap(self, call: BoundCall, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+    def unwrap(self, call: BoundCall, inputs: Sequence[str], outputs: Sequence[str], why: str = "") -> None:
         """Fallback for an operation: bring its inputs back to the original frame, run the call unchanged,
         and move the results by the similarity again."""
         call.changes.clear()
+        self.explain("before", why)
         for n in inputs:
             self.rebase_to_identity(n, call)
         self.place(inputs, self.sim.inverse(), where="before")

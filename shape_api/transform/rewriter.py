@@ -14,6 +14,7 @@ always exact.
 from __future__ import annotations
 
 import ast
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -22,7 +23,7 @@ from shape_api.api import PURE_FUNCTIONS
 
 from .context import Context, Statement
 from .rotations import Similarity
-from .rules import RULES, profile_roles
+from .rules import RULES, profile_roles, round_sweeps
 from .source import SIGNATURES, TransformError, bind_call, evaluate, format_call
 
 # Calls whose results are values the transform cannot follow (the header imports radians).
@@ -100,18 +101,54 @@ def _splice(code: str, statements: list[Statement], digits: int) -> str:
     return "\n".join(out) + ("\n" if code.endswith("\n") else "")
 
 
-def transform_code(code: str, R: np.ndarray, T: Sequence[float], s: float, digits: int = 10) -> str:
+def transform_code(code: str, R: np.ndarray, T: Sequence[float], s: float, digits: int = 10,
+                   tolerance: float = 0.0) -> str:
     """A script building ``code``'s shape mapped by ``x ↦ s·R·x + T`` (R a proper rotation, s > 0).
 
     Numbers are written with ``digits`` significant digits. Comments and untouched calls keep their text.
+    ``tolerance`` (a length in the output's units) is how far a call whose arguments express the transformed
+    shape only approximately (a revolve under a scale) may move its surface to be rewritten rather than placed;
+    0 keeps every call exact. A placed call gets a comment saying why.
     Raises TransformError naming the line for scripts that are not straight-line calls with literal values.
     """
     sim = Similarity(R, T, s)
     statements = _bind_all(_parse(code))
-    ctx = Context(sim, digits, profile_roles(statements, sim))
+    round_at = round_sweeps(statements)
+    ctx = Context(sim, digits, profile_roles(statements, sim, round_at, tolerance), round_at, tolerance)
     for index, st in enumerate(statements):
         if st.call is None:
             continue
         ctx.index, ctx.statement = index, st
         RULES[st.call.func](st.call, ctx)
     return _splice(code, statements, digits)
+
+
+def length_arguments(code: str) -> set[tuple[int, str]]:
+    """(line, parameter) of every argument of ``code``'s calls that is a length: it doubles when the shape is
+    scaled by 2 (locations, sizes, radii, control points, thicknesses, offsets). Everything else (rotations,
+    factors, angles, counts, arguments of calls that are placed rather than rewritten) is dimensionless.
+    Raises TransformError as :func:`transform_code` does."""
+    sim = Similarity(np.eye(3), np.zeros(3), 2.0)
+    statements = _bind_all(_parse(code))
+    round_at = round_sweeps(statements)
+    ctx = Context(sim, 10, profile_roles(statements, sim, round_at, math.inf), round_at, math.inf)
+    lengths = set()
+    for index, st in enumerate(statements):
+        if st.call is None:
+            continue
+        ctx.index, ctx.statement = index, st
+        RULES[st.call.func](st.call, ctx)
+        for param, new in st.call.changes.items():
+            if param in st.call.args and _doubled(st.call.args[param], new):
+                lengths.add((st.call.line, param))
+    return lengths
+
+
+def _doubled(old: object, new: object) -> bool:
+    if isinstance(old, bool) or isinstance(new, bool):
+        return False
+    if isinstance(old, int | float) and isinstance(new, int | float):
+        return math.isclose(float(new), 2.0 * float(old), rel_tol=1e-9, abs_tol=1e-300)
+    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
+        return all(_doubled(a, b) for a, b in zip(old, new, strict=True))
+    return False

@@ -24,6 +24,11 @@ UP_ROTATIONS: dict[str, np.ndarray] = {
 }
 
 
+def up_of(R: np.ndarray) -> str | None:
+    """The up axis whose UP_ROTATIONS entry is ``R`` (None for a rotation that is none of them)."""
+    return next((axis for axis, turn in UP_ROTATIONS.items() if np.allclose(turn, R, atol=1e-12)), None)
+
+
 def up_turn(source: str, target: str) -> np.ndarray:
     """The rotation taking a shape whose up axis is ``source`` to one whose up axis is ``target`` (``"y"`` to
     ``"z"`` is +90° about X: +Y becomes +Z). KeyError for an axis not in UP_ROTATIONS."""

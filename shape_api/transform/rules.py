@@ -48,25 +48,92 @@ def scaled(call: BoundCall, ctx: Context, *params: str, factor: float | None = N
             call.set(p, (np.asarray(v, dtype=float) * k).tolist() if isinstance(v, list) else float(v) * k)
 
 
-def sweep_rewrites(call: BoundCall, sim: Similarity) -> bool:
-    """Whether a sweep's parameters can express it transformed (else it is kept and placed)."""
+# How far (at most) Blender's unit Bezier circle, as bezier_rotation samples it, strays from the unit circle, with
+# the offset-1 pull of the profile along its normals (tests/test_transform.py measures it): scaling a revolve's
+# profile instead of the whole revolve moves its surface by at most |1 - s| times this.
+BEZIER_CIRCLE_DEVIATION = 1e-3
+
+
+def round_profile(call: BoundCall, name: str) -> bool:
+    """Whether the profile-less curve ``name`` made by ``call`` is a circle about its data origin: a sweep of it is
+    the same surface however the sweep rolls the profile about its path (up to the tessellation's phase)."""
+    if call.func != "create_circle" or call.get("profile_name") is not None or call.get("bend_angle"):
+        return False
+    names = names_of(call.get("name"))
+    i, count = names.index(name), len(names)
+    center = per_entry(call.get("center"), count, nested=False)[i]
+    scale = per_entry(call.get("scale"), count, nested=True)[i] or [1.0, 1.0, 1.0]
+    rotation = per_entry(call.get("rotation"), count, nested=True)[i]
+    # 'POINT' bakes the rotation into the data: only a turn about Z keeps the circle in the profile plane
+    flat = center != "POINT" or not rotation or abs(abs(quat_to_matrix(rotation)[2, 2]) - 1.0) < 1e-12
+    return flat and abs(float(scale[0])) == abs(float(scale[1]))
+
+
+def revolve_error(sim: Similarity) -> float:
+    """How far a revolve's surface moves when its profile is scaled instead of the revolve (see above)."""
+    return abs(1.0 - sim.s) * BEZIER_CIRCLE_DEVIATION
+
+
+def sweep_rewrites(call: BoundCall, sim: Similarity, round_sweep: bool = False, tolerance: float = 0.0) -> bool:
+    """Whether a sweep's parameters can express it transformed (else it is kept and placed). ``round_sweep``: its
+    profile is a circle about its origin (see :func:`round_profile`); ``tolerance``: how far an approximate rewrite
+    may move the surface."""
+    return kept_sweep(call, sim, round_sweep, tolerance) is None
+
+
+def kept_sweep(call: BoundCall, sim: Similarity, round_sweep: bool = False, tolerance: float = 0.0) -> str | None:
+    """Why a sweep's parameters cannot express it transformed (a comment for the kept call), None when they can."""
     if call.func in ("create_curve", "create_arc_by_3Dpoints"):
-        # The path is world-space data: Blender's minimum-twist roll follows world Z, not the path's turn.
-        # With the origin left at the world origin, the normal fix-up (N) of an open sheet also depends on
-        # where that origin is, which a translation changes.
+        # The path is world-space data: Blender's minimum-twist roll follows world Z, not the path's turn (which
+        # a round profile does not show). With the origin left at the world origin, the normal fix-up (N) of an
+        # open sheet also depends on where that origin is, which a translation changes.
         origin_moves = call.func == "create_curve" and call.get("center") == "POINT" and not call.get("volumn_origin")
-        return sim.rotation_free and (not origin_moves or sim.identity or not np.any(sim.T))
+        if not (sim.rotation_free or round_sweep):
+            return "Blender rolls this sweep's profile by world Z, so its points cannot take the turn"
+        if origin_moves and not sim.identity and np.any(sim.T):
+            return "this open sheet's normals are set about the world origin, so its points cannot take the move"
+        return None
     if call.func == "create_circle":
-        return not call.get("bend_angle")
+        return "a bent circle sweep's path cannot take the transform" if call.get("bend_angle") else None
     if call.func == "bezier_rotation":
         # The profile rides on a fixed unit Bezier circle (curve offset 1), whose sides are not exactly
-        # radial: the revolve turns with the similarity but does not scale with it.
-        return abs(sim.s - 1.0) < 1e-12
-    return call.func != "star_curve_rotation"
+        # radial: the revolve turns with the similarity but does not scale with it, up to revolve_error.
+        if abs(sim.s - 1.0) < 1e-12 or revolve_error(sim) <= tolerance:
+            return None
+        return "the revolve's unit path circle does not scale with its profile"
+    if call.func == "star_curve_rotation":
+        return "the fluted revolve's star path does not scale or move with its profile"
+    return None
 
 
-def profile_roles(statements: list[Statement], sim: Similarity) -> dict[tuple[int, str], bool]:
-    """(creating statement, curve name) -> whether the sweep that uses the curve as profile is rewritten."""
+def _kept(call: BoundCall, ctx: Context) -> str | None:
+    """Why the sweep being rewritten must be kept and placed (None: its arguments take the transform)."""
+    return kept_sweep(call, ctx.sim, ctx.index in ctx.round_at, ctx.tolerance)
+
+
+def round_sweeps(statements: list[Statement]) -> set[int]:
+    """The statements sweeping a round profile (see :func:`round_profile`)."""
+    creator: dict[str, int] = {}
+    found = set()
+    for index, st in enumerate(statements):
+        call = st.call
+        if call is None:
+            continue
+        profile = call.get("profile_name") if call.func in PROFILE_CONSUMERS else None
+        if isinstance(profile, str) and profile in creator:
+            made = statements[creator[profile]].call
+            if made is not None and round_profile(made, profile):
+                found.add(index)
+        for n in names_of(call.args.get("name", [])) if call.func in CREATORS else []:
+            if isinstance(n, str):
+                creator[n] = index
+    return found
+
+
+def profile_roles(statements: list[Statement], sim: Similarity, round_at: set[int],
+                  tolerance: float = 0.0) -> dict[tuple[int, str], bool]:
+    """(creating statement, curve name) -> whether the sweep that uses the curve as profile is rewritten
+    (``round_at``: the statements sweeping a round profile)."""
     creator: dict[str, int] = {}
     roles: dict[tuple[int, str], bool] = {}
     for index, st in enumerate(statements):
@@ -78,7 +145,7 @@ def profile_roles(statements: list[Statement], sim: Similarity) -> dict[tuple[in
             if profile not in creator:
                 raise TransformError(f"line {call.line}: profile {profile!r} is not created before this call")
             key = (creator[profile], profile)
-            decision = sweep_rewrites(call, sim)
+            decision = sweep_rewrites(call, sim, index in round_at, tolerance)
             if roles.get(key, decision) != decision:
                 raise TransformError(f"line {call.line}: profile {profile!r} is shared by sweeps that need "
                                      "different rewrites")
@@ -177,8 +244,9 @@ def rewrite_curve_data(call: BoundCall, ctx: Context) -> None:
 def rewrite_path_sweep(call: BoundCall, ctx: Context, lengths: tuple[str, ...], moved_origin: bool) -> None:
     """A profile swept along control points: move the points and scale the lengths, or keep it and place it."""
     name = call.get("name")
-    if not sweep_rewrites(call, ctx.sim):
-        ctx.keep_and_place(call, [name])
+    why = _kept(call, ctx)
+    if why is not None:
+        ctx.keep_and_place(call, [name], why)
         return
     call.set("control_points", ctx.sim.points(call.get("control_points")))
     scaled(call, ctx, *lengths)
@@ -222,8 +290,9 @@ def _swept_section(call: BoundCall, ctx: Context, lengths: tuple[str, ...]) -> N
 @rule("create_circle", "create_polygon")
 def _round_section(call: BoundCall, ctx: Context) -> None:
     if call.get("profile_name") is not None:
-        if not sweep_rewrites(call, ctx.sim):
-            ctx.keep_and_place(call, [call.get("name")])
+        why = _kept(call, ctx)
+        if why is not None:
+            ctx.keep_and_place(call, [call.get("name")], why)
             return
         _swept_section(call, ctx, ("radius",))
         return
@@ -254,7 +323,7 @@ def _round_section(call: BoundCall, ctx: Context) -> None:
                                     ("scale", scale, per_entry(call.get("scale"), count, True))):
         if values != original:
             call.set(param, unpack(values))
-    ctx.place(placed, ctx.sim)
+    ctx.place(placed, ctx.sim, why="a 'POINT' circle bakes its turn and ignores its location")
 
 
 @rule("create_rectangle", "create_square")
@@ -281,13 +350,14 @@ def _profile_or_place(call: BoundCall, ctx: Context, lengths: tuple[str, ...]) -
     name = call.get("name")
     role = ctx.profile_scaled(name)
     if role is None:
-        ctx.keep_and_place(call, [name])
+        ctx.keep_and_place(call, [name], f"{call.func}() as a path has no location or turn to take the transform")
     elif role and lengths:
         scaled(call, ctx, *lengths)
         ctx.set_frame(name, scale_frame(ctx.sim.s))
     elif role:
         # No scalable parameter: the sweep reads profile data times the profile object's X/Y scale.
-        ctx.place([name], Similarity(np.eye(3), np.zeros(3), ctx.sim.s))
+        ctx.place([name], Similarity(np.eye(3), np.zeros(3), ctx.sim.s),
+                  why="a wave's span, frequency and phase are coupled, so no argument scales it")
         ctx.set_frame(name, IDENTITY)
     else:
         ctx.set_frame(name, IDENTITY)
@@ -341,8 +411,9 @@ def _spiral(call: BoundCall, ctx: Context) -> None:
 
 @rule("bezier_rotation")
 def _revolve(call: BoundCall, ctx: Context) -> None:
-    if not sweep_rewrites(call, ctx.sim):
-        ctx.keep_and_place(call, [call.get("name")])
+    why = _kept(call, ctx)
+    if why is not None:
+        ctx.keep_and_place(call, [call.get("name")], why)
         return
     set_location(call, "location", ctx.sim)
     set_rotation(call, ctx, "rotation", ctx.sim, default=[0.0, 0.0, 0.0, 0.0])
@@ -352,7 +423,7 @@ def _revolve(call: BoundCall, ctx: Context) -> None:
 
 @rule("star_curve_rotation")
 def _star_revolve(call: BoundCall, ctx: Context) -> None:
-    ctx.keep_and_place(call, [call.get("name")])
+    ctx.keep_and_place(call, [call.get("name")], _kept(call, ctx) or "")
 
 
 # --- multi-object builders ---------------------------------------------------------------------------------
@@ -368,7 +439,7 @@ def _bridge(call: BoundCall, ctx: Context) -> None:
     if any(np.any(frame[:3, 3]) for frame in frames.values()):
         # The surface is built (and its normals fixed) about the first loop's origin; when that origin does
         # not follow the similarity (a curve left at the world origin) bridge in the original frame.
-        ctx.unwrap(call, loops, [n for n, _ in jobs])
+        ctx.unwrap(call, loops, [n for n, _ in jobs], "the bridge is built about a loop left at the world origin")
         return
     ctx.delete(loops)
     for n, frame in frames.items():
@@ -426,7 +497,7 @@ def _local_lengths(call: BoundCall, ctx: Context, param: str, default: float | N
     names = names_of(call.get("name") if "name" in call.args else call.get("obj"))
     factors = {round(ctx.local_scale(n, call), 12) for n in names}
     if len(factors) > 1:
-        ctx.unwrap(call, names, names)
+        ctx.unwrap(call, names, names, f"{call.func}() applies one length to objects of different scales")
         return
     factor = factors.pop()
     if call.given(param) or default is None:
@@ -460,7 +531,7 @@ def _shape_only(call: BoundCall, ctx: Context) -> None:
 @rule("zoom_upper_face")
 def _zoom(call: BoundCall, ctx: Context) -> None:
     # Faces are picked by their local z > 0 and scaled about their mean: only the original local frame works.
-    ctx.rebase_to_identity(call.get("name"), call)
+    ctx.rebase_to_identity(call.get("name"), call, "zoom_upper_face() picks faces by their local z")
 
 
 @rule("change_origin")
@@ -495,7 +566,7 @@ def _simple_deform(call: BoundCall, ctx: Context) -> None:
         _frame_args(call, ctx)
     else:
         # TAPER/STRETCH factors act on raw coordinates in the frame, so they do not scale along.
-        ctx.unwrap(call, [name], [name])
+        ctx.unwrap(call, [name], [name], "taper and stretch factors act on raw coordinates")
 
 
 @rule("add_curve_modifier_to_object")
@@ -529,7 +600,7 @@ def _array(call: BoundCall, ctx: Context) -> None:
         # Caps, offset objects and curve lengths relate several objects' frames; relative offsets follow the
         # local box, which a turned frame changes: run the array in the original frame.
         objects = _with_helpers(name, helpers)
-        ctx.unwrap(call, objects, objects)
+        ctx.unwrap(call, objects, objects, "the array relates several objects' frames or its local box")
         return
     g = ctx.frame(name, call)[:3, :3]
     c = ctx.local_scale(name, call)
@@ -547,7 +618,7 @@ def _array_rotate(call: BoundCall, ctx: Context) -> None:
     caps = [call.get(p) for p in ("start_cap", "end_cap") if call.get(p) is not None]
     if caps:
         objects = _with_helpers(name, caps)
-        ctx.unwrap(call, objects, objects)  # the caps' frames relate to the array's
+        ctx.unwrap(call, objects, objects, "the caps' frames relate to the array's")
         return
     # The step is conjugated by the similarity: origin moves, axis turns, the shift along it scales.
     call.set("rotation_origin", ctx.sim.point(call.get("rotation_origin")))
