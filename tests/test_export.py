@@ -7,7 +7,7 @@ import pytest
 import trimesh
 
 from shape_api.executor.result import Part
-from shape_api.export import DEFAULT_UP, check_options, export_parts
+from shape_api.export import DEFAULT_UP, check_options, describe_up, export_parts, file_turn
 
 
 def _box_part(low, high) -> Part:
@@ -121,3 +121,85 @@ def test_errors_name_the_problem(tmp_path):
     with pytest.raises(ValueError, match="parts 'a/b' and 'a:b' both map to file x_a_b.stl"):
         export_parts(clash, tmp_path / "x.stl", merged=False)
     assert not list(tmp_path.glob("x*"))  # checked before anything is written
+
+
+# The same table written by a Z-up program (a header '# up: z'): (x, y, z) -> (x, -z, y), tall along +Z.
+Z_UP_PARTS = {name: Part(np.asarray(part.vertices) @ np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]).T,
+                         part.faces) for name, part in PARTS.items()}
+
+
+@pytest.mark.parametrize("suffix", [".glb", ".obj", ".stl", ".ply"])
+def test_z_up_program_opens_upright_in_each_format(tmp_path, suffix):
+    [path] = export_parts(Z_UP_PARTS, tmp_path / f"table{suffix}", program_up="z")
+    mesh = trimesh.load(path, force="mesh")
+    expected = BOUNDS if DEFAULT_UP[suffix] == "y" else BOUNDS_Z_UP  # the file's own convention
+    np.testing.assert_allclose(mesh.bounds, expected, atol=1e-6)
+    tall = 1 if DEFAULT_UP[suffix] == "y" else 2
+    assert mesh.extents[tall] == pytest.approx(0.95) and mesh.extents[tall] == max(mesh.extents)
+    assert mesh.is_volume or suffix == ".obj"  # turned, never mirrored
+    # a Z-up program's STL/PLY are written as the program is; asking for a Y-up file turns it back
+    if DEFAULT_UP[suffix] == "z":
+        written = np.unique(np.round(mesh.vertices, 6), axis=0)
+        program = np.unique(np.round(np.concatenate([p.vertices for p in Z_UP_PARTS.values()]), 6), axis=0)
+        np.testing.assert_allclose(written, program, atol=1e-6)
+        [back] = export_parts(Z_UP_PARTS, tmp_path / f"y{suffix}", up="y", program_up="z")
+        np.testing.assert_allclose(trimesh.load(back, force="mesh").bounds, BOUNDS, atol=1e-6)
+
+
+def test_turns_between_any_program_up_axis_and_the_file():
+    assert describe_up("z", "z") == "Z-up, as the program"
+    assert describe_up("y", "z") == "Z-up, turned from the program's Y-up"
+    for axis, vector in {"x": [1, 0, 0], "-x": [-1, 0, 0], "y": [0, 1, 0], "-y": [0, -1, 0], "z": [0, 0, 1],
+                         "-z": [0, 0, -1]}.items():
+        for file_up, target in (("y", [0, 1, 0]), ("z", [0, 0, 1])):
+            turn = file_turn(axis, file_up)
+            np.testing.assert_allclose(turn @ vector, target, atol=1e-12)
+            assert np.linalg.det(turn) == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="up axis 'w' is not one of"):
+        export_parts(PARTS, "/tmp/never.stl", program_up="w")
+
+
+# The table of test_cli's program written Z-up in millimetres, as a reconstruction of a Z-up input writes it.
+Z_UP_TABLE = """\
+import bpy
+from math import radians, pi
+from bpy_lib import *
+# up: z
+# units: mm
+
+delete_all()
+
+# part_1: leg
+create_primitive(name='leg_1', primitive_type='cube', location=[0.0, 0.0, 500.0], scale=[50.0, 50.0, 500.0])
+
+# part_2: table top
+create_primitive(name='table top_2', primitive_type='cube', location=[0.0, 0.0, 1025.0], scale=[300.0, 300.0, 25.0])
+"""
+Z_UP_TABLE_BOUNDS = np.array([[-300.0, -300.0, 0.0], [300.0, 300.0, 1050.0]])
+
+
+@pytest.mark.worker
+def test_run_exports_a_z_up_program_upright_in_every_format(tmp_path):
+    from test_cli import _open_blend, meshcoder
+
+    (tmp_path / "desk.py").write_text(Z_UP_TABLE)
+    y_up = Z_UP_TABLE_BOUNDS[:, [0, 2, 1]] * [1, 1, -1]  # (x, y, z) -> (x, z, -y): glTF's Y-up
+    y_up = np.sort(y_up, axis=0)
+    for suffix, expected, said in ((".stl", Z_UP_TABLE_BOUNDS, "Z-up, as the program"),
+                                   (".ply", Z_UP_TABLE_BOUNDS, "Z-up, as the program"),
+                                   (".glb", y_up, "Y-up, turned from the program's Z-up"),
+                                   (".obj", y_up, "Y-up, turned from the program's Z-up")):
+        done = meshcoder("run", "desk.py", "-o", f"desk{suffix}", cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        assert f"written to desk{suffix} ({said})" in done.stdout and "(Y-up)" not in done.stdout
+        np.testing.assert_allclose(trimesh.load(tmp_path / f"desk{suffix}", force="mesh").bounds, expected, atol=1e-3)
+    done = meshcoder("run", "desk.py", "-o", "desk.blend", cwd=tmp_path)
+    assert done.returncode == 0 and "(Z-up, as the program)" in done.stdout, done.stderr
+    objects = _open_blend(tmp_path / "desk.blend")
+    assert sorted(objects) == ["leg_1", "table top_2"]  # Blender is Z-up: no parent empty turns it
+    np.testing.assert_allclose(objects["leg_1"]["world"], [[-50, -50, 0], [50, 50, 1000]], atol=1e-3)
+    turned = meshcoder("run", "desk.py", "-o", "y.blend", "--up", "y", cwd=tmp_path)
+    assert turned.returncode == 0 and "(Y-up, turned from the program's Z-up)" in turned.stdout, turned.stderr
+    objects = _open_blend(tmp_path / "y.blend")
+    assert objects["Y_up"]["type"] == "EMPTY" and objects["leg_1"]["parent"] == "Y_up"
+    np.testing.assert_allclose(objects["leg_1"]["world"], [[-50, 0, -50], [50, 1000, 50]], atol=1e-3)

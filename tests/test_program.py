@@ -6,6 +6,18 @@ import pytest
 
 from shape_api import program
 from shape_api.api import API
+from shape_api.program import (
+    HEADER,
+    ProgramFrame,
+    format_step,
+    parse_blocks,
+    parse_frame,
+    part_body,
+    render_header,
+    render_program,
+    script_body,
+    with_frame,
+)
 
 
 def test_render_and_parse_blocks_round_trip():
@@ -58,3 +70,34 @@ def test_call_sites_bind_positional_literals_with_the_api_table():
     assert "width=0.025, segments=4" in new and program.call_sites("def (") == []
     with pytest.raises(ValueError, match="script changed"):
         program.replace_literal(new, sites[1].literals[1], "5")
+
+
+def test_header_records_the_frame_and_reads_it_back():
+    assert render_header() == HEADER and parse_frame(HEADER + "create_primitive(name='a')\n") == ProgramFrame()
+    assert "# up" not in HEADER and "# units" not in HEADER  # the published convention is left unsaid
+    code = render_program([("leg", "create_primitive(name='leg_1')")], "desk", ProgramFrame("Z", "m"))
+    assert "# up: z\n# units: m\n\ndelete_all()" in code
+    assert parse_frame(code) == ProgramFrame("z", "m") and not parse_frame(code).published
+    assert parse_blocks(code)[0].label == "leg" and script_body(code).startswith("# object name: desk")
+    assert with_frame(code, ProgramFrame()) == render_program([("leg", "create_primitive(name='leg_1')")], "desk")
+    # frame comments after the first call are not the header's
+    assert parse_frame(HEADER + "create_primitive(name='a')\n# up: z\n").up == "y"
+    with pytest.raises(ValueError, match=r"line 4: up axis 'w' is not one of y, -y, z, -z, x, -x"):
+        parse_frame("import bpy\nfrom math import radians, pi\nfrom bpy_lib import *\n# up: w\n")
+    assert part_body(code) == "create_primitive(name='leg_1')"
+
+
+@pytest.mark.parametrize(("value", "step", "text"), [
+    (0.7351234, 0.0012, "0.735"), (735.123, 1.2, "735.0"), (7.35123e-10, 1.2e-12, "7.35e-10"),
+    (1234.5678e9, 1e9, "1235000000000.0"), (3.3e21, 1e18, "3.3e+21"), (-0.00004, 0.001, "0.0"),
+    (0.015, 0.0012, "0.015")])
+def test_lengths_written_to_a_step_keep_their_value_at_any_scale(value, step, text):
+    assert format_step(value, step) == text
+    assert abs(float(text) - value) <= step
+
+
+def test_format_step_errors():
+    with pytest.raises(ValueError, match="non-finite"):
+        format_step(float("nan"), 0.1)
+    with pytest.raises(ValueError, match="step must be a positive number"):
+        format_step(1.0, 0.0)

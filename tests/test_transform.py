@@ -148,18 +148,54 @@ def test_rewrite_keeps_comments_and_untouched_text():
 
 
 def test_sweep_under_rotation_is_placed_not_reparametrised():
-    code = HEADER + ("create_circle(name='p', radius=0.02)\n"
+    code = HEADER + ("create_polygon(name='p', sides=6, radius=0.02)\n"
                      "create_curve(name='t', profile_name='p', control_points=[[0, 0, 0], [0, 1, 0]], "
                      "handle_type=[1, 1, 1, 1])\n")
     R = quat_to_matrix([0.9, 0.3, 0.1, 0.0])
     out = transform_code(code, R, [0, 0, 0], 2.0)
-    assert "create_circle(name='p', radius=0.02)" in out  # the profile keeps its size ...
+    assert "create_polygon(name='p', sides=6, radius=0.02)" in out  # the profile keeps its size ...
     assert "control_points=[[0, 0, 0], [0, 1, 0]]" in out  # ... and the path its points
     assert "transform_object('t', location=[0.0, 0.0, 0.0]" in out and "scale=2.0)" in out
+    assert "# placed, not rewritten: Blender rolls this sweep's profile by world Z" in out  # and says why
     # Without rotation the sweep's own parameters carry the similarity.
     out = transform_code(code, np.eye(3), [1, 0, 0], 2.0)
     assert "radius=0.04" in out and "control_points=[[1.0, 0.0, 0.0], [1.0, 2.0, 0.0]]" in out
     assert "transform_object" not in out
+
+
+def test_round_profile_sweep_takes_a_turn_in_its_arguments(executor):
+    """A circle profile looks the same however Blender rolls it: the sweep is rewritten, not wrapped."""
+    code = HEADER + ("create_circle(name='p', radius=0.02, center='MEDIAN')\n"
+                     "create_curve(name='t', profile_name='p', control_points=[[0, 0, 0], [0.1, 0.5, 0], "
+                     "[0, 1, 0.2]], handle_type=[1, 1, 0, 0, 1, 1], fill_caps='both')\n")
+    R = quat_to_matrix([0.9, 0.3, 0.1, 0.0])
+    out = assert_transform_exact(executor, code, R, [0.1, 0.2, 0.3], 1.7)
+    assert "transform_object" not in out and "radius=0.034" in out
+
+
+def test_revolve_under_a_scale_is_rewritten_within_tolerance(executor):
+    """bezier_rotation's unit path circle does not scale: its profile scaled instead moves the surface by at
+    most revolve_error, so it is rewritten when a tolerance allows that and placed (with the reason) otherwise."""
+    from inference.metrics import point_to_mesh_distance
+    from shape_api.transform.rotations import Similarity
+    from shape_api.transform.rules import revolve_error
+
+    code = HEADER + ("create_curve(name='p', control_points=[[0.3, 0.0, 0.0], [0.4, 0.2, 0.0]], "
+                     "handle_type=[1, 1, 1, 1])\n"
+                     "bezier_rotation(name='ring', profile_name='p', location=[0.0, 0.1, 0.0], resolution=4)\n")
+    R = quat_to_matrix([0.7, 0.7, 0.0, 0.0])
+    for s in (0.13, 2.5, 1000.0):
+        bound = revolve_error(Similarity(R, [0, 0, 0], s))
+        exact = transform_code(code, R, [0.0, 0.0, 1.0], s, tolerance=bound / 2)
+        assert "# placed, not rewritten: the revolve's unit path circle" in exact
+        direct = transform_code(code, R, [0.0, 0.0, 1.0], s, tolerance=bound)
+        assert "transform_object" not in direct
+        a, b = executor.run(exact), executor.run(direct)
+        assert a.ok and b.ok, (a.error, b.error)
+        va, fa = mesh_of(a)
+        vb, fb = mesh_of(b)
+        moved = max(point_to_mesh_distance(vb, va, fa).max(), point_to_mesh_distance(va, vb, fb).max())
+        assert moved <= bound, (s, moved, bound)
 
 
 @pytest.mark.parametrize("body, message", [
@@ -254,3 +290,51 @@ def test_part_code_in_canonical_frame_rebuilds_part(executor):
     assert np.abs(v).max() <= 1 + 1e-5 and np.abs(v).max() >= 1 - 1e-5
     back = executor.run(transform_code(transform_code(code, R, T, s), *invert_similarity(R, T, s)))
     assert surface_cd(mesh_of(original), mesh_of(back)) <= TOLERANCE
+
+
+def test_rotation_one_degree_off_an_axis_is_written_exactly():
+    from shape_api.transform.literals import regular_literals
+
+    off = matrix_to_quat(quat_to_matrix([1.0, 1.0, 0.0, 0.0]) @ euler_to_matrix([0.0, np.radians(1.0), 0.0]))
+    far = matrix_to_quat(euler_to_matrix([np.radians(5.0), 0.0, 0.0]))
+    code = HEADER + (f"create_primitive(name='a', primitive_type='cube', scale=[0.2, 0.1, 0.05], "
+                     f"rotation={off.tolist()})\n"
+                     f"create_primitive(name='b', primitive_type='cube', rotation={far.tolist()})\n")
+    out = regular_literals(code, 0.001)
+    assert "rotation=[1.0, 1.0, 0.0, 0.0])" in out  # 90° about X, exactly (Blender normalises)
+    assert "rotation=[0.999, 0.0436, 0.0, 0.0]" in out  # 5° off: only rounded (short style below 0.1)
+
+
+def test_rounding_round_trips(executor):
+    """Lengths rounded to 1e-3 of the object's size (here in millimetres) keep the shape: CD moves < 5 %."""
+    from shape_api.transform.literals import regular_literals
+
+    for name in ("curve_sweep_circle_profile", "primitives_quaternion", "trapezoid"):
+        code = transform_code(HEADER + PROGRAMS[name], quat_to_matrix([0.9, 0.1, 0.3, 0.2]), [12.5, -3.25, 7.0],
+                              1234.5678)
+        exact = executor.run(code)
+        size = float(np.ptp(mesh_of(exact)[0], axis=0).max())
+        rounded = regular_literals(code, 1e-3 * size)
+        assert len(rounded) < len(code)
+        moved = executor.run(rounded)
+        assert moved.ok, moved.error
+        # CD of each against the exact shape's own samples, relative to the sampling CD of the shape itself
+        cd = surface_cd(mesh_of(exact), mesh_of(moved))
+        assert cd < 0.05 * 1e-3 or cd < 0.05 * surface_cd(mesh_of(exact), mesh_of(exact), n=100), (name, cd, rounded)
+
+
+@pytest.mark.worker
+def test_a_cube_at_1e_minus_9_keeps_its_size():
+    from inference.assembly import write_in_frame
+    from shape_api.executor import ExecutorPool
+    from shape_api.transform.rotations import Similarity
+
+    work = HEADER + "create_primitive(name='cube_1', primitive_type='cube', location=[0.0, 0.0, 0.0], " \
+                    "scale=[0.5, 0.25, 0.125])\n"
+    to_caller = Similarity(np.eye(3), [3e-9, 1e-9, 0.0], 1e-9)
+    with ExecutorPool(1) as pool:
+        written = write_in_frame(work, to_caller, 1e-9, pool, lambda result: 0.0 if result.ok else np.inf)
+    assert written.result.ok and written.step == pytest.approx(1e-12)
+    assert "scale=[5e-10, 2.5e-10, 1.25e-10]" in written.code and "location=[3e-09, 1e-09, 0.0]" in written.code
+    vertices = written.result.parts["cube_1"].vertices.astype(float)
+    np.testing.assert_allclose(np.ptp(vertices, axis=0), [1e-9, 5e-10, 2.5e-10], rtol=1e-3)

@@ -10,7 +10,7 @@ from pathlib import Path
 from app.cli._common import InputError, ScriptFailed, Stages, add_execution_options, output_file, positive_float
 from app.cli._geometry import read_script, run_script
 from shape_api.export import UP_AXES, check_options, describe_up, export_parts
-from shape_api.program import parse_frame
+from shape_api.program import PUBLISHED_UP, parse_frame
 
 OUTPUT_SUFFIXES = (".glb", ".obj", ".stl", ".ply", ".blend")
 
@@ -74,7 +74,8 @@ def handle(args: argparse.Namespace) -> int:
             low, high = part["bbox"]
             print(f"{part['name']}: {part['vertices']} vertices, {part['faces']} triangles, "
                   f"bbox {_fmt(low)} .. {_fmt(high)}")
-        written = f", written to {out} ({describe_up(program_up, up)}{_scaled(args.scale)})" if out else ""
+        turned = f"{up.upper()}-up" if program_up == PUBLISHED_UP else describe_up(program_up, up)
+        written = f", written to {out} ({turned}{_scaled(args.scale)})" if out else ""
         print(f"{len(summary['parts'])} parts in {summary['seconds']:.2f} s{written}")
     return 0
 
