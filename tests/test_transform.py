@@ -338,3 +338,15 @@ def test_a_cube_at_1e_minus_9_keeps_its_size():
     assert "scale=[5e-10, 2.5e-10, 1.25e-10]" in written.code and "location=[3e-09, 1e-09, 0.0]" in written.code
     vertices = written.result.parts["cube_1"].vertices.astype(float)
     np.testing.assert_allclose(np.ptp(vertices, axis=0), [1e-9, 5e-10, 2.5e-10], rtol=1e-3)
+
+
+def test_closed_bridge_of_loops_at_the_world_origin_is_rewritten(executor):
+    """Loops left at the world origin ('POINT' curves) bridged with caps at both ends: the closed surface faces
+    outward wherever its origin is, so the loops' points take the transform and nothing is wrapped."""
+    code = HEADER + ("create_curve(name=['a', 'b', 'c'], control_points=[[[0.2, 0.0, 0.0], [0.0, 0.0, 0.25], "
+                     "[-0.2, 0.0, 0.0], [0.0, 0.0, -0.15]], [[0.1, 0.3, 0.0], [0.0, 0.3, 0.12], [-0.1, 0.3, 0.0], "
+                     "[0.0, 0.3, -0.1]], [[0.15, 0.6, 0.05], [0.0, 0.6, 0.2], [-0.12, 0.6, 0.0], [0.0, 0.6, -0.1]]], "
+                     "handle_type=[0, 0, 0, 0, 0, 0, 0, 0], closed=True)\n"
+                     "bridge_edge_loops(name='vase', profile_name=['a', 'b', 'c'], number_cuts=2, fill_caps='both')\n")
+    out = assert_transform_exact(executor, code, quat_to_matrix([0.9, 0.3, 0.1, 0.2]), [0.4, -0.2, 0.3], 2.5)
+    assert "transform_object" not in out and "rebase_object" not in out

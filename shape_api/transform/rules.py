@@ -436,10 +436,13 @@ def _bridge(call: BoundCall, ctx: Context) -> None:
     loops = list(dict.fromkeys(loop for _, job in jobs for loop in job))
     for loop in loops:
         ctx.frame(loop, call)
-    if any(np.any(frame[:3, 3]) for frame in frames.values()):
-        # The surface is built (and its normals fixed) about the first loop's origin; when that origin does
-        # not follow the similarity (a curve left at the world origin) bridge in the original frame.
-        ctx.unwrap(call, loops, [n for n, _ in jobs], "the bridge is built about a loop left at the world origin")
+    caps = per_entry(call.get("fill_caps"), len(jobs), nested=False)
+    if any(np.any(frame[:3, 3]) for frame in frames.values()) and not all(c == "both" for c in caps):
+        # The surface is built (and an open one's normals fixed) about the first loop's origin; when that origin
+        # does not follow the similarity (a curve left at the world origin) bridge in the original frame. A
+        # closed surface (caps at both ends) faces outward wherever its origin is.
+        ctx.unwrap(call, loops, [n for n, _ in jobs], "an open bridge's normals are set about a loop left at the "
+                                                      "world origin")
         return
     ctx.delete(loops)
     for n, frame in frames.items():
