@@ -292,17 +292,26 @@ def test_part_code_in_canonical_frame_rebuilds_part(executor):
     assert surface_cd(mesh_of(original), mesh_of(back)) <= TOLERANCE
 
 
-def test_rotation_one_degree_off_an_axis_is_written_exactly():
+def test_rotation_one_degree_off_an_axis_is_written_exactly(executor):
     from shape_api.transform.literals import regular_literals
 
     off = matrix_to_quat(quat_to_matrix([1.0, 1.0, 0.0, 0.0]) @ euler_to_matrix([0.0, np.radians(1.0), 0.0]))
     far = matrix_to_quat(euler_to_matrix([np.radians(5.0), 0.0, 0.0]))
-    code = HEADER + (f"create_primitive(name='a', primitive_type='cube', scale=[0.2, 0.1, 0.05], "
+    code = HEADER + (f"create_primitive(name='a', primitive_type='cylinder', scale=[0.2, 0.1, 0.05], "
                      f"rotation={off.tolist()})\n"
-                     f"create_primitive(name='b', primitive_type='cube', rotation={far.tolist()})\n")
+                     f"create_primitive(name='b', primitive_type='cube', rotation={far.tolist()})\n"
+                     f"create_primitive(name='c', primitive_type='cube', location=[0.5, 0.0, 0.0], "
+                     f"scale=[0.3, 0.02, 0.1], rotation={off.tolist()})\n"
+                     "bevel(name='c', width=0.01, segments=2)\n")
     out = regular_literals(code, 0.001)
-    assert "rotation=[1.0, 1.0, 0.0, 0.0])" in out  # 90° about X, exactly (Blender normalises)
+    assert "scale=[0.2, 0.1, 0.05], rotation=[1.0, 1.0, 0.0, 0.0])" in out  # 90° about X, exactly (normalised)
     assert "rotation=[0.999, 0.0436, 0.0, 0.0]" in out  # 5° off: only rounded (short style below 0.1)
+    # the turned cube is the same cube with its sizes swapped and no turn
+    assert "location=[0.5, 0.0, 0.0], scale=[0.3, 0.1, 0.02], rotation=[1.0, 0.0, 0.0, 0.0])" in out
+    snapped = executor.run(out)
+    exact = executor.run(code.replace(str(off.tolist()), "[1.0, 1.0, 0.0, 0.0]"))
+    assert snapped.ok and exact.ok, (snapped.error, exact.error)
+    assert surface_cd(mesh_of(exact), mesh_of(snapped)) < 1e-8  # float32 noise: the same shapes
 
 
 def test_rounding_round_trips(executor):

@@ -9,7 +9,9 @@ calls of objects the program places afterwards (``transform_object``/``rebase_ob
 another frame than the program's. Quaternions
 (4-value ``rotation`` arguments) within ``snap_degrees`` of one of the 24 axis-aligned rotations become that
 rotation written with components 0 and ±1 (Blender normalises quaternions, so ``[1.0, 1.0, 0.0, 0.0]`` is exactly
-90° about X).
+90° about X). A cube turned by an axis-aligned rotation is the same cube with its sizes swapped and no turn
+(``scale=[0.6, 0.015, 0.3]`` turned 90° about X is ``scale=[0.6, 0.3, 0.015]``), written so when nothing after it
+but ``bevel`` (as symmetric as the cube) reads its local frame.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from shape_api.api import API
 from shape_api.program import NumericLiteral, call_sites, format_number, format_step
 
 from .rewriter import length_arguments
+from .rotations import quat_to_matrix
 
 SNAP_DEGREES = 2.0
 
@@ -79,34 +82,77 @@ def _made_names(code: str) -> dict[int, set[str]]:
     return made
 
 
+def _plain_cubes(code: str) -> set[int]:
+    """Lines of ``create_primitive`` cubes (quaternion turn, positive sizes) whose object no later call but
+    ``bevel`` names: their local frame can change without changing the shape."""
+    params = API["create_primitive"].positional_names()
+    body = ast.parse(code).body
+    found = set()
+    for k, stmt in enumerate(body):
+        call = stmt.value if isinstance(stmt, ast.Expr | ast.Assign) else None
+        if not (isinstance(call, ast.Call) and isinstance(call.func, ast.Name) and call.func.id == "create_primitive"):
+            continue
+        bound = {params[i]: a for i, a in enumerate(call.args) if i < len(params)}
+        bound.update({kw.arg: kw.value for kw in call.keywords if kw.arg})
+        try:
+            args = {key: ast.literal_eval(value) for key, value in bound.items()}
+        except ValueError:
+            continue
+        scale = args.get("scale")
+        if args.get("primitive_type") != "cube" or args.get("rotation_mode", "QUATERNION") != "QUATERNION" \
+                or not (isinstance(scale, list) and len(scale) == 3 and all(v > 0 for v in scale)):
+            continue
+        later = [node.value for other in body[k + 1:] for node in ast.walk(other)
+                 if isinstance(node, ast.Constant) and node.value == args.get("name")
+                 and not (isinstance(other, ast.Expr) and isinstance(other.value, ast.Call)
+                          and isinstance(other.value.func, ast.Name) and other.value.func.id == "bevel")]
+        if not later:
+            found.add(stmt.lineno)
+    return found
+
+
+def _cube_sizes(literals: list[NumericLiteral], turn: list[float]) -> dict[int, float]:
+    """literal start -> the size a cube turned by ``turn`` (axis-aligned) has along each axis unturned."""
+    sizes = {lit.index: lit for lit in literals if lit.arg == "scale" and len(lit.index) == 1}
+    if sorted(sizes) != [(0,), (1,), (2,)]:
+        return {}
+    R = np.abs(quat_to_matrix(turn))
+    return {sizes[(i,)].start: float(sizes[(int(np.argmax(R[i])),)].value) for i in range(3)}
+
+
 def regular_literals(code: str, step: float, degrees: float = SNAP_DEGREES) -> str:
     """``code`` with its lengths rounded to ``step``, its dimensionless numbers to three decimals and its near
     axis-aligned quaternions snapped (see the module docstring). Comments and layout are kept. Raises
     TransformError for a script transform_code cannot read (its lengths are unknown)."""
     lengths = length_arguments(code)
-    placed, made = _placed_objects(code), _made_names(code)
+    placed, made, cubes = _placed_objects(code), _made_names(code), _plain_cubes(code)
     edits: list[tuple[NumericLiteral, str]] = []
     for site in call_sites(code, API):
-        if made.get(site.line, set()) & placed:
+        if made.get(site.line, set()) & placed and site.func not in ("transform_object", "rebase_object"):
             continue
         quaternions: dict[tuple[str, tuple[int, ...]], list[NumericLiteral]] = {}
         for lit in site.literals:
             if lit.arg == "rotation":
                 quaternions.setdefault((lit.arg, lit.index[:-1]), []).append(lit)
         snapped: dict[int, str] = {}
+        sizes: dict[int, float] = {}
         for group in quaternions.values():
             exact = snap_quaternion([lit.value for lit in group], degrees) if len(group) == 4 else None
+            if exact is not None and site.line in cubes and group[0].index == (0,):
+                sizes = _cube_sizes(list(site.literals), exact)
+                exact = [1.0, 0.0, 0.0, 0.0] if sizes else exact
             for lit, value in zip(group, exact or [], strict=False):
                 snapped[lit.start] = format_number(value, 1, "significant")
         for lit in site.literals:
+            value = sizes.get(lit.start, lit.value)
             if lit.start in snapped:
                 text = snapped[lit.start]
             elif lit.integer or not any(c in lit.text for c in ".eE"):
                 continue  # counts, and numbers written as integers, stay as they are
             elif (site.line, lit.arg) in lengths:
-                text = format_step(lit.value, step)
+                text = format_step(value, step)
             else:
-                text = format_number(lit.value, 3, "short")
+                text = format_number(value, 3, "short")
             if text != lit.text:
                 edits.append((lit, text))
     data = code.encode("utf-8")
