@@ -34,7 +34,7 @@ from shape_api.api import SCENE_FUNCTIONS
 from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER, ProgramFrame, name_stem, part_name, render_program, script_body, with_frame
 from shape_api.transform import Similarity, TransformError, invert_similarity, transform_code
-from shape_api.transform.literals import regular_literals
+from shape_api.transform.literals import SNAP_DEGREES, regular_literals
 from shape_api.transform.rotations import up_of
 
 MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
@@ -181,40 +181,42 @@ class WrittenProgram:
 
 
 def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
-                   score: Callable[[object], float], tolerance: float = 0.0, units: str = "input") -> WrittenProgram:
+                   score: Callable[[object], float], tolerance: float = 0.0, units: str = "input",
+                   digits: int = EXACT_DIGITS) -> WrittenProgram:
     """The object program ``code`` (written in the working frame: Y up, longest side 1) rewritten in the caller's
     frame and units (``to_caller``, None to stay normalised): every call's arguments transformed rather than
     wrapped (``transform_code``; ``tolerance`` in the caller's units is how far an approximate rewrite may move a
     surface), its header recording the up axis and ``units``, its lengths rounded to LITERAL_PRECISION × ``size``
     (the object's longest side in the caller's units) and its near axis-aligned rotations snapped
-    (``regular_literals``). The rounded program and one with ten times the digits run next to the exact one on
-    ``pool``; the coarsest whose ``score`` (a CD against the input) is within MAX_ROUNDING_CD_CHANGE of the
-    exact program's is kept, else the exact program. What is returned was run in the form returned."""
+    (``regular_literals``). Rounded programs (that step with snapping, a tenth of it with and without snapping)
+    run next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (a CD
+    against the input) is within MAX_ROUNDING_CD_CHANGE of the exact program's is kept, else the exact program.
+    What is returned was run in the form returned."""
+    body = script_body(code)
     if to_caller is None:
-        frame, exact = ProgramFrame(), script_body(code)
+        frame, exact, direct = ProgramFrame(), body, body
     else:
-        up = up_of(to_caller.inverse().R)
-        frame = ProgramFrame(up or "y", units)
-        exact = transform_code(script_body(code), to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS)
+        frame = ProgramFrame(up_of(to_caller.inverse().R) or "y", units)
+        exact = transform_code(body, to_caller.R, to_caller.T, to_caller.s, digits=digits)
         try:
-            direct = transform_code(script_body(code), to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS,
+            direct = transform_code(body, to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS,
                                     tolerance=tolerance)
         except TransformError:
             direct = exact
-    exact = with_frame(exact, frame)
-    base = exact if to_caller is None else with_frame(direct, frame)
-    steps = [LITERAL_PRECISION * size, LITERAL_PRECISION * size / 10]
+    exact, direct = with_frame(exact, frame), with_frame(direct, frame)
+    step = LITERAL_PRECISION * size
+    tries = [(step, SNAP_DEGREES), (step / 10, SNAP_DEGREES), (step / 10, 0.0)]
     rounded = []
-    for step in steps:
+    for each, degrees in tries:
         try:
-            rounded.append(regular_literals(base, step))
+            rounded.append(regular_literals(direct, each, degrees))
         except TransformError:
-            rounded.append(base)
+            rounded.append(direct)
     results = pool.map([exact, *rounded])
     exact_cd = score(results[0]) if results[0].ok else math.inf
-    for step, text, result in zip(steps, rounded, results[1:], strict=True):
+    for (each, _), text, result in zip(tries, rounded, results[1:], strict=True):
         if result.ok and (cd := score(result)) <= exact_cd * (1 + MAX_ROUNDING_CD_CHANGE):
-            return WrittenProgram(text, result, step, cd)
+            return WrittenProgram(text, result, each, cd)
     return WrittenProgram(exact, results[0], None, exact_cd)
 
 

@@ -278,7 +278,7 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     to_units = 1.0 if to_caller is None else to_caller.s  # working-frame lengths (longest side 1) to the caller's
     written = write_in_frame(asm.code, to_caller, to_units, job.pool,
                              lambda result: _object_figures(result, reference, job.seed)[0],
-                             tolerance=job.spacing * to_units)
+                             tolerance=job.spacing * to_units, digits=DIGITS)
     code, final = written.code, written.result
     if not final.ok:
         job.warnings.append(f"the assembled program failed when run again: {final.error}")
