@@ -40,6 +40,7 @@ from shape_api.transform.rotations import up_of
 MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
 LITERAL_PRECISION = 1e-3  # lengths are written to this share of the object's size (3 digits in the normalised frame)
 MAX_ROUNDING_CD_CHANGE = 0.05  # a rounded program is kept when its CD is within 5 % of the exact program's
+MAX_SNAP_CD_CHANGE = 0.01  # and snapped rotations when they cost at most 1 % over the same rounding without
 EXACT_DIGITS = 10
 _PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
 
@@ -188,10 +189,11 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
     wrapped (``transform_code``; ``tolerance`` in the caller's units is how far an approximate rewrite may move a
     surface), its header recording the up axis and ``units``, its lengths rounded to LITERAL_PRECISION × ``size``
     (the object's longest side in the caller's units) and its near axis-aligned rotations snapped
-    (``regular_literals``). Rounded programs (that step with snapping, a tenth of it with and without snapping)
-    run next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (a CD
-    against the input) is within MAX_ROUNDING_CD_CHANGE of the exact program's is kept, else the exact program.
-    What is returned was run in the form returned."""
+    (``regular_literals``). Rounded programs (that step and a tenth of it, each with and without snapping) run
+    next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (a CD against
+    the input) is within MAX_ROUNDING_CD_CHANGE of the exact program's, and, snapped, within MAX_SNAP_CD_CHANGE
+    of its unsnapped twin (a snap the data tells apart is not taken), is kept, else the exact program. What is
+    returned was run in the form returned."""
     body = script_body(code)
     if to_caller is None:
         frame, exact, direct = ProgramFrame(), body, body
@@ -205,7 +207,7 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
             direct = exact
     exact, direct = with_frame(exact, frame), with_frame(direct, frame)
     step = LITERAL_PRECISION * size
-    tries = [(step, SNAP_DEGREES), (step / 10, SNAP_DEGREES), (step / 10, 0.0)]
+    tries = [(step, SNAP_DEGREES), (step, 0.0), (step / 10, SNAP_DEGREES), (step / 10, 0.0)]
     rounded = []
     for each, degrees in tries:
         try:
@@ -213,11 +215,13 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
         except TransformError:
             rounded.append(direct)
     results = pool.map([exact, *rounded])
-    exact_cd = score(results[0]) if results[0].ok else math.inf
-    for (each, _), text, result in zip(tries, rounded, results[1:], strict=True):
-        if result.ok and (cd := score(result)) <= exact_cd * (1 + MAX_ROUNDING_CD_CHANGE):
-            return WrittenProgram(text, result, each, cd)
-    return WrittenProgram(exact, results[0], None, exact_cd)
+    cds = [score(result) if result.ok else math.inf for result in results]
+    for k, (each, degrees) in enumerate(tries):
+        cd = cds[k + 1]
+        unsnapped = cds[k + 2] if degrees else math.inf
+        if cd <= cds[0] * (1 + MAX_ROUNDING_CD_CHANGE) and not cd > unsnapped * (1 + MAX_SNAP_CD_CHANGE):
+            return WrittenProgram(rounded[k], results[k + 1], each, cd)
+    return WrittenProgram(exact, results[0], None, cds[0])
 
 
 # --- the CD filter -----------------------------------------------------------------------------------------
