@@ -40,7 +40,7 @@ from shape_api.transform.rotations import up_of
 MAX_PART_CD = 5e-3  # the paper's training filter (max_cd_loss)
 LITERAL_PRECISION = 1e-3  # lengths are written to this share of the object's size (3 digits in the normalised frame)
 MAX_ROUNDING_CD_CHANGE = 0.05  # a rounded program is kept when its CD is within 5 % of the exact program's
-MAX_SNAP_CD_CHANGE = 0.01  # and snapped rotations when they cost at most 1 % over the same rounding without
+MAX_ROUNDING_IOU_DROP = 0.005  # ... and its IoU at most this much below it
 EXACT_DIGITS = 10
 _PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
 
@@ -179,10 +179,11 @@ class WrittenProgram:
     result: object  # the executor's result of running ``code`` exactly as written
     step: float | None  # the precision its lengths were rounded to (None: unrounded)
     cd: float
+    iou: float
 
 
 def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
-                   score: Callable[[object], float], tolerance: float = 0.0, units: str = "input",
+                   score: Callable[[object], tuple[float, float]], tolerance: float = 0.0, units: str = "input",
                    digits: int = EXACT_DIGITS) -> WrittenProgram:
     """The object program ``code`` (written in the working frame: Y up, longest side 1) rewritten in the caller's
     frame and units (``to_caller``, None to stay normalised): every call's arguments transformed rather than
@@ -190,10 +191,9 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
     surface), its header recording the up axis and ``units``, its lengths rounded to LITERAL_PRECISION × ``size``
     (the object's longest side in the caller's units) and its near axis-aligned rotations snapped
     (``regular_literals``). Rounded programs (that step and a tenth of it, each with and without snapping) run
-    next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (a CD against
-    the input) is within MAX_ROUNDING_CD_CHANGE of the exact program's, and, snapped, within MAX_SNAP_CD_CHANGE
-    of its unsnapped twin (a snap the data tells apart is not taken), is kept, else the exact program. What is
-    returned was run in the form returned."""
+    next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (CD and IoU
+    against the input) keeps the CD within MAX_ROUNDING_CD_CHANGE of the exact program's and the IoU within
+    MAX_ROUNDING_IOU_DROP of it is kept, else the exact program. What is returned was run in the form returned."""
     body = script_body(code)
     if to_caller is None:
         frame, exact, direct = ProgramFrame(), body, body
@@ -215,13 +215,13 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
         except TransformError:
             rounded.append(direct)
     results = pool.map([exact, *rounded])
-    cds = [score(result) if result.ok else math.inf for result in results]
-    for k, (each, degrees) in enumerate(tries):
-        cd = cds[k + 1]
-        unsnapped = cds[k + 2] if degrees else math.inf
-        if cd <= cds[0] * (1 + MAX_ROUNDING_CD_CHANGE) and not cd > unsnapped * (1 + MAX_SNAP_CD_CHANGE):
-            return WrittenProgram(rounded[k], results[k + 1], each, cd)
-    return WrittenProgram(exact, results[0], None, cds[0])
+    scores = [score(result) if result.ok else (math.inf, 0.0) for result in results]
+    (exact_cd, exact_iou) = scores[0]
+    for k, (each, _) in enumerate(tries):
+        cd, iou = scores[k + 1]
+        if cd <= exact_cd * (1 + MAX_ROUNDING_CD_CHANGE) and iou >= exact_iou - MAX_ROUNDING_IOU_DROP:
+            return WrittenProgram(rounded[k], results[k + 1], each, cd, iou)
+    return WrittenProgram(exact, results[0], None, exact_cd, exact_iou)
 
 
 # --- the CD filter -----------------------------------------------------------------------------------------

@@ -342,7 +342,7 @@ def test_a_cube_at_1e_minus_9_keeps_its_size():
                     "scale=[0.5, 0.25, 0.125])\n"
     to_caller = Similarity(np.eye(3), [3e-9, 1e-9, 0.0], 1e-9)
     with ExecutorPool(1) as pool:
-        written = write_in_frame(work, to_caller, 1e-9, pool, lambda result: 0.0 if result.ok else np.inf)
+        written = write_in_frame(work, to_caller, 1e-9, pool, lambda result: (0.0, 1.0) if result.ok else (np.inf, 0.0))
     assert written.result.ok and written.step == pytest.approx(1e-12)
     assert "scale=[5e-10, 2.5e-10, 1.25e-10]" in written.code and "location=[3e-09, 1e-09, 0.0]" in written.code
     vertices = written.result.parts["cube_1"].vertices.astype(float)

@@ -277,7 +277,7 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     reference = kept if to_caller is not None else work.points
     to_units = 1.0 if to_caller is None else to_caller.s  # working-frame lengths (longest side 1) to the caller's
     written = write_in_frame(asm.code, to_caller, to_units, job.pool,
-                             lambda result: _object_figures(result, reference, job.seed)[0],
+                             lambda result: _object_figures(result, reference, job.seed),
                              tolerance=job.spacing * to_units, digits=DIGITS)
     code, final = written.code, written.result
     if not final.ok:
@@ -292,7 +292,7 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
         parts.append(ReconstructedPart(asm.names[number - 1], labels[i], best.family, best.cd, best.iou,
                                        best.seconds, blocks.get(number, ""),
                                        np.flatnonzero(assigned == int(part_ids[i])), candidates))
-    cd, iou = _object_figures(final, reference, job.seed)
+    cd, iou = written.cd, written.iou
     job.report("assembly", 1.0, f"{len(parts)} parts, cd {cd:.2e}, iou {iou:.3f}")
     warnings = [w if n == 1 else f"{w} ({n} times)" for w, n in Counter(job.warnings).items()]
     return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings)
