@@ -182,9 +182,10 @@ def test_revolve_under_a_scale_is_rewritten_within_tolerance(executor):
 
     code = HEADER + ("create_curve(name='p', control_points=[[0.3, 0.0, 0.0], [0.4, 0.2, 0.0]], "
                      "handle_type=[1, 1, 1, 1])\n"
-                     "bezier_rotation(name='ring', profile_name='p', location=[0.0, 0.1, 0.0], resolution=4)\n")
+                     "bezier_rotation(name='ring', profile_name='p', location=[0.0, 0.1, 0.0], resolution=RES)\n")
     R = quat_to_matrix([0.7, 0.7, 0.0, 0.0])
-    for s in (0.13, 2.5, 1000.0):
+    for s, resolution in ((0.13, 3), (2.5, 12), (1000.0, 4)):
+        code = code.replace("resolution=RES", f"resolution={resolution}")
         bound = revolve_error(Similarity(R, [0, 0, 0], s))
         exact = transform_code(code, R, [0.0, 0.0, 1.0], s, tolerance=bound / 2)
         assert "# placed, not rewritten: the revolve's unit path circle" in exact
@@ -195,7 +196,8 @@ def test_revolve_under_a_scale_is_rewritten_within_tolerance(executor):
         va, fa = mesh_of(a)
         vb, fb = mesh_of(b)
         moved = max(point_to_mesh_distance(vb, va, fa).max(), point_to_mesh_distance(va, vb, fb).max())
-        assert moved <= bound, (s, moved, bound)
+        assert moved <= bound, (s, resolution, moved, bound)
+        code = code.replace(f"resolution={resolution}", "resolution=RES")
 
 
 @pytest.mark.parametrize("body, message", [

@@ -51,7 +51,7 @@ def scaled(call: BoundCall, ctx: Context, *params: str, factor: float | None = N
 # How far (at most) Blender's unit Bezier circle, as bezier_rotation samples it, strays from the unit circle, with
 # the offset-1 pull of the profile along its normals (tests/test_transform.py measures it): scaling a revolve's
 # profile instead of the whole revolve moves its surface by at most |1 - s| times this.
-BEZIER_CIRCLE_DEVIATION = 1e-3
+BEZIER_CIRCLE_DEVIATION = 1.5e-3
 
 
 def round_profile(call: BoundCall, name: str) -> bool:
