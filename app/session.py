@@ -15,13 +15,14 @@ import numpy as np
 
 from app import code_blocks
 from inference.registry import METHODS
+from shape_api.program import render_header
 
 if TYPE_CHECKING:  # the engine's result types; the studio imports the engine itself only to run it
     from inference.reconstruct import Candidate, ReconstructedPart, Reconstruction
 
 Color = tuple[float, float, float]
 
-NEW_SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', " \
+NEW_SCRIPT = render_header() + "\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
 UP_AXES = ("y", "z", "x")
 _ERROR_EXTRA = {"timeout": " — the script ran too long; the worker was restarted, your code is intact.",

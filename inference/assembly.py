@@ -1,4 +1,5 @@
-"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate.
+"""Object programs from part programs: undo each part's canonical frame, order, rename, concatenate; write the
+object program in its input's frame and units with regular literals (:func:`write_in_frame`).
 
 The assembled script follows the published template::
 
@@ -19,7 +20,8 @@ points (or an Executor is given to build them), in input order otherwise.
 from __future__ import annotations
 
 import ast
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,9 +29,15 @@ import numpy as np
 from inference.part_order import part_order
 from shape_api.api import SCENE_FUNCTIONS
 from shape_api.executor.result import merge_parts
-from shape_api.program import HEADER, name_stem, part_name, render_program, script_body
-from shape_api.transform import invert_similarity, transform_code
+from shape_api.program import HEADER, ProgramFrame, name_stem, part_name, render_program, script_body, with_frame
+from shape_api.transform import Similarity, TransformError, invert_similarity, transform_code
+from shape_api.transform.literals import SNAP_DEGREES, regular_literals
+from shape_api.transform.rotations import up_of
 
+LITERAL_PRECISION = 1e-3  # lengths are written to this share of the object's size (3 digits in the normalised frame)
+MAX_ROUNDING_CD_CHANGE = 0.05  # a rounded program is kept when its CD is within 5 % of the exact program's
+MAX_ROUNDING_IOU_DROP = 0.005  # ... and its IoU at most this much below it
+EXACT_DIGITS = 10
 _PRIMARY = ("name", "name1", "obj")  # the parameter naming the object a call makes or changes
 
 
@@ -155,3 +163,56 @@ def assemble(parts: Sequence[PartCode], object_name: str, executor=None, digits:
         part_codes.append(code)
     program = render_program([(parts[i].label, code) for i, code in zip(order, part_codes, strict=True)], object_name)
     return AssemblyResult(program, order, names, part_codes)
+
+
+# --- the program in its input's frame ----------------------------------------------------------------------
+
+@dataclass
+class WrittenProgram:
+    code: str
+    result: object  # the executor's result of running ``code`` exactly as written
+    step: float | None  # the precision its lengths were rounded to (None: unrounded)
+    cd: float
+    iou: float
+
+
+def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
+                   score: Callable[[object], tuple[float, float]], tolerance: float = 0.0, units: str = "input",
+                   digits: int = EXACT_DIGITS) -> WrittenProgram:
+    """The object program ``code`` (written in the working frame: Y up, longest side 1) rewritten in the caller's
+    frame and units (``to_caller``, None to stay normalised): every call's arguments transformed rather than
+    wrapped (``transform_code``; ``tolerance`` in the caller's units is how far an approximate rewrite may move a
+    surface), its header recording the up axis and ``units``, its lengths rounded to LITERAL_PRECISION × ``size``
+    (the object's longest side in the caller's units) and its near axis-aligned rotations snapped
+    (``regular_literals``). Rounded programs (that step and a tenth of it, each with and without snapping) run
+    next to the exact one (``digits`` significant digits) on ``pool``; the coarsest whose ``score`` (CD and IoU
+    against the input) keeps the CD within MAX_ROUNDING_CD_CHANGE of the exact program's and the IoU within
+    MAX_ROUNDING_IOU_DROP of it is kept, else the exact program. What is returned was run in the form returned."""
+    body = script_body(code)
+    if to_caller is None:
+        frame, exact, direct = ProgramFrame(), body, body
+    else:
+        frame = ProgramFrame(up_of(to_caller.inverse().R) or "y", units)
+        exact = transform_code(body, to_caller.R, to_caller.T, to_caller.s, digits=digits)
+        try:
+            direct = transform_code(body, to_caller.R, to_caller.T, to_caller.s, digits=EXACT_DIGITS,
+                                    tolerance=tolerance)
+        except TransformError:
+            direct = exact
+    exact, direct = with_frame(exact, frame), with_frame(direct, frame)
+    step = LITERAL_PRECISION * size
+    tries = [(step, SNAP_DEGREES), (step, 0.0), (step / 10, SNAP_DEGREES), (step / 10, 0.0)]
+    rounded = []
+    for each, degrees in tries:
+        try:
+            rounded.append(regular_literals(direct, each, degrees))
+        except TransformError:
+            rounded.append(direct)
+    results = pool.map([exact, *rounded])
+    scores = [score(result) if result.ok else (math.inf, 0.0) for result in results]
+    (exact_cd, exact_iou) = scores[0]
+    for k, (each, _) in enumerate(tries):
+        cd, iou = scores[k + 1]
+        if cd <= exact_cd * (1 + MAX_ROUNDING_CD_CHANGE) and iou >= exact_iou - MAX_ROUNDING_IOU_DROP:
+            return WrittenProgram(rounded[k], results[k + 1], each, cd, iou)
+    return WrittenProgram(exact, results[0], None, exact_cd, exact_iou)
