@@ -15,7 +15,7 @@ from PySide6.QtWidgets import QMenu, QWidget
 from app import dialogs, files
 from app.editor import CodeEditor
 from app.export_dialog import ExportDialog, ExportOptions, export_job
-from app.recovery import RecoveryStore
+from app.recovery import Recovered, RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session
 from app.views import ViewPair
@@ -155,36 +155,40 @@ class FileController(QObject):
         self.session.script_path = Path(path)
         return self.save_script()
 
-    def recover(self, app_name: str) -> bool:
+    def recover(self, app_name: str) -> Recovered | None:
         """Start the session's lock; when the last session did not shut down cleanly, offer its autosaved script
-        and load it (not run, marked unsaved) if taken. True when it was."""
+        and load it (not run, marked unsaved) if taken; returns it then (its ``points_path`` is the input the
+        script was made for, for the caller to open)."""
         recovered = self.store.pending_recovery()
         self.store.begin_session()
         if recovered is None:
-            return False
+            return None
         when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(recovered.saved_at))
         answer = dialogs.ask(self.host, "question", "Recover unsaved script",
                              f"{app_name} did not shut down cleanly. Recover the script autosaved at {when}"
-                             + (f" (from {recovered.script_path})" if recovered.script_path else "") + "?\n\n"
+                             + (f" (from {recovered.script_path})" if recovered.script_path else "")
+                             + (f" with its input {recovered.points_path}" if recovered.points_path else "") + "?\n\n"
                              "It will not run until you press F5.", ("yes", "no"))
         if answer != "yes":
             self.store.discard()
-            return False
+            return None
         self.load_script_text(recovered.text, recovered.script_path)
         self.session.dirty = True
         self.title_changed.emit()
-        return True
+        return recovered
 
     def autosave(self, background: bool = False) -> None:
         """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale.
         ``background``: the file is written on another thread (the GUI does not wait for the disk's fsyncs)."""
+        session = self.session
         if not self.is_modified():
             self.store.discard()
         elif background:
-            self.store.save_soon(self.editor.text(), self.session.script_path, on_error=lambda exc: self.message.emit(
-                f"Autosave failed: {exc}"))  # emitted from the writing thread: queued to the GUI's
+            self.store.save_soon(self.editor.text(), session.script_path, session.points_path,
+                                 on_error=lambda exc: self.message.emit(f"Autosave failed: {exc}"))  # from the
+            # writing thread: queued to the GUI's
         else:
-            self.store.save(self.editor.text(), self.session.script_path)
+            self.store.save(self.editor.text(), session.script_path, session.points_path)
 
     # points
     def open_points(self, path: str | Path | None = None) -> bool:

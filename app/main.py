@@ -4,11 +4,14 @@ given); ``--reconstruct`` starts reconstructing the points on launch."""
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 from pathlib import Path
 
 from app import files
+
+LEAVE_WAIT_MS = 1500  # how long a signal's exit lets the executor's thread finish
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -42,23 +45,20 @@ def main(argv: list[str] | None = None) -> int:
 
     window = StudioWindow()
     window.show()
+    _leave_on_signals(app, window)
     window.start(args.script, args.points, demo=not args.files, reconstruct=args.reconstruct)
-    stopped = _quit_on_signals(app)
-    code = app.exec()
-    if not stopped:
-        return code
-    window.runner.close()  # as closing the window does, minus the unsaved-changes question (recovery keeps them)
-    for view in (window.point_view, window.part_view):
-        view.close()
-    return 128 + stopped[0]
+    return app.exec()
 
 
-def _quit_on_signals(app) -> list[int]:
-    """SIGTERM and SIGHUP leave the event loop (unsaved edits stay in the recovery store), and ``main`` stops the
-    worker; its reaper would end it anyway once this process is gone. Returns the list that gets the signal number.
+def _leave_on_signals(app, window) -> None:
+    """SIGTERM and SIGHUP end the studio without asking anything (nobody may be watching the display): the unsaved
+    script goes to the recovery store with its input, and the process exits with 128 + the signal's number. The
+    session lock stays, so the next start offers the script back; the executor's workers end with this process
+    (their reapers).
 
     The handler only records the signal: Python runs it wherever the main thread is (inside a VTK render callback,
-    say), where quitting crashed the process; a timer slot, a safe point of the event loop, does the quitting.
+    say), where leaving crashed the process; a timer slot, a safe point of the event loop (also of a modal dialog's),
+    does the leaving.
     """
     from PySide6.QtCore import QTimer
 
@@ -70,14 +70,24 @@ def _quit_on_signals(app) -> list[int]:
     def check() -> None:  # also lets Python run signal handlers at all while Qt waits for events
         if stopped:
             ticker.stop()
-            app.quit()
+            _leave(window, 128 + stopped[0])
 
     for signum in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(signum, stop)
     ticker = QTimer(app)
     ticker.timeout.connect(check)
     ticker.start(100)
-    return stopped
+
+
+def _leave(window, code: int) -> None:
+    try:
+        window.keep_for_recovery()
+    except OSError as exc:
+        print(f"meshcoder-studio: the unsaved script could not be kept for recovery: {exc}", file=sys.stderr)
+    window.runner.close(wait_ms=LEAVE_WAIT_MS)  # a run in progress gets this long; the worker's reaper does the rest
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)  # no close events (they ask), no waiting for the background threads' jobs
 
 
 if __name__ == "__main__":

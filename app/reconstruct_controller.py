@@ -23,6 +23,7 @@ from app.runner import Runner
 from app.session import Session, part_body
 from app.views import ViewPair
 from app.workers import Job, JobThread
+from inference.up_axis import axis_label
 from shape_api.program import HEADER
 from viewer.colors import part_color
 
@@ -109,7 +110,7 @@ class ReconstructController(QObject):
                                       progress=progress, cancel=job.cancelled)
 
         self.job = self.jobs.submit(work, self._done, self._progress, name="Reconstruct")
-        self.message.emit(f"Reconstructing {len(points):,} points (up +{options.up.upper()}, "
+        self.message.emit(f"Reconstructing {len(points):,} points (up {axis_label(options.up)}, "
                           f"{options.budget_s:.0f} s budget, {options.method})…")
         return True
 

@@ -11,6 +11,7 @@ from PySide6.QtCore import QSettings, Signal
 from PySide6.QtWidgets import QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QLabel, QWidget
 
 from app.session import METHODS, UP_AXES, ReconstructOptions
+from inference.up_axis import UpSuggestion, axis_label
 
 FAMILIES = ("box", "cylinder", "sphere", "cone", "torus", "primitive", "translation", "revolution", "bridge_loop",
             "array", "boolean", "fill_grid", "utensil")
@@ -43,8 +44,9 @@ class ReconstructPanel(QWidget):
         self.settings = settings
         self.up = QComboBox()
         for axis in UP_AXES:
-            self.up.addItem(f"+{axis.upper()}", axis)
+            self.up.addItem(axis_label(axis), axis)
         self.suggestion = QLabel()
+        self.suggestion.setWordWrap(True)
         self.budget = QDoubleSpinBox(decimals=0, minimum=1, maximum=3600, suffix=" s", singleStep=5)
         self.method = QComboBox()
         for method in METHODS:
@@ -81,10 +83,11 @@ class ReconstructPanel(QWidget):
         self.method.setCurrentIndex(self.method.findData(options.method))
         self.normalized.setChecked(options.normalized)
 
-    def suggest_up(self, axis: str) -> None:
-        """Take the up axis suggested by the data (the user may change it)."""
-        self.up.setCurrentIndex(self.up.findData(axis))
-        self.suggestion.setText(f"suggested from the points: +{axis.upper()}")
+    def suggest_up(self, suggestion: UpSuggestion) -> None:
+        """Take the up axis suggested by the data (the user may change it), with how sure it is and why."""
+        self.up.setCurrentIndex(self.up.findData(suggestion.axis))
+        self.suggestion.setText(f"suggested: {suggestion.label}, {suggestion.confidence:.0%} sure")
+        self.suggestion.setToolTip("<br>".join(suggestion.evidence))
 
     def _save(self) -> None:
         options = self.options()

@@ -34,9 +34,12 @@ def studio_home() -> Path:
 
 @dataclass(frozen=True)
 class Recovered:
+    """An autosaved buffer, the script file it was edited from and the input points it was made for."""
+
     text: str
     script_path: Path | None
     saved_at: float
+    points_path: Path | None = None
 
 
 def _pid_alive(pid: int) -> bool:
@@ -58,10 +61,10 @@ class RecoveryStore:
         self.buffer_path = self.home / "recovery.py"
         self.meta_path = self.home / "recovery.json"
         self.lock_path = self.home / "session.lock"
-        self._last_saved: str | None = None
+        self._last_saved: tuple | None = None  # (text, script_path, points_path) last written
         self._writer: ThreadPoolExecutor | None = None  # the background saves, one at a time, in order
         self._queued: Future | None = None
-        self._queued_text: str | None = None
+        self._queued_key: tuple | None = None  # (text, script_path, points_path) of the queued save
 
     def previous_session_crashed(self) -> bool:
         """True when a lock from a process that is gone is present (read before :meth:`begin_session`)."""
@@ -77,41 +80,43 @@ class RecoveryStore:
         """The autosaved buffer of a crashed session, or None."""
         if not self.previous_session_crashed() or not self.buffer_path.exists():
             return None
-        script_path: Path | None = None
+        script_path = points_path = None
         saved_at = self.buffer_path.stat().st_mtime
         try:
             meta = json.loads(self.meta_path.read_text(encoding="utf-8"))
             script_path = Path(meta["script_path"]) if meta.get("script_path") else None
+            points_path = Path(meta["points_path"]) if meta.get("points_path") else None
             saved_at = float(meta.get("saved_at", saved_at))
         except (OSError, ValueError, KeyError, TypeError):
             pass
-        return Recovered(self.buffer_path.read_text(encoding="utf-8"), script_path, saved_at)
+        return Recovered(self.buffer_path.read_text(encoding="utf-8"), script_path, saved_at, points_path)
 
     def begin_session(self) -> None:
         atomic.write_text(self.lock_path, str(os.getpid()))
 
-    def save(self, text: str, script_path: Path | None = None) -> bool:
-        """Write ``text`` to the recovery file; returns False when it was already saved unchanged."""
+    def save(self, text: str, script_path: Path | None = None, points_path: Path | None = None) -> bool:
+        """Write ``text`` (edited from ``script_path``, for the input ``points_path``) to the recovery file;
+        returns False when it was already saved unchanged."""
         self.wait()
-        return self._write(text, script_path)
+        return self._write(text, script_path, points_path)
 
-    def save_soon(self, text: str, script_path: Path | None = None,
+    def save_soon(self, text: str, script_path: Path | None = None, points_path: Path | None = None,
                   on_error: Callable[[OSError], None] | None = None) -> None:
         """Write ``text`` to the recovery file on a background thread: the caller (the GUI, as a run is handed to
         the worker) does not wait for the disk. Writes happen in the order asked; :meth:`save`, :meth:`discard`
         and :meth:`end_session` wait for them first. A write that fails calls ``on_error`` (from the writing
         thread) instead of raising at the next wait."""
-        if text == (self._queued_text if self._queued is not None else self._last_saved):
+        if (text, script_path, points_path) == (self._queued_key if self._queued is not None else self._last_saved):
             return
         if self._writer is None:
             self._writer = ThreadPoolExecutor(max_workers=1, thread_name_prefix="autosave")
-        self._queued = self._writer.submit(self._write_reporting, text, script_path, on_error)
-        self._queued_text = text
+        self._queued = self._writer.submit(self._write_reporting, text, script_path, points_path, on_error)
+        self._queued_key = (text, script_path, points_path)
 
-    def _write_reporting(self, text: str, script_path: Path | None,
+    def _write_reporting(self, text: str, script_path: Path | None, points_path: Path | None,
                          on_error: Callable[[OSError], None] | None) -> bool:
         try:
-            return self._write(text, script_path)
+            return self._write(text, script_path, points_path)
         except OSError as exc:
             if on_error is None:
                 raise
@@ -124,13 +129,14 @@ class RecoveryStore:
         if queued is not None:
             queued.result()
 
-    def _write(self, text: str, script_path: Path | None) -> bool:
-        if text == self._last_saved:
+    def _write(self, text: str, script_path: Path | None, points_path: Path | None) -> bool:
+        if (text, script_path, points_path) == self._last_saved:
             return False
         atomic.write_text(self.buffer_path, text)
-        meta = {"script_path": str(script_path) if script_path else None, "saved_at": time.time()}
+        meta = {"script_path": str(script_path) if script_path else None,
+                "points_path": str(Path(points_path).resolve()) if points_path else None, "saved_at": time.time()}
         atomic.write_text(self.meta_path, json.dumps(meta))
-        self._last_saved = text
+        self._last_saved = (text, script_path, points_path)
         return True
 
     def discard(self) -> None:

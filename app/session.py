@@ -13,28 +13,15 @@ from typing import Any
 import numpy as np
 
 from app import code_blocks
+from inference.up_axis import AXES as UP_AXES
 from viewer.colors import part_color
 
 NEW_SCRIPT = "from bpy_lib import *\n\ndelete_all()\n\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
-UP_AXES = ("y", "z", "x")
 METHODS = ("hybrid", "fit", "model")
 _ERROR_EXTRA = {"timeout": " — the script ran too long; the worker was restarted, your code is intact.",
                 "memory": " — the script used too much memory; the worker was restarted, your code is intact.",
                 "crash": " — Blender crashed; the worker was restarted, your code is intact."}
-
-
-def suggest_up(points: np.ndarray) -> str:
-    """The likely up axis of an object: the longest axis of a tall one (1.6 times the next), the shortest of a flat
-    one (half the next), else +Y as scripts are written."""
-    extent = np.ptp(np.asarray(points, dtype=np.float64).reshape(-1, 3), axis=0)
-    order = np.argsort(extent)  # smallest .. largest
-    small, middle, large = extent[order]
-    if large > 1.6 * middle:
-        return "xyz"[order[2]]
-    if middle > 2.0 * max(small, 1e-30):
-        return "xyz"[order[0]]
-    return "y"
 
 
 _NUMBER_CHARS = frozenset("0123456789.eE+-_jJxXoObBaAcCdDfF")

@@ -44,8 +44,9 @@ from app.reconstruct_controller import ReconstructController
 from app.reconstruct_panel import FAMILIES
 from app.recovery import RecoveryStore
 from app.runner import Runner
-from app.session import NEW_SCRIPT, Session, error_status, suggest_up
+from app.session import NEW_SCRIPT, Session, error_status
 from app.views import ViewPair
+from inference.up_axis import axis_label, suggest_up
 from viewer.view import own_window
 
 APP_NAME = "MeshCoder Studio"
@@ -300,10 +301,14 @@ class StudioWindow(QMainWindow):
             from app.demo import DEMO_POINTS, DEMO_SCRIPT
 
             script, points = DEMO_SCRIPT, DEMO_POINTS
-        if self.files.recover(APP_NAME):
+        recovered = self.files.recover(APP_NAME)
+        if recovered is not None:
             self.edits.safe_mode = True  # a recovered script does not run until F5
+            if recovered.points_path is not None and (demo or points is None):  # the input it was made for
+                points = recovered.points_path
             if points is not None:
                 self.open_points(points)
+            self._update_empty_state()
             self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
             return
         if demo:
@@ -412,18 +417,20 @@ class StudioWindow(QMainWindow):
     # points and parts
     def _on_points_loaded(self) -> None:
         """New input points: take the up axis they suggest, show and frame them, refresh the overlay."""
-        axis = suggest_up(self.session.points)
+        session = self.session
+        suggestion = suggest_up(session.points, session.normals, session.points_path)
         panel = self.reconstructor.panel
         panel.up.blockSignals(True)
-        panel.suggest_up(axis)
+        panel.suggest_up(suggestion)
         panel.up.blockSignals(False)
-        self.views.set_up(axis, f"up: +{axis.upper()} (suggested from the points)")
+        self.views.set_up(suggestion.axis, f"up: {suggestion.label} (suggested, {suggestion.confidence:.0%} sure: "
+                          f"{suggestion.evidence[0]})")
         if self.overlay.enabled:
             self.overlay.refresh()
 
     def _on_up_changed(self) -> None:
         axis = self.reconstructor.panel.options().up
-        self.views.set_up(axis, f"up: +{axis.upper()}")
+        self.views.set_up(axis, f"up: {axis_label(axis)}")
 
     def _on_visibility(self, name: str, visible: bool) -> None:
         (self.session.hidden.discard if visible else self.session.hidden.add)(name)
@@ -446,6 +453,11 @@ class StudioWindow(QMainWindow):
             self.files.open_files(paths)
 
     # shutdown
+    def keep_for_recovery(self) -> None:
+        """Write the unsaved script (with its input) to the recovery store now, and leave the session lock: the
+        next start offers it back. What a signal's exit does instead of the unsaved-changes question."""
+        self.files.autosave()
+
     def closeEvent(self, event) -> None:  # noqa: N802
         if not self.files.maybe_save():
             event.ignore()

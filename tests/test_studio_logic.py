@@ -155,7 +155,8 @@ def test_recovery_round_trip_and_crash_detection(tmp_path):
     store = RecoveryStore(tmp_path)
     assert store.pending_recovery() is None
     store.begin_session()
-    assert store.save("x = 1\n", Path("/tmp/a.py")) and not store.save("x = 1\n")
+    assert store.save("x = 1\n", Path("/tmp/a.py"), tmp_path / "mug.stl")
+    assert not store.save("x = 1\n", Path("/tmp/a.py"), tmp_path / "mug.stl")  # unchanged: not written again
     # Still our own live session: nothing to recover.
     assert RecoveryStore(tmp_path).pending_recovery() is None
     # A lock left by a dead process means a crash.
@@ -164,6 +165,7 @@ def test_recovery_round_trip_and_crash_detection(tmp_path):
     store.lock_path.write_text(str(dead.pid))
     rec = RecoveryStore(tmp_path).pending_recovery()
     assert rec is not None and rec.text == "x = 1\n" and rec.script_path == Path("/tmp/a.py")
+    assert rec.points_path == (tmp_path / "mug.stl").resolve()  # the input the script was made for
     store.end_session()
     assert not store.lock_path.exists() and RecoveryStore(tmp_path).pending_recovery() is None
 
@@ -175,7 +177,7 @@ def test_background_saves_land_in_order_and_never_after_a_discard(tmp_path):
         store.save_soon(f"x = {k}\n", Path("/tmp/a.py"))
     store.wait()
     assert store.buffer_path.read_text(encoding="utf-8") == "x = 19\n"  # the newest text, not an older one
-    assert not store.save("x = 19\n")  # already saved: the background write counted
+    assert not store.save("x = 19\n", Path("/tmp/a.py"))  # already saved: the background write counted
     store.save_soon("x = 20\n")
     store.discard()  # waits for the queued write, then removes it: nothing stale to recover
     assert not store.buffer_path.exists() and not store.meta_path.exists()

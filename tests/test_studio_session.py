@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from app.session import ReconstructOptions, Session, error_status, part_body, suggest_up
+from app.session import ReconstructOptions, Session, error_status, part_body
 from inference.comparison import SurfaceCache, align_similarity, compare
 from inference.metrics import point_to_mesh_distance
 from inference.pointcloud import sample_surface
@@ -74,13 +74,7 @@ def test_export_default_is_never_an_input(tmp_path):
     assert fresh.export_default(tmp_path) == tmp_path / "airplane_edited.glb"
 
 
-def test_up_axis_suggestion_and_options():
-    rng = np.random.default_rng(0)
-    bottle = rng.random((500, 3)) * [0.3, 0.3, 1.0]  # tall along Z
-    airplane = rng.random((500, 3)) * [1500, 1400, 300]  # flat: Z is up
-    chair = rng.random((500, 3)) * [0.5, 1.0, 0.5]
-    assert (suggest_up(bottle), suggest_up(airplane), suggest_up(chair)) == ("z", "z", "y")
-    assert suggest_up(rng.random((500, 3))) == "y"
+def test_reconstruct_options_are_checked():  # the up-axis suggestion: tests/test_up_axis.py
     with pytest.raises(ValueError, match="up axis"):
         ReconstructOptions(up="w")
     with pytest.raises(ValueError, match="method"):

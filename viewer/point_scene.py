@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
+from inference.up_axis import axis_vector
 from viewer.view import View3D
 
 CLOUD = "__cloud__"
@@ -30,7 +31,7 @@ class PointScene(View3D):
         self.colors = None if colors is None else np.asarray(colors, dtype=np.float32)
         cloud = pv.PolyData(self.points)
         if self.colors is None:
-            cloud["height"] = self.points[:, "xyz".index(self.up_axis)]
+            cloud["height"] = self.points @ axis_vector(self.up_axis).astype(np.float32)
             self._cloud = self.add_mesh(cloud, scalars="height", cmap="cividis", point_size=3, show_scalar_bar=False,
                                         name=CLOUD, render=False, reset_camera=False, pickable=False)
         else:

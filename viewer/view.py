@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QToolTip, QWidget
 from pyvistaqt import QtInteractor
 from vtkmodules.vtkRenderingCore import vtkPropPicker
 
+from inference.up_axis import axis_vector
 from viewer.colors import BACKGROUND
 from viewer.static_layer import StaticLayer
 
@@ -53,14 +54,15 @@ class View3D(QtInteractor):
         self.renderer.AddObserver("EndEvent", lambda *_: self.layers.end())
 
     # camera
-    up_axis = "y"  # which axis the views show as up: scripts are Y-up, scans are often Z-up
+    up_axis = "y"  # which signed axis the views show as up ("y", "-z", ...): scripts are Y-up, scans often Z-up
 
     def view_y_up(self, bounds: tuple[float, ...] | None = None) -> None:
         """Look at the scene from the front-right, above, with ``up_axis`` (+Y unless set) up; frame ``bounds``
         (xmin, xmax, ymin, ymax, zmin, zmax) or everything shown. Works at any scale."""
-        up = np.eye(3)["xyz".index(self.up_axis)]
-        front = {"y": (1.0, 0.7, 1.6), "z": (1.0, -1.6, 0.7), "x": (0.7, 1.0, 1.6)}[self.up_axis]
-        self.view_vector(front, viewup=tuple(up), render=False)
+        up = axis_vector(self.up_axis)
+        front = np.array({"y": (1.0, 0.7, 1.6), "z": (1.0, -1.6, 0.7), "x": (0.7, 1.0, 1.6)}[self.up_axis.lstrip("+-")])
+        front[up != 0] *= up.sum()  # from above, whichever way up points
+        self.view_vector(tuple(front), viewup=tuple(up), render=False)
         self.reset_camera(render=False, bounds=bounds)
         self.reset_camera_clipping_range()
 
