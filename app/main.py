@@ -7,10 +7,12 @@ import argparse
 import os
 import signal
 import sys
+import time
 from pathlib import Path
 
 from app import files
 
+APP_NAME = "MeshCoder Studio"
 LEAVE_WAIT_MS = 1500  # how long a signal's exit lets the executor's thread finish
 
 
@@ -39,15 +41,43 @@ def main(argv: list[str] | None = None) -> int:
     from PySide6.QtWidgets import QApplication
 
     app = QApplication.instance() or QApplication(sys.argv[:1])
-    app.setApplicationName("MeshCoder Studio")
+    app.setApplicationName(APP_NAME)
     app.setOrganizationName("MeshCoder")
+    splash = _splash(app, args)  # on screen before the seconds of importing VTK, pyvista and the editor
     from app.window import StudioWindow
 
     window = StudioWindow()
     window.show()
+    _wait_until_exposed(app, window)
+    splash.close()
     _leave_on_signals(app, window)
     window.start(args.script, args.points, demo=not args.files, reconstruct=args.reconstruct)
     return app.exec()
+
+
+def _splash(app, args: argparse.Namespace):
+    from app.demo import DEMO_POINTS
+    from app.splash import Splash
+
+    points = args.points if args.files else DEMO_POINTS
+    splash = Splash(APP_NAME, "Loading the 3D views and the editor…"
+                    + (f" Then reconstructing {points.name}." if args.reconstruct else ""))
+    splash.show()
+    _wait_until_exposed(app, splash)
+    if points is not None:
+        splash.show_points(points)
+        app.processEvents()
+    return splash
+
+
+def _wait_until_exposed(app, window, limit_s: float = 3.0) -> None:
+    """Let ``window`` get on the display and paint (its first expose), at most ``limit_s``."""
+    from PySide6.QtCore import QEventLoop
+
+    deadline = time.monotonic() + limit_s
+    while time.monotonic() < deadline and not (window.windowHandle() and window.windowHandle().isExposed()):
+        app.processEvents(QEventLoop.ProcessEventsFlag.WaitForMoreEvents, 50)
+    app.processEvents()
 
 
 def _leave_on_signals(app, window) -> None:

@@ -7,6 +7,7 @@ The engine talks to its own Blender workers through the executor; nothing here i
 
 from __future__ import annotations
 
+import importlib.util
 from collections.abc import Callable
 from typing import Any
 
@@ -27,17 +28,19 @@ from inference.up_axis import axis_label
 from shape_api.program import HEADER
 from viewer.colors import part_color
 
+ENGINE = "inference.reconstruct"
 REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget
 
 
 class ReconstructController(QObject):
     """Runs reconstructions and part fits (``action`` and :meth:`reconstruct` guard unsaved edits first).
 
-    ``part_solved(part)`` as parts arrive; ``finished(result)`` once the Reconstruction's program (also after a
-    cancel: the best verified program so far) is in the editor and the session; ``failed(message)``;
-    ``candidates_ready(part_name, candidates, mode)`` after a part fit (``refit`` or ``fit_as``);
-    ``message(text)``."""
+    ``started`` once a reconstruction job is queued; ``part_solved(part)`` as parts arrive; ``finished(result)``
+    once the Reconstruction's program (also after a cancel: the best verified program so far) is in the editor and
+    the session; ``failed(message)``; ``candidates_ready(part_name, candidates, mode)`` after a part fit (``refit``
+    or ``fit_as``); ``message(text)``."""
 
+    started = Signal()
     part_solved = Signal(object)
     finished = Signal(object)
     failed = Signal(str)
@@ -67,7 +70,8 @@ class ReconstructController(QObject):
         return self.job is not None
 
     def available(self) -> bool:
-        return engine() is not None
+        """Whether the engine is installed, without importing it (seconds, on a loaded machine: the job does)."""
+        return importlib.util.find_spec(ENGINE) is not None
 
     # whole object
     def reconstruct(self) -> bool:
@@ -85,9 +89,8 @@ class ReconstructController(QObject):
 
     def start(self) -> bool:
         """Reconstruct the session's points in the background; False when it cannot start."""
-        module = engine()
-        if module is None:
-            self.message.emit("Reconstruction needs the engine (inference.reconstruct.reconstruct), "
+        if not self.available():
+            self.message.emit(f"Reconstruction needs the engine ({ENGINE}.reconstruct), "
                               "which is not installed in this build.")
             return False
         points = self.session.points
@@ -105,11 +108,16 @@ class ReconstructController(QObject):
             def progress(stage: str, fraction: float, message: str, part: Any = None) -> None:
                 job.report(stage, fraction, message, part)
 
+            job.report("loading the engine", 0.0, "")
+            module = engine()  # imported here, off the GUI thread
+            if module is None:
+                raise ValueError(f"the reconstruction engine ({ENGINE}) does not provide reconstruct and fit_part")
             return module.reconstruct(points, normals, up=options.up, budget_s=options.budget_s,
                                       method=options.method, normalized=options.normalized,
                                       progress=progress, cancel=job.cancelled)
 
         self.job = self.jobs.submit(work, self._done, self._progress, name="Reconstruct")
+        self.started.emit()
         self.message.emit(f"Reconstructing {len(points):,} points (up {axis_label(options.up)}, "
                           f"{options.budget_s:.0f} s budget, {options.method})…")
         return True

@@ -22,6 +22,7 @@ from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
     QMainWindow,
+    QProgressBar,
     QPushButton,
     QSizePolicy,
     QSplitter,
@@ -50,6 +51,8 @@ from inference.up_axis import axis_label, suggest_up
 from viewer.view import own_window
 
 APP_NAME = "MeshCoder Studio"
+EMPTY_TEXT = ("<h3>Points, but no program yet</h3><p>Reconstruct turns the input points into an editable part-by-part "
+              "program. Options are under <i>Reconstruct</i> on the left.</p>")
 SPLITTER_SHARES = (0.16, 0.17, 0.17, 0.5)  # side | points | parts | code: the code pane gets half the width
 
 
@@ -188,16 +191,18 @@ class StudioWindow(QMainWindow):
         page.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Ignored)
         layout = QVBoxLayout(page)
         layout.addStretch(1)
-        text = QLabel("<h3>Points, but no program yet</h3><p>Reconstruct turns the input points into an editable "
-                      "part-by-part program. Options are under <i>Reconstruct</i> on the left.</p>")
-        text.setWordWrap(True)
-        text.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.empty_text = QLabel(EMPTY_TEXT)
+        self.empty_text.setWordWrap(True)
+        self.empty_text.setAlignment(Qt.AlignmentFlag.AlignCenter)
         self.reconstruct_button = QPushButton("Reconstruct  (Ctrl+R)")
         self.reconstruct_button.setMinimumHeight(48)
         self.reconstruct_button.setStyleSheet("font-size: 15px; font-weight: bold; padding: 8px 18px;")
         self.reconstruct_button.clicked.connect(lambda: self.reconstructor.reconstruct())
-        layout.addWidget(text)
+        self.empty_progress = QProgressBar()  # while a reconstruction runs, in place of the button
+        self.empty_progress.setVisible(False)
+        layout.addWidget(self.empty_text)
         layout.addWidget(self.reconstruct_button, 0, Qt.AlignmentFlag.AlignCenter)
+        layout.addWidget(self.empty_progress)
         layout.addStretch(2)
         return page
 
@@ -258,6 +263,9 @@ class StudioWindow(QMainWindow):
         self.overlay.updated.connect(self.overlay_updated)
         self.reconstructor.finished.connect(self._on_reconstructed)
         self.reconstructor.failed.connect(lambda text: dialogs.tell(self, "error", "Reconstruction failed", text))
+        self.reconstructor.started.connect(self._update_empty_state)
+        self.reconstructor.jobs.progressed.connect(self._show_reconstruct_progress)
+        self.reconstructor.jobs.finished.connect(lambda job: job.name == "Reconstruct" and self._update_empty_state())
         self.reconstructor.panel.up.currentIndexChanged.connect(lambda *_: self._on_up_changed())
 
     # layout persistence
@@ -354,11 +362,31 @@ class StudioWindow(QMainWindow):
             show(self.blender_version, None)
 
     def _update_empty_state(self) -> None:
+        """Points without a program: the Reconstruct button, or, while a reconstruction runs, its progress."""
         empty = self.session.points is not None and not self.editor.text().strip()
         self.part_stack.setCurrentWidget(self.empty_state if empty else self.part_view)
+        running = self.reconstructor.running
+        self.reconstruct_button.setVisible(not running)
+        self.empty_progress.setVisible(running)
+        if running:
+            self._show_reconstruct_progress()
+        else:
+            self.empty_text.setText(EMPTY_TEXT)
         self.reconstruct_button.setEnabled(self.reconstructor.available())
         if not self.reconstructor.available():
             self.reconstruct_button.setToolTip("The reconstruction engine (inference.reconstruct) is not installed")
+
+    def _show_reconstruct_progress(self, *_: Any) -> None:
+        if not self.reconstructor.running:
+            return
+        state = self.session.reconstruction
+        self.empty_text.setText(f"<h3>Reconstructing…</h3><p>{state.status()}</p><p>Solved parts appear in the "
+                                "part list as they come; <b>Cancel</b> in the status bar keeps the best program so "
+                                "far.</p>")
+        known = 0.0 <= state.fraction <= 1.0 and state.fraction > 0.0
+        self.empty_progress.setRange(0, 100 if known else 0)  # 0..0: busy, no fraction yet
+        if known:
+            self.empty_progress.setValue(int(100 * state.fraction))
 
     def _ask_debounce(self) -> None:
         value, ok = QInputDialog.getInt(self, "Debounce", "Run this many ms after the last edit:",

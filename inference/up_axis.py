@@ -39,14 +39,17 @@ MIN_MARGIN = 0.02  # ... with the centre of mass this far inside it (share of th
 CORE = 0.6  # a contact is "full" when its hull, shrunk to this size about its centre, is mostly covered
 FULL_CORE = 0.5
 GRID = 16  # cells along the contact's longer side, for coverage and separate clusters
-BASE_SCORE = {"feet": 3.0, "full": 1.0, "ring": 0.0, "small": 0.0}
-TOP_SCORE = {"feet": -3.0, "full": 0.0, "ring": 0.5, "small": 0.5}
+RIM_SAMPLES, RIM_NEAR, RIM_SHARE = 64, 0.15, 0.6  # a contact with points near 60 % of its hull's outline is a rim
+MIN_KIND_POINTS = 12  # fewer contact points than this say nothing about what touches (a sparse cloud's rim)
+BASE_SCORE = {"feet": 3.0, "full": 1.0, "ring": 0.0, "small": 0.0, "sparse": 0.0}
+TOP_SCORE = {"feet": -3.0, "full": 0.0, "ring": 0.5, "small": 0.5, "sparse": 0.0}
 TIPS_OVER = -3.0
 AREA_WEIGHT = 1.0
 BASE_WORDS = {"feet": "rests on {n} separate contacts (feet, legs)", "full": "rests on a full flat face",
-              "ring": "rests on a rim", "small": "touches the plane at a line or a point"}
+              "ring": "rests on a rim", "small": "touches the plane at a line or a point",
+              "sparse": "rests on a few points"}
 TOP_WORDS = {"feet": "has feet on top (upside down?)", "full": "has a flat top", "ring": "is open on top (a rim)",
-             "small": "narrows upwards"}
+             "small": "narrows upwards", "sparse": "has few points on top"}
 
 
 def axis_label(axis: str) -> str:
@@ -67,7 +70,7 @@ def axis_vector(axis: str) -> np.ndarray:
 class Contact:
     """What the object touches the plane below with, seen along one signed axis."""
 
-    kind: str  # "feet", "full", "ring" or "small"
+    kind: str  # "feet", "full", "ring", "small" or "sparse"
     clusters: int
     area: float  # covered area (the grid's occupied cells)
     stable: bool  # the centre of mass is over the contact's hull, which covers a real share of the footprint
@@ -119,9 +122,11 @@ def _contact(points: np.ndarray, normals: np.ndarray | None, axis: str) -> Conta
     stable = margin >= MIN_MARGIN * np.sqrt(footprint)
     covered, core, clusters, cell = _coverage(flat, hull)
     area = float(covered.sum()) * cell * cell
-    if core >= FULL_CORE:
+    if len(flat) < MIN_KIND_POINTS:
+        kind = "sparse"
+    elif core >= FULL_CORE:
         kind = "full"
-    elif clusters >= 2:
+    elif clusters >= 2 and _rim_share(flat, hull) < RIM_SHARE:  # separate contacts, not a sparse rim's arcs
         kind = "feet"
     else:
         kind = "ring"
@@ -135,12 +140,15 @@ def _coverage(flat: np.ndarray, hull) -> tuple[np.ndarray, float, int, float]:
     from scipy.spatial import Delaunay
 
     low, high = flat.min(axis=0), flat.max(axis=0)
-    # cells of at least twice the contact's own point spacing, so that a densely covered face reads as covered
-    cell = max(float(np.max(high - low)) / GRID, 2.0 * np.sqrt(hull.volume / len(flat)))
-    shape = np.maximum(np.ceil((high - low) / cell).astype(int), 1)
-    index = np.minimum(((flat - low) / cell).astype(int), shape - 1)
-    covered = np.zeros(shape, dtype=bool)
-    covered[index[:, 0], index[:, 1]] = True
+    cell = float(np.max(high - low)) / GRID
+    covered = _covered(flat, low, high, cell)
+    # cells of at least twice the contact's own point spacing (its points over the area they cover), so that a
+    # densely sampled face reads as covered and sparse points as what they are
+    spacing = np.sqrt(covered.sum() * cell * cell / len(flat))
+    if 2.0 * spacing > cell:
+        cell = 2.0 * spacing
+        covered = _covered(flat, low, high, cell)
+    shape = covered.shape
     corners = flat[hull.vertices]
     middle = corners.mean(axis=0)
     core = Delaunay(middle + CORE * (corners - middle))
@@ -149,6 +157,30 @@ def _coverage(flat: np.ndarray, hull) -> tuple[np.ndarray, float, int, float]:
     core_share = float(covered.reshape(-1)[inside].mean()) if inside.any() else 1.0
     _, clusters = ndimage.label(ndimage.binary_dilation(covered), structure=np.ones((3, 3)))
     return covered, core_share, int(clusters), cell
+
+
+def _rim_share(flat: np.ndarray, hull) -> float:
+    """The share of the hull's outline that has contact points near it: a rim (however sparse) runs all along it,
+    feet only at its corners."""
+    from scipy.spatial import cKDTree
+
+    corners = flat[hull.vertices]
+    edges = np.roll(corners, -1, axis=0) - corners
+    lengths = np.linalg.norm(edges, axis=1)
+    along = np.linspace(0.0, lengths.sum(), RIM_SAMPLES, endpoint=False)
+    edge = np.minimum(np.searchsorted(np.cumsum(lengths), along, side="right"), len(corners) - 1)
+    start = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])[edge]
+    samples = corners[edge] + edges[edge] * ((along - start) / np.maximum(lengths[edge], 1e-300))[:, None]
+    near = cKDTree(flat).query(samples)[0] <= RIM_NEAR * np.sqrt(hull.volume)
+    return float(near.mean())
+
+
+def _covered(flat: np.ndarray, low: np.ndarray, high: np.ndarray, cell: float) -> np.ndarray:
+    shape = np.maximum(np.ceil((high - low) / cell).astype(int), 1)
+    index = np.minimum(((flat - low) / cell).astype(int), shape - 1)
+    covered = np.zeros(shape, dtype=bool)
+    covered[index[:, 0], index[:, 1]] = True
+    return covered
 
 
 def _by_extents(points: np.ndarray) -> str:

@@ -27,12 +27,13 @@ def mesh_files(tmp_path_factory):
     return written
 
 
+@pytest.mark.parametrize("count", [4096, 16384])  # the studio samples 16,384 points from a mesh
 @pytest.mark.parametrize("ext", FORMATS)
 @pytest.mark.parametrize("frame", ["z", "y"])
 @pytest.mark.parametrize("shape", sorted(SHAPES))
-def test_suggested_axis_is_the_modelled_up(mesh_files, shape, frame, ext):
+def test_suggested_axis_is_the_modelled_up(mesh_files, shape, frame, ext, count):
     path = mesh_files[shape, frame, ext]
-    cloud = load_points(path)
+    cloud = load_points(path, n=count)
     for normals in (cloud.normals, None):  # a mesh's sampled normals, and bare points
         suggestion = suggest_up(cloud.points, normals, path)
         assert suggestion.axis == frame, (path.name, suggestion.describe(), suggestion.scores)
