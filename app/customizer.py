@@ -10,9 +10,21 @@ from __future__ import annotations
 from shape_api.program import CallSite, NumericLiteral, call_at, is_integer_arg, replace_literal
 from shape_api.program import format_number as _format
 
-__all__ = ["CallSite", "NumericLiteral", "call_at", "is_integer_arg", "format_number", "rewrite", "DECIMALS"]
+__all__ = ["CallSite", "NumericLiteral", "call_at", "is_integer_arg", "format_number", "rewrite", "DECIMALS",
+           "program_units"]
 
 DECIMALS = 4  # a slider writes at most this many decimals
+HEADER_LINES = 12  # the header comments (``# units: m``) sit above the code
+
+
+def program_units(source: str) -> str | None:
+    """The program's length unit from its header (``# units: mm``), or None (the published convention:
+    normalised)."""
+    for line in source.splitlines()[:HEADER_LINES]:
+        key, _, value = line.lstrip("# ").partition(":")
+        if line.lstrip().startswith("#") and key.strip().lower() == "units" and value.strip():
+            return value.strip()
+    return None
 
 
 def format_number(value: float, integer: bool) -> str:

@@ -20,6 +20,9 @@ from PySide6.QtWidgets import (
 from app.customizer import CallSite, NumericLiteral
 
 SLIDER_STEPS = 1000
+SLIDER_SHARE = 0.5  # a float's slider reaches this share of the value (its scale) each way
+SLIDER_MIN_PX = 120
+ANGLE_ARGS = ("rotation", "angle", "twist", "tilt")  # radians, not lengths: no unit suffix
 
 
 def _float_step(value: float) -> float:
@@ -29,31 +32,45 @@ def _float_step(value: float) -> float:
 
 
 class _Row:
-    """One literal's controls; the slider spans a range fixed around the value it was built with."""
+    """One literal's controls. A float's slider spans half the value's scale each way (the call's own scale for a
+    zero), re-centred on every value that lands, so a drag changes a value by a share of itself and can go on."""
 
-    def __init__(self, literal: NumericLiteral) -> None:
+    def __init__(self, literal: NumericLiteral, scale: float, units: str | None) -> None:
         self.literal = literal
         value = literal.value
+        self.scale = scale
         if literal.integer:
             self.spin: QAbstractSpinBox = QSpinBox()
-            span = max(8, int(abs(value)))
-            self.lo, self.hi = min(0.0, value), value + span
             self.spin.setRange(-100000, 100000)
             self.spin.setValue(int(round(value)))
         else:
             self.spin = QDoubleSpinBox()
-            span = max(abs(value), 0.1) * 2
-            self.lo, self.hi = value - span, value + span
             self.spin.setDecimals(4)
             self.spin.setRange(-1e5, 1e5)
             self.spin.setSingleStep(_float_step(value))
             self.spin.setValue(value)
-        self.spin.setKeyboardTracking(False)
+            if units and not literal.label.startswith(ANGLE_ARGS):
+                self.spin.setSuffix(f" {units}")
+        self.spin.setKeyboardTracking(False)  # typed values land on Enter (or leaving the box)
         self.spin.setMinimumWidth(80)
         self.slider = QSlider(Qt.Orientation.Horizontal)
-        self.slider.setMinimumWidth(60)  # long labels (control_points[3][2]) must not squash it to nothing
-        self.slider.setRange(0, SLIDER_STEPS if not literal.integer else int(self.hi - self.lo))
+        self.slider.setMinimumWidth(SLIDER_MIN_PX)
+        self.centre(value)
+
+    def centre(self, value: float) -> None:
+        """The slider's range around ``value``, the slider at it (no signal)."""
+        if self.literal.integer:
+            span = max(8, int(abs(value)))
+            self.lo, self.hi = min(0.0, value), value + span
+            steps = int(self.hi - self.lo)
+        else:
+            half = SLIDER_SHARE * max(abs(value), 0.1 * self.scale, 1e-6)
+            self.lo, self.hi = value - half, value + half
+            steps = SLIDER_STEPS
+        blocked = self.slider.blockSignals(True)
+        self.slider.setRange(0, steps)
         self.slider.setValue(self.to_slider(value))
+        self.slider.blockSignals(blocked)
 
     def to_slider(self, value: float) -> int:
         if self.literal.integer:
@@ -87,6 +104,8 @@ class CustomizerPanel(QWidget):
         layout.addWidget(scroll, 1)
         self.rows: list[_Row] = []
         self.site: CallSite | None = None
+        self.units: str | None = None  # the program's length unit (its header's ``# units:``), None: normalised
+        self._units: str | None = None  # the units the rows were built with
         self._quiet = False
 
     def show_call(self, site: CallSite | None) -> None:
@@ -99,24 +118,26 @@ class CustomizerPanel(QWidget):
                 if abs(row.spin.value() - lit.value) > 1e-9:
                     row.spin.setValue(int(round(lit.value)) if lit.integer else lit.value)
                     if not row.slider.isSliderDown():
-                        row.slider.setValue(row.to_slider(lit.value))
+                        row.centre(lit.value)
             self._quiet = False
             return
-        self.site = site
+        self.site, self._units = site, self.units
         self._clear()
         if site is None or not site.literals:
             self.title.setText("Place the cursor in a call to edit its numbers" if site is None
                                else f"{site.func}(): no numeric arguments")
             return
-        self.title.setText(f"{site.func}()  — line {site.line}")
+        self.title.setText(f"{site.func}()  — line {site.line}  · "
+                           + (f"lengths in {self.units}" if self.units else "normalised units"))
+        scale = max(abs(lit.value) for lit in site.literals)
         for i, lit in enumerate(site.literals):
-            row = _Row(lit)
+            row = _Row(lit, scale, self.units)
             self._grid.addWidget(QLabel(lit.label), i, 0)
             self._grid.addWidget(row.spin, i, 1)
             self._grid.addWidget(row.slider, i, 2)
             row.spin.valueChanged.connect(lambda v, r=row: self._on_spin(r, v))
             row.slider.sliderMoved.connect(lambda p, r=row: self._on_slider(r, p, False))
-            row.slider.sliderReleased.connect(lambda r=row: self._on_slider(r, r.slider.value(), True))
+            row.slider.sliderReleased.connect(lambda r=row: self._on_release(r))
             row.slider.valueChanged.connect(lambda p, r=row: None if r.slider.isSliderDown()
                                             else self._on_slider(r, p, True))
             self.rows.append(row)
@@ -125,7 +146,7 @@ class CustomizerPanel(QWidget):
 
     def _same_shape(self, site: CallSite) -> bool:
         old = self.site
-        return (old is not None and old.func == site.func and old.start == site.start
+        return (old is not None and old.func == site.func and old.start == site.start and self.units == self._units
                 and [lit.label for lit in old.literals] == [lit.label for lit in site.literals])
 
     def _clear(self) -> None:
@@ -141,10 +162,13 @@ class CustomizerPanel(QWidget):
     def _on_spin(self, row: _Row, value: float) -> None:
         if self._quiet:
             return
-        self._quiet = True
-        row.slider.setValue(row.to_slider(value))
-        self._quiet = False
+        row.centre(value)  # a typed value may lie outside the slider's range
         self.value_changed.emit(row.literal, float(value), True)
+
+    def _on_release(self, row: _Row) -> None:
+        value = row.from_slider(row.slider.value())
+        self._on_slider(row, row.slider.value(), True)
+        row.centre(value)  # the next drag goes on from here
 
     def _on_slider(self, row: _Row, pos: int, final: bool) -> None:
         if self._quiet:

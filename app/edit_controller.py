@@ -100,6 +100,7 @@ class EditController(QObject):
             self.refresh_outline()
             if self.session.blocks != before:
                 self.blocks_changed.emit()
+        self._show_customizer()  # an edit that leaves the caret where it was (undo, Delete) changes values too
 
     # part <-> code
     def select_part(self, name: str) -> None:
@@ -125,6 +126,10 @@ class EditController(QObject):
     def _cursor_now(self) -> None:
         self.flush_parse()
         self.highlight_line(self.editor.current_line())
+        self._show_customizer()
+
+    def _show_customizer(self) -> None:
+        """The customizer for the call at the caret (or the selected part's), with the text's values and units."""
         offset = self.editor.currentPos()
         if self._block_selection is not None:
             anchor, caret, naming = self._block_selection
@@ -132,8 +137,9 @@ class EditController(QObject):
                 offset = naming  # a part's block is selected: edit the call that makes the part
             else:
                 self._block_selection = None
-        site = customizer.call_at(self.editor.text(), offset, self.signatures)
-        self.customizer.show_call(site)
+        text = self.editor.text()
+        self.customizer.units = customizer.program_units(text)
+        self.customizer.show_call(customizer.call_at(text, offset, self.signatures))
 
     def highlight_line(self, line: int, render: bool = True) -> None:
         """Outline the parts of the block at ``line`` in 3D and select the first in the list."""

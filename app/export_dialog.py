@@ -28,6 +28,7 @@ FORMATS = {"glb": "glTF binary (*.glb)", "obj": "Wavefront OBJ (*.obj)", "stl": 
            "ply": "PLY (*.ply)", "blend": "Blender (*.blend)"}
 
 
+FOLDER_KEY = "export/folder"  # the last export's folder: the next export starts there
 UP_LABELS = {"y": "Y up (the program's coordinates)", "z": "Z up (turned +90° about X)"}
 
 
@@ -66,6 +67,12 @@ def export_job(options: ExportOptions, parts: Mapping[str, Any], hidden: set[str
         return export_parts(chosen, options.path, merged=options.merged, up=options.up)
 
     return run
+
+
+def remembered_folder() -> Path | None:
+    """The folder of the last export, when it still exists."""
+    folder = files.settings().value(FOLDER_KEY)
+    return Path(folder) if folder and Path(folder).is_dir() else None
 
 
 class ExportDialog(QDialog):
@@ -143,6 +150,7 @@ class ExportDialog(QDialog):
         key = self.format.currentData()
         if key != "glb":
             self._settings.setValue(f"export/up_{key}", self.up.currentData())
+        self._settings.setValue(FOLDER_KEY, str(Path(self.path.text()).expanduser().resolve().parent))
         super().accept()
 
     def _browse(self) -> None:

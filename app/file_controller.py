@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QMenu, QWidget
 
 from app import dialogs, files
 from app.editor import CodeEditor
-from app.export_dialog import ExportDialog, ExportOptions, export_job
+from app.export_dialog import ExportDialog, ExportOptions, export_job, remembered_folder
 from app.recovery import Recovered, RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session
@@ -249,10 +249,15 @@ class FileController(QObject):
         if not existing:
             return True
         inputs = [p for p in existing if p.resolve() in self.session.inputs()]
-        what = (f"{inputs[0]} is an input of this session (the {'script' if files.is_script(inputs[0]) else 'points'}"
-                " you opened)." if inputs else f"{existing[0]}" + (f" and {len(existing) - 1} more file(s)"
-                                                                    if len(existing) > 1 else "") + " already exist.")
-        return dialogs.ask(self.host, "warning", "Replace files?", f"{what}\n\nReplace?", ("yes", "no")) == "yes"
+        if inputs:
+            kind = "script" if files.is_script(inputs[0]) else "points"
+            what = f"{inputs[0]} is an input of this session (the {kind} you opened). Replace it?"
+        elif len(existing) == 1:
+            what = f"{existing[0]} already exists. Replace it?"
+        else:
+            what = (f"{len(existing)} files already exist in {existing[0].parent}: {existing[0].name}, "
+                    f"{existing[1].name}{', …' if len(existing) > 2 else ''}. Replace them?")
+        return dialogs.ask(self.host, "warning", "Replace files?", what, ("yes", "no")) == "yes"
 
     def export(self, options: ExportOptions, done: Callable[[list[Path] | None, str | None], None] | None = None
                ) -> None:
@@ -283,7 +288,7 @@ class FileController(QObject):
         self.runner.call(job, finished, name=f"Exporting {options.path.name}")
 
     def export_dialog(self) -> None:
-        dialog = ExportDialog(self.host, self.session.export_default(Path(self.last_dir())))
+        dialog = ExportDialog(self.host, self.session.export_default(remembered_folder() or Path(self.last_dir())))
         if dialog.exec():
             self.export(dialog.options())
 

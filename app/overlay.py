@@ -48,9 +48,10 @@ class OverlayController(QObject):
         else:
             self._cancel()
             self.part_view.clear_overlay()
-            self.session.chamfer = {}
-            self.parts_panel.set_chamfer({})
-            self.message.emit("Overlay off.")
+            # The CD column keeps the last overlay's values (said so on hover): the colours go, the numbers stay.
+            self.parts_panel.set_chamfer(self.session.chamfer, note="as of the last distance overlay (Ctrl+D "
+                                                                    "updates it)")
+            self.message.emit("Overlay off (the CD column keeps its last values).")
 
     def _cancel(self) -> None:
         if self._job is not None:

@@ -85,11 +85,13 @@ class PartsPanel(QTreeWidget):
         self._items[name].setToolTip(COLOR, to_hex(rgb))
         self.color_changed.emit(name, rgb)
 
-    def set_chamfer(self, values: dict[str, float]) -> None:
+    def set_chamfer(self, values: dict[str, float], note: str = "") -> None:
+        """The CD column (``note`` says where stale values come from, on hover)."""
         for name, item in self._items.items():
             value = values.get(name)
             item.setText(CD, "" if value is None else f"{value:.2e}")
-            item.setToolTip(CD, "Chamfer distance between this part and the input points nearest to it")
+            item.setToolTip(CD, "Chamfer distance between this part and the input points nearest to it"
+                            + (f", {note}" if note and value is not None else ""))
 
     def set_families(self, families: dict[str, str]) -> None:
         for name, item in self._items.items():

@@ -16,7 +16,7 @@ from PySide6.QtCore import QObject, QSettings, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QWidget
 
-from app import alternatives, code_blocks
+from app import alternatives, code_blocks, dialogs
 from app.editor import CodeEditor
 from app.parts_panel import PartsPanel
 from app.reconstruct_panel import ReconstructPanel, engine, rename_part
@@ -59,6 +59,7 @@ class ReconstructController(QObject):
         self.action.setToolTip("Turn the input points into a part-by-part program (Ctrl+R)")
         self.action.triggered.connect(lambda _=False: self.reconstruct())
         self.job: Job | None = None
+        self.notice = ""  # what the last part fit did, for the status line of the run it starts (take_notice)
         self.part_solved.connect(self._on_part_solved)
         self.candidates_ready.connect(self.use_candidates)
         parts_panel.refit_requested.connect(lambda name: self.fit(name, budget_factor=REFIT_FACTOR))
@@ -217,12 +218,26 @@ class ReconstructController(QObject):
         """``fit_as``: use the best candidate of the forced family; ``refit``: use it when it beats the part's
         current fit; ``choose``: let the user pick in the Alternatives dialog."""
         current = self.session.reconstruction.fit_of(name)
-        if mode == "refit" and current is not None and candidates[0].cd >= current[1]:
-            self.message.emit(f"Refit found nothing better for {name} (best CD {candidates[0].cd:.3g}, "
-                              f"current {current[1]:.3g}).")
+        best = candidates[0]
+        if mode == "refit":
+            if current is not None and best.cd >= current[1]:
+                self.message.emit(f"Refit: nothing better for {name} (CD stays {current[1]:.3g}; the best new fit "
+                                  f"has {best.cd:.3g}).")
+                return
+            self.replace_part(name, best)
+            self.notice = (f"Refit improved {name}: CD {current[1]:.3g} → {best.cd:.3g} ({best.family})."
+                           if current is not None else f"Refit {name}: now {best.family} (CD {best.cd:.3g}).")
+            self.message.emit(self.notice)
             return
-        if mode in ("refit", "fit_as"):
-            self.replace_part(name, candidates[0])
+        if mode == "fit_as":
+            if current is not None and best.cd > current[1] and dialogs.ask(
+                    self.host, "warning", f"Fit {name} as {best.family}?",
+                    f"The best {best.family} fits {name}'s points worse than its {current[0]} does: CD "
+                    f"{current[1]:.3g} now, {best.cd:.3g} as {best.family}.\n\nUse the {best.family} anyway?",
+                    ("yes", "no")) != "yes":
+                self.message.emit(f"Kept {name} as {current[0]} (CD {current[1]:.3g}).")
+                return
+            self.replace_part(name, best, relabel=True)
             return
 
         def meshes(executor: Any) -> list[list[tuple[np.ndarray, np.ndarray]]]:
@@ -236,12 +251,13 @@ class ReconstructController(QObject):
         def show(rendered: Any, error: BaseException | None) -> None:
             chosen = alternatives.choose(self.host, name, candidates, rendered if error is None else [])
             if chosen is not None:
-                self.replace_part(name, chosen)
+                self.replace_part(name, chosen, relabel=current is None or chosen.family != current[0])
 
         self.runner.call(meshes, show, name=f"Rendering alternatives for {name}")
 
-    def replace_part(self, name: str, candidate: Any) -> None:
-        """Replace ``name``'s block body by ``candidate``'s program (one undo step); the edit runs it."""
+    def replace_part(self, name: str, candidate: Any, relabel: bool = False) -> None:
+        """Replace ``name``'s block body by ``candidate``'s program (one undo step); the edit runs it. ``relabel``:
+        its ``# part_i:`` comment takes the candidate's family as the label (a ball fitted as a box is a box)."""
         text = self.editor.text()
         try:
             first, last = self.session.block_body(text, name)
@@ -251,12 +267,21 @@ class ReconstructController(QObject):
         body = part_body(rename_part(candidate.code, code_blocks.base_name(name)))
         start = self.editor.positionFromLine(first - 1)
         end = self.editor.lineEndPosition(last - 1) if last >= first else start
+        if relabel:
+            block = code_blocks.block_for_part(self.session.blocks, name)
+            start = self.editor.positionFromLine(block.start_line - 1)
+            body = f"# part_{block.index}: {candidate.family.replace('_', ' ')}\n" + body
         self.editor.replace_range(start, end, body if last >= first else body + "\n")
         part = self.session.reconstruction.part(name)
         if part is not None:
             self.session.reconstruction.chosen[part.name] = candidate
-        self.message.emit(f"{name}: now {candidate.family} (CD {candidate.cd:.3g}). "
-                          "Ctrl+Z puts the previous one back.")
+        self.notice = f"{name}: now {candidate.family} (CD {candidate.cd:.3g}). Ctrl+Z puts the previous one back."
+        self.message.emit(self.notice)
+
+    def take_notice(self) -> str:
+        """What the last part fit did (once), so that the run it started does not hide it."""
+        notice, self.notice = self.notice, ""
+        return notice
 
     def close(self) -> None:
         self.cancel()

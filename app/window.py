@@ -405,7 +405,7 @@ class StudioWindow(QMainWindow):
             tris = sum(len(p.faces) for p in result.parts.values())
             self.status_parts.setText(f"{len(result.parts)} part{'' if len(result.parts) == 1 else 's'}")
             self.status_triangles.setText(f"{tris:,} triangles")
-            self.message(f"Ran OK ({result.mode} run).")
+            self.message(f"Ran OK ({result.mode} run). {self.reconstructor.take_notice()}".rstrip())
         else:
             summary, text = error_status(result)
             self.editor.show_error(result.error.line, text)

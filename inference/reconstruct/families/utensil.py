@@ -113,7 +113,9 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator) -> list[Proposa
         return []
     x = (t[:, 0] - t[:, 0].min()) / extent[0]
     width = _profile(x, t[:, 1], _half_width)
-    ends = [np.nanmax(width[: int(BINS * HEAD_SHARE[1])]), np.nanmax(width[-int(BINS * HEAD_SHARE[1]):])]
+    # an end whose bins hold too few points to measure (NaN) counts as narrow: no All-NaN max
+    ends = [np.fmax.reduce(width[: int(BINS * HEAD_SHARE[1])], initial=0.0),
+            np.fmax.reduce(width[-int(BINS * HEAD_SHARE[1]):], initial=0.0)]
     if ends[0] > ends[1]:  # the head at +x
         axes, t, x = axes * np.array([[-1.0], [-1.0], [1.0]]), t * np.array([-1.0, -1.0, 1.0]), 1.0 - x
         width = width[::-1]
