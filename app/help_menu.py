@@ -20,7 +20,14 @@ edit).</p>
 parts appear as they are solved, Cancel keeps the best program so far. Right-click a part to refit it, pick
 an alternative, or force a family.</li>
 <li><b>Edit</b>: change the code or drag a parameter; the parts update live. <i>View ▸ Distance overlay</i>
-(Ctrl+D) shows how far the input is from the program.</li></ol>"""
+(Ctrl+D) shows how far the input is from the program.</li></ol>
+<p><b>Up axis and units</b>: files do not say which way is up. Opening points suggests one of the six signed axes
+from the shape (the side it stands on steadily: feet, a flat base, an open top) and the file's convention (glTF
+and usually OBJ are Y-up, STL and PLY often Z-up), with how sure it is; hover the suggestion under
+<i>Reconstruct</i> for the evidence, and pick another axis there if it is wrong: the views turn to it and the
+reconstruction uses it. Units are the input's own (metres, millimetres…): the program is written in them unless
+<i>Normalised units</i> is ticked (longest side 1), and the customizer names them when the program's header says
+(<code># units: m</code>).</p>"""
 
 
 def shortcuts(menu_bar: QMenuBar) -> list[tuple[str, str, str]]:
