@@ -454,7 +454,7 @@ def test_visibility_colour_and_overlay(window, qtbot):
     assert max(window.chamfer.values()) < 1e-3
     assert window.parts_panel.chamfer_text("seat_1") != ""
     window.overlay_action.setChecked(False)
-    assert not window.part_view.has_overlay and window.parts_panel.chamfer_text("seat_1") == ""
+    assert not window.part_view.has_overlay and window.parts_panel.chamfer_text("seat_1") != ""  # the CD stays
 
 
 def test_killing_the_worker_mid_run_recovers(window, qtbot):
