@@ -32,12 +32,16 @@ STUDIO = textwrap.dedent("""
     from app.main import main
     from app.window import StudioWindow
 
-    def hook():
-        window = next(w for w in app.topLevelWidgets() if isinstance(w, StudioWindow))
-        window.reconstruction_finished.connect(lambda result: print(
-            "RECONSTRUCTED", hashlib.sha256(window.editor.text().encode()).hexdigest(), flush=True))
+    def hook():  # once the studio's window exists (the splash comes first)
+        windows = [w for w in app.topLevelWidgets() if isinstance(w, StudioWindow)]
+        if windows:
+            finder.stop()
+            windows[0].reconstruction_finished.connect(lambda result: print(
+                "RECONSTRUCTED", hashlib.sha256(windows[0].editor.text().encode()).hexdigest(), flush=True))
 
-    QTimer.singleShot(0, hook)
+    finder = QTimer()
+    finder.timeout.connect(hook)
+    finder.start(20)
     sys.exit(main(sys.argv[1:]))
 """)
 
