@@ -7,12 +7,22 @@ Scintilla positions count.
 
 from __future__ import annotations
 
-from shape_api.program import CallSite, NumericLiteral, call_at, is_integer_arg, replace_literal
+from shape_api.program import CallSite, NumericLiteral, call_at, is_integer_arg, parse_frame, replace_literal
 from shape_api.program import format_number as _format
 
-__all__ = ["CallSite", "NumericLiteral", "call_at", "is_integer_arg", "format_number", "rewrite", "DECIMALS"]
+__all__ = ["CallSite", "NumericLiteral", "call_at", "is_integer_arg", "format_number", "rewrite", "DECIMALS",
+           "program_units"]
 
 DECIMALS = 4  # a slider writes at most this many decimals
+
+
+def program_units(source: str) -> str | None:
+    """The program's length unit from its header (``# units: mm``), or None (the published convention:
+    normalised)."""
+    try:
+        return parse_frame(source).units
+    except ValueError:  # a header line the run reports; the sliders just show no unit
+        return None
 
 
 def format_number(value: float, integer: bool) -> str:

@@ -14,8 +14,8 @@ from PySide6.QtWidgets import QMenu, QWidget
 
 from app import dialogs, files
 from app.editor import CodeEditor
-from app.export_dialog import ExportDialog, ExportOptions, export_job, program_up_of
-from app.recovery import RecoveryStore
+from app.export_dialog import ExportDialog, ExportOptions, export_job, program_up_of, remembered_folder
+from app.recovery import Recovered, RecoveryStore
 from app.runner import Runner
 from app.session import NEW_SCRIPT, Session
 from app.views import ViewPair
@@ -155,36 +155,40 @@ class FileController(QObject):
         self.session.script_path = Path(path)
         return self.save_script()
 
-    def recover(self, app_name: str) -> bool:
+    def recover(self, app_name: str) -> Recovered | None:
         """Start the session's lock; when the last session did not shut down cleanly, offer its autosaved script
-        and load it (not run, marked unsaved) if taken. True when it was."""
+        and load it (not run, marked unsaved) if taken; returns it then (its ``points_path`` is the input the
+        script was made for, for the caller to open)."""
         recovered = self.store.pending_recovery()
         self.store.begin_session()
         if recovered is None:
-            return False
+            return None
         when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(recovered.saved_at))
         answer = dialogs.ask(self.host, "question", "Recover unsaved script",
                              f"{app_name} did not shut down cleanly. Recover the script autosaved at {when}"
-                             + (f" (from {recovered.script_path})" if recovered.script_path else "") + "?\n\n"
+                             + (f" (from {recovered.script_path})" if recovered.script_path else "")
+                             + (f" with its input {recovered.points_path}" if recovered.points_path else "") + "?\n\n"
                              "It will not run until you press F5.", ("yes", "no"))
         if answer != "yes":
             self.store.discard()
-            return False
+            return None
         self.load_script_text(recovered.text, recovered.script_path)
         self.session.dirty = True
         self.title_changed.emit()
-        return True
+        return recovered
 
     def autosave(self, background: bool = False) -> None:
         """Keep unsaved edits in the recovery file; with none, drop it so a crash offers nothing stale.
         ``background``: the file is written on another thread (the GUI does not wait for the disk's fsyncs)."""
+        session = self.session
         if not self.is_modified():
             self.store.discard()
         elif background:
-            self.store.save_soon(self.editor.text(), self.session.script_path, on_error=lambda exc: self.message.emit(
-                f"Autosave failed: {exc}"))  # emitted from the writing thread: queued to the GUI's
+            self.store.save_soon(self.editor.text(), session.script_path, session.points_path,
+                                 on_error=lambda exc: self.message.emit(f"Autosave failed: {exc}"))  # from the
+            # writing thread: queued to the GUI's
         else:
-            self.store.save(self.editor.text(), self.session.script_path)
+            self.store.save(self.editor.text(), session.script_path, session.points_path)
 
     # points
     def open_points(self, path: str | Path | None = None) -> bool:
@@ -246,10 +250,15 @@ class FileController(QObject):
         if not existing:
             return True
         inputs = [p for p in existing if p.resolve() in self.session.inputs()]
-        what = (f"{inputs[0]} is an input of this session (the {'script' if files.is_script(inputs[0]) else 'points'}"
-                " you opened)." if inputs else f"{existing[0]}" + (f" and {len(existing) - 1} more file(s)"
-                                                                    if len(existing) > 1 else "") + " already exist.")
-        return dialogs.ask(self.host, "warning", "Replace files?", f"{what}\n\nReplace?", ("yes", "no")) == "yes"
+        if inputs:
+            kind = "script" if files.is_script(inputs[0]) else "points"
+            what = f"{inputs[0]} is an input of this session (the {kind} you opened). Replace it?"
+        elif len(existing) == 1:
+            what = f"{existing[0]} already exists. Replace it?"
+        else:
+            what = (f"{len(existing)} files already exist in {existing[0].parent}: {existing[0].name}, "
+                    f"{existing[1].name}{', …' if len(existing) > 2 else ''}. Replace them?")
+        return dialogs.ask(self.host, "warning", "Replace files?", what, ("yes", "no")) == "yes"
 
     def export(self, options: ExportOptions, done: Callable[[list[Path] | None, str | None], None] | None = None
                ) -> None:
@@ -286,7 +295,8 @@ class FileController(QObject):
         except ValueError as exc:
             dialogs.tell(self.host, "error", "Cannot export", str(exc))
             return
-        dialog = ExportDialog(self.host, self.session.export_default(Path(self.last_dir())), program_up)
+        default = self.session.export_default(remembered_folder() or Path(self.last_dir()))
+        dialog = ExportDialog(self.host, default, program_up)
         if dialog.exec():
             self.export(dialog.options())
 

@@ -15,7 +15,7 @@ from PySide6.QtCore import QObject, QSettings, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QWidget
 
-from app import alternatives, code_blocks
+from app import alternatives, code_blocks, dialogs
 from app.editor import CodeEditor
 from app.parts_panel import PartsPanel
 from app.reconstruct_panel import ReconstructPanel
@@ -24,6 +24,7 @@ from app.session import Session
 from app.views import ViewPair
 from app.workers import Job, JobThread
 from inference.assembly import AssemblyError, rename_part
+from inference.up_axis import axis_label
 from shape_api.program import HEADER, name_stem, script_body
 
 REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget
@@ -32,11 +33,12 @@ REFIT_FACTOR = 4.0  # Refit gives a part this many times its share of the budget
 class ReconstructController(QObject):
     """Runs reconstructions and part fits (``action`` and :meth:`reconstruct` guard unsaved edits first).
 
-    ``part_solved(part)`` as parts arrive; ``finished(result)`` once the Reconstruction's program (also after a
-    cancel: the best verified program so far) is in the editor and the session; ``failed(message)``;
-    ``candidates_ready(part_name, candidates, mode)`` after a part fit (``refit`` or ``fit_as``);
-    ``message(text)``."""
+    ``started`` once a reconstruction job is queued; ``part_solved(part)`` as parts arrive; ``finished(result)``
+    once the Reconstruction's program (also after a cancel: the best verified program so far) is in the editor and
+    the session; ``failed(message)``; ``candidates_ready(part_name, candidates, mode)`` after a part fit (``refit``
+    or ``fit_as``); ``message(text)``."""
 
+    started = Signal()
     part_solved = Signal(object)
     finished = Signal(object)
     failed = Signal(str)
@@ -55,6 +57,7 @@ class ReconstructController(QObject):
         self.action.setToolTip("Turn the input points into a part-by-part program (Ctrl+R)")
         self.action.triggered.connect(lambda _=False: self.reconstruct())
         self.job: Job | None = None
+        self.notice = ""  # what the last part fit did, for the status line of the run it starts (take_notice)
         self.part_solved.connect(self._on_part_solved)
         self.candidates_ready.connect(self.use_candidates)
         parts_panel.refit_requested.connect(lambda name: self.fit(name, budget_factor=REFIT_FACTOR))
@@ -81,8 +84,6 @@ class ReconstructController(QObject):
 
     def start(self) -> bool:
         """Reconstruct the session's points in the background; False when it cannot start."""
-        from inference.reconstruct import reconstruct  # the engine's import (scipy, the proposers) waits for its use
-
         points = self.session.points
         if points is None:
             self.message.emit("Open a point cloud or mesh first (File ▸ Open points or mesh…).")
@@ -98,12 +99,16 @@ class ReconstructController(QObject):
             def progress(stage: str, fraction: float, message: str, part: Any = None) -> None:
                 job.report(stage, fraction, message, part)
 
+            job.report("loading the engine", 0.0, "")
+            from inference.reconstruct import reconstruct  # imported here, off the GUI thread (seconds under load)
+
             return reconstruct(points, normals, up=options.up, budget_s=options.budget_s, method=options.method,
                                normalized=options.normalized, progress=progress, cancel=job.cancelled,
                                part_ids=part_ids)
 
         self.job = self.jobs.submit(work, self._done, self._progress, name="Reconstruct")
-        self.message.emit(f"Reconstructing {len(points):,} points (up +{options.up.upper()}, "
+        self.started.emit()
+        self.message.emit(f"Reconstructing {len(points):,} points (up {axis_label(options.up)}, "
                           f"{options.budget_s:.0f} s budget, {options.method})…")
         return True
 
@@ -202,12 +207,26 @@ class ReconstructController(QObject):
         """``fit_as``: use the best candidate of the forced family; ``refit``: use it when it beats the part's
         current fit; ``choose``: let the user pick in the Alternatives dialog."""
         current = self.session.reconstruction.fit_of(name)
-        if mode == "refit" and current is not None and candidates[0].cd >= current[1]:
-            self.message.emit(f"Refit found nothing better for {name} (best CD {candidates[0].cd:.3g}, "
-                              f"current {current[1]:.3g}).")
+        best = candidates[0]
+        if mode == "refit":
+            if current is not None and best.cd >= current[1]:
+                self.message.emit(f"Refit: nothing better for {name} (CD stays {current[1]:.3g}; the best new fit "
+                                  f"has {best.cd:.3g}).")
+                return
+            self.replace_part(name, best)
+            self.notice = (f"Refit improved {name}: CD {current[1]:.3g} → {best.cd:.3g} ({best.family})."
+                           if current is not None else f"Refit {name}: now {best.family} (CD {best.cd:.3g}).")
+            self.message.emit(self.notice)
             return
-        if mode in ("refit", "fit_as"):
-            self.replace_part(name, candidates[0])
+        if mode == "fit_as":
+            if current is not None and best.cd > current[1] and dialogs.ask(
+                    self.host, "warning", f"Fit {name} as {best.family}?",
+                    f"The best {best.family} fits {name}'s points worse than its {current[0]} does: CD "
+                    f"{current[1]:.3g} now, {best.cd:.3g} as {best.family}.\n\nUse the {best.family} anyway?",
+                    ("yes", "no")) != "yes":
+                self.message.emit(f"Kept {name} as {current[0]} (CD {current[1]:.3g}).")
+                return
+            self.replace_part(name, best, relabel=True)
             return
 
         def meshes(executor: Any) -> list[list[tuple[np.ndarray, np.ndarray]]]:
@@ -221,12 +240,13 @@ class ReconstructController(QObject):
         def show(rendered: Any, error: BaseException | None) -> None:
             chosen = alternatives.choose(self.host, name, candidates, rendered if error is None else [])
             if chosen is not None:
-                self.replace_part(name, chosen)
+                self.replace_part(name, chosen, relabel=current is None or chosen.family != current[0])
 
         self.runner.call(meshes, show, name=f"Rendering alternatives for {name}")
 
-    def replace_part(self, name: str, candidate: Any) -> None:
-        """Replace ``name``'s block body by ``candidate``'s program (one undo step); the edit runs it."""
+    def replace_part(self, name: str, candidate: Any, relabel: bool = False) -> None:
+        """Replace ``name``'s block body by ``candidate``'s program (one undo step); the edit runs it. ``relabel``:
+        its ``# part_i:`` comment takes the candidate's family as the label (a ball fitted as a box is a box)."""
         text = self.editor.text()
         try:
             first, last = self.session.block_body(text, name)
@@ -242,12 +262,21 @@ class ReconstructController(QObject):
             return
         start = self.editor.positionFromLine(first - 1)
         end = self.editor.lineEndPosition(last - 1) if last >= first else start
+        if relabel:
+            block = code_blocks.block_for_part(self.session.blocks, name)
+            start = self.editor.positionFromLine(block.start_line - 1)
+            body = f"# part_{block.index}: {candidate.family.replace('_', ' ')}\n" + body
         self.editor.replace_range(start, end, body if last >= first else body + "\n")
         part = self.session.reconstruction.part(name)
         if part is not None:
             self.session.reconstruction.chosen[part.name] = candidate
-        self.message.emit(f"{name}: now {candidate.family} (CD {candidate.cd:.3g}). "
-                          "Ctrl+Z puts the previous one back.")
+        self.notice = f"{name}: now {candidate.family} (CD {candidate.cd:.3g}). Ctrl+Z puts the previous one back."
+        self.message.emit(self.notice)
+
+    def take_notice(self) -> str:
+        """What the last part fit did (once), so that the run it started does not hide it."""
+        notice, self.notice = self.notice, ""
+        return notice
 
     def close(self) -> None:
         self.cancel()

@@ -15,6 +15,7 @@ import numpy as np
 
 from app import code_blocks
 from inference.registry import METHODS
+from inference.up_axis import AXES as UP_AXES
 from shape_api.program import render_header
 
 if TYPE_CHECKING:  # the engine's result types; the studio imports the engine itself only to run it
@@ -24,23 +25,9 @@ Color = tuple[float, float, float]
 
 NEW_SCRIPT = render_header() + "\n# part_1: box\ncreate_primitive(name='box_1', " \
              "primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.5, 0.5, 0.5])\n"
-UP_AXES = ("y", "z", "x")
 _ERROR_EXTRA = {"timeout": " — the script ran too long; the worker was restarted, your code is intact.",
                 "memory": " — the script used too much memory; the worker was restarted, your code is intact.",
                 "crash": " — Blender crashed; the worker was restarted, your code is intact."}
-
-
-def suggest_up(points: np.ndarray) -> str:
-    """The likely up axis of an object: the longest axis of a tall one (1.6 times the next), the shortest of a flat
-    one (half the next), else +Y as scripts are written."""
-    extent = np.ptp(np.asarray(points, dtype=np.float64).reshape(-1, 3), axis=0)
-    order = np.argsort(extent)  # smallest .. largest
-    small, middle, large = extent[order]
-    if large > 1.6 * middle:
-        return "xyz"[order[2]]
-    if middle > 2.0 * max(small, 1e-30):
-        return "xyz"[order[0]]
-    return "y"
 
 
 _NUMBER_CHARS = frozenset("0123456789.eE+-_jJxXoObBaAcCdDfF")

@@ -22,6 +22,7 @@ from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
     QMainWindow,
+    QProgressBar,
     QPushButton,
     QSizePolicy,
     QSplitter,
@@ -44,12 +45,15 @@ from app.reconstruct_controller import ReconstructController
 from app.reconstruct_panel import FAMILIES
 from app.recovery import RecoveryStore
 from app.runner import Runner
-from app.session import NEW_SCRIPT, Session, error_status, suggest_up
+from app.session import NEW_SCRIPT, Session, error_status
 from app.views import ViewPair
+from inference.up_axis import axis_label, suggest_up
 from viewer.colors import part_color
 from viewer.view import own_window
 
 APP_NAME = "MeshCoder Studio"
+EMPTY_TEXT = ("<h3>Points, but no program yet</h3><p>Reconstruct turns the input points into an editable part-by-part "
+              "program. Options are under <i>Reconstruct</i> on the left.</p>")
 SPLITTER_SHARES = (0.16, 0.17, 0.17, 0.5)  # side | points | parts | code: the code pane gets half the width
 
 
@@ -188,16 +192,18 @@ class StudioWindow(QMainWindow):
         page.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Ignored)
         layout = QVBoxLayout(page)
         layout.addStretch(1)
-        text = QLabel("<h3>Points, but no program yet</h3><p>Reconstruct turns the input points into an editable "
-                      "part-by-part program. Options are under <i>Reconstruct</i> on the left.</p>")
-        text.setWordWrap(True)
-        text.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.empty_text = QLabel(EMPTY_TEXT)
+        self.empty_text.setWordWrap(True)
+        self.empty_text.setAlignment(Qt.AlignmentFlag.AlignCenter)
         self.reconstruct_button = QPushButton("Reconstruct  (Ctrl+R)")
         self.reconstruct_button.setMinimumHeight(48)
         self.reconstruct_button.setStyleSheet("font-size: 15px; font-weight: bold; padding: 8px 18px;")
         self.reconstruct_button.clicked.connect(lambda: self.reconstructor.reconstruct())
-        layout.addWidget(text)
+        self.empty_progress = QProgressBar()  # while a reconstruction runs, in place of the button
+        self.empty_progress.setVisible(False)
+        layout.addWidget(self.empty_text)
         layout.addWidget(self.reconstruct_button, 0, Qt.AlignmentFlag.AlignCenter)
+        layout.addWidget(self.empty_progress)
         layout.addStretch(2)
         return page
 
@@ -258,6 +264,9 @@ class StudioWindow(QMainWindow):
         self.overlay.updated.connect(self.overlay_updated)
         self.reconstructor.finished.connect(self._on_reconstructed)
         self.reconstructor.failed.connect(lambda text: dialogs.tell(self, "error", "Reconstruction failed", text))
+        self.reconstructor.started.connect(self._update_empty_state)
+        self.reconstructor.jobs.progressed.connect(self._show_reconstruct_progress)
+        self.reconstructor.jobs.finished.connect(lambda job: job.name == "Reconstruct" and self._update_empty_state())
         self.reconstructor.panel.up.currentIndexChanged.connect(lambda *_: self._on_up_changed())
 
     # layout persistence
@@ -301,10 +310,14 @@ class StudioWindow(QMainWindow):
             from app.demo import DEMO_POINTS, DEMO_SCRIPT
 
             script, points = DEMO_SCRIPT, DEMO_POINTS
-        if self.files.recover(APP_NAME):
+        recovered = self.files.recover(APP_NAME)
+        if recovered is not None:
             self.edits.safe_mode = True  # a recovered script does not run until F5
+            if recovered.points_path is not None and (demo or points is None):  # the input it was made for
+                points = recovered.points_path
             if points is not None:
                 self.open_points(points)
+            self._update_empty_state()
             self.message("Recovered the autosaved script. Safe start: press F5 to run it.")
             return
         if demo:
@@ -350,8 +363,28 @@ class StudioWindow(QMainWindow):
             show(self.blender_version, None)
 
     def _update_empty_state(self) -> None:
+        """Points without a program: the Reconstruct button, or, while a reconstruction runs, its progress."""
         empty = self.session.points is not None and not self.editor.text().strip()
         self.part_stack.setCurrentWidget(self.empty_state if empty else self.part_view)
+        running = self.reconstructor.running
+        self.reconstruct_button.setVisible(not running)
+        self.empty_progress.setVisible(running)
+        if running:
+            self._show_reconstruct_progress()
+        else:
+            self.empty_text.setText(EMPTY_TEXT)
+
+    def _show_reconstruct_progress(self, *_: Any) -> None:
+        if not self.reconstructor.running:
+            return
+        state = self.session.reconstruction
+        self.empty_text.setText(f"<h3>Reconstructing…</h3><p>{state.status()}</p><p>Solved parts appear in the "
+                                "part list as they come; <b>Cancel</b> in the status bar keeps the best program so "
+                                "far.</p>")
+        known = 0.0 <= state.fraction <= 1.0 and state.fraction > 0.0
+        self.empty_progress.setRange(0, 100 if known else 0)  # 0..0: busy, no fraction yet
+        if known:
+            self.empty_progress.setValue(int(100 * state.fraction))
 
     def _ask_debounce(self) -> None:
         value, ok = QInputDialog.getInt(self, "Debounce", "Run this many ms after the last edit:",
@@ -370,7 +403,7 @@ class StudioWindow(QMainWindow):
             tris = sum(len(p.faces) for p in result.parts.values())
             self.status_parts.setText(f"{len(result.parts)} part{'' if len(result.parts) == 1 else 's'}")
             self.status_triangles.setText(f"{tris:,} triangles")
-            self.message(f"Ran OK ({result.mode} run).")
+            self.message(f"Ran OK ({result.mode} run). {self.reconstructor.take_notice()}".rstrip())
         else:
             summary, text = error_status(result)
             self.editor.show_error(result.error.line, text)
@@ -410,18 +443,20 @@ class StudioWindow(QMainWindow):
     # points and parts
     def _on_points_loaded(self) -> None:
         """New input points: take the up axis they suggest, show and frame them, refresh the overlay."""
-        axis = suggest_up(self.session.points)
+        session = self.session
+        suggestion = suggest_up(session.points, session.normals, session.points_path)
         panel = self.reconstructor.panel
         panel.up.blockSignals(True)
-        panel.suggest_up(axis)
+        panel.suggest_up(suggestion)
         panel.up.blockSignals(False)
-        self.views.set_up(axis, f"up: +{axis.upper()} (suggested from the points)")
+        self.views.set_up(suggestion.axis, f"up: {suggestion.label} (suggested, {suggestion.confidence:.0%} sure: "
+                          f"{suggestion.evidence[0]})")
         if self.overlay.enabled:
             self.overlay.refresh()
 
     def _on_up_changed(self) -> None:
         axis = self.reconstructor.panel.options().up
-        self.views.set_up(axis, f"up: +{axis.upper()}")
+        self.views.set_up(axis, f"up: {axis_label(axis)}")
 
     def _on_visibility(self, name: str, visible: bool) -> None:
         (self.session.hidden.discard if visible else self.session.hidden.add)(name)
@@ -444,6 +479,11 @@ class StudioWindow(QMainWindow):
             self.files.open_files(paths)
 
     # shutdown
+    def keep_for_recovery(self) -> None:
+        """Write the unsaved script (with its input) to the recovery store now, and leave the session lock: the
+        next start offers it back. What a signal's exit does instead of the unsaved-changes question."""
+        self.files.autosave()
+
     def closeEvent(self, event) -> None:  # noqa: N802
         if not self.files.maybe_save():
             event.ignore()
