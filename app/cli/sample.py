@@ -9,6 +9,7 @@ import numpy as np
 
 from app.cli._common import InputError, Stages, add_execution_options, output_file, positive_int
 from app.cli._geometry import GeometryLoader
+from inference.reconstruct.inputs import UP_ROTATIONS
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
 
@@ -27,6 +28,15 @@ def register(subparsers) -> None:
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default: 0)")
     parser.add_argument("-o", "--output", type=Path, required=True, metavar="OUT",
                         help="output file, .npz or .ply")
+    scan = parser.add_argument_group("simulated scan", "instead of the whole surface, what a depth sensor sees "
+                                     "from VIEWS viewpoints on a ring around the up axis (at most N points; "
+                                     "no normals unless --normals)")
+    scan.add_argument("--scan", type=positive_int, metavar="VIEWS", help="number of viewpoints (e.g. 3)")
+    scan.add_argument("--elevation", type=float, default=30.0, metavar="DEG",
+                      help="the views' height above the horizon in degrees (default: 30)")
+    scan.add_argument("--noise", type=float, default=0.005, metavar="F",
+                      help="range noise, as a fraction of the bounding-box diagonal (default: 0.005)")
+    scan.add_argument("--up", choices=list(UP_ROTATIONS), default="y", help="the input's up axis (default: y)")
     add_execution_options(parser)
     parser.set_defaults(handler=handle, command="sample")
 
@@ -35,12 +45,15 @@ def handle(args: argparse.Namespace) -> int:
     from inference.pointcloud import PointCloud, sample_surface, save_points
 
     out = output_file(args.output, OUTPUT_SUFFIXES, "output")
+    settings = _scan_settings(args)
     with Stages(["loading", "sampling", "writing"]) as stages:
         stages.next(f"loading {args.input.name}")
         with GeometryLoader(args.timeout, args.trusted, args.max_script_size) as loader:
             geometry = loader.load(args.input)
-        stages.next(f"sampling {args.points} points")
-        if geometry.is_mesh:
+        stages.next(f"sampling {args.points} points" + (f" seen from {args.scan} views" if settings else ""))
+        if settings is not None:
+            cloud = _scan(args, geometry, settings)
+        elif geometry.is_mesh:
             try:
                 points, normals = sample_surface(geometry.vertices, geometry.faces, args.points, seed=args.seed,
                                                  normals=args.normals)
@@ -68,3 +81,26 @@ def _subsample(args: argparse.Namespace, cloud):
     if not args.normals:
         cloud.normals = None
     return cloud
+
+
+def _scan_settings(args: argparse.Namespace):
+    from inference.scan import ScanSettings
+
+    if args.scan is None:
+        return None
+    try:
+        return ScanSettings(views=args.scan, elevation_deg=args.elevation, noise=args.noise, up=args.up,
+                            keep_normals=args.normals)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+
+
+def _scan(args: argparse.Namespace, geometry, settings):
+    from inference.scan import scan_mesh, scan_points
+
+    try:
+        if geometry.is_mesh:
+            return scan_mesh(geometry.vertices, geometry.faces, args.points, settings, seed=args.seed)
+        return scan_points(geometry.vertices, geometry.normals, args.points, settings, seed=args.seed)
+    except ValueError as exc:
+        raise InputError(f"{args.input}: {exc}") from None
