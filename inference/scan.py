@@ -17,7 +17,8 @@ from scipy.spatial import cKDTree
 
 from inference.cloud import PointCloud
 from inference.pointcloud import sample_surface
-from inference.reconstruct.inputs import up_rotation
+from shape_api.program import check_up
+from shape_api.transform.rotations import UP_ROTATIONS
 
 CAMERA_DISTANCE = 2.5  # bounding radii from the centre
 DENSE_FACTOR = 12  # dense surface samples per returned point
@@ -42,12 +43,12 @@ class ScanSettings:
             raise ValueError(f"scan elevation must lie strictly between -90 and 90 degrees, got {self.elevation_deg!r}")
         if not 0.0 <= self.noise < 0.5:
             raise ValueError(f"scan noise must be a fraction of the diagonal in [0, 0.5), got {self.noise!r}")
-        up_rotation(self.up)  # raises on an unknown axis
+        check_up(self.up)  # ValueError naming an unknown axis
 
 
 def camera_positions(centre: np.ndarray, radius: float, settings: ScanSettings, seed: int = 0) -> np.ndarray:
     """(views, 3) camera centres on the ring, evenly spaced in azimuth from a seeded start."""
-    up = up_rotation(settings.up)[1]
+    up = UP_ROTATIONS[check_up(settings.up)][1]  # the input axis that the rotation takes onto +Y
     side = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 0.0, 1.0])
     side /= np.linalg.norm(side)
     other = np.cross(up, side)

@@ -83,7 +83,8 @@ def test_sample_scan_writes_a_partial_cloud_without_normals(tmp_path):
     trimesh.creation.box((0.4, 0.3, 0.2)).export(mesh)
     out = tmp_path / "scan.npz"
     done = subprocess.run([sys.executable, "-m", "app.cli", "sample", str(mesh), "-n", "4000", "--scan", "2",
-                           "--up", "z", "--noise", "0", "-o", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=120)
+                           "--up", "z", "--noise", "0", "-o", str(out)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     with np.load(out) as data:
         assert "normals" not in data.files

@@ -9,7 +9,7 @@ import numpy as np
 
 from app.cli._common import InputError, Stages, add_execution_options, cannot_write, output_file, positive_int
 from app.cli._geometry import GeometryLoader
-from inference.reconstruct.inputs import UP_ROTATIONS
+from shape_api.transform.rotations import UP_ROTATIONS
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
 
