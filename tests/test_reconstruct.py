@@ -60,7 +60,6 @@ def _scale(code: str) -> list[float]:
     (np.zeros((0, 3)), "empty"),
     (np.ones((1, 3)), "one point"),
     (np.array([[0.0, 0.0, 0.0]] * 20 + [[np.nan, 0.0, 0.0]]), "NaN"),
-    (np.column_stack([np.random.default_rng(0).random((200, 2)), np.zeros(200)]), "flat"),
     (np.tile(np.arange(50.0)[:, None], (1, 3)), "line"),
     (np.ones((5, 2)), "shape"),
 ])
@@ -291,13 +290,13 @@ def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
 
 
 def test_cli_bad_input_exit_2(tmp_path):
-    flat = tmp_path / "flat.xyz"
-    flat.write_text("\n".join(f"{i} {j} 0" for i in range(5) for j in range(5)))
-    proc = _cli(str(flat), "-o", str(tmp_path / "f.py"), cwd=tmp_path)
-    assert proc.returncode == 2 and "flat" in proc.stderr
+    line = tmp_path / "line.xyz"
+    line.write_text("\n".join(f"{i} {i} 0" for i in range(25)))
+    proc = _cli(str(line), "-o", str(tmp_path / "f.py"), cwd=tmp_path)
+    assert proc.returncode == 2 and "line" in proc.stderr
     proc = _cli(str(tmp_path / "missing.npz"), cwd=tmp_path)
     assert proc.returncode == 2 and "no such file" in proc.stderr
-    proc = _cli(str(flat), str(flat), "-o", str(tmp_path / "one.py"), cwd=tmp_path)
+    proc = _cli(str(line), str(line), "-o", str(tmp_path / "one.py"), cwd=tmp_path)
     assert proc.returncode == 2 and "OUTDIR" in proc.stderr
 
 

@@ -68,7 +68,10 @@ class Decomposer:
         return Piece(index, *self.fit(index))
 
     def fit(self, index: np.ndarray) -> tuple[float, int]:
-        """(cost, how many of the points lie farther than FAR spacings from the best primitive's surface)."""
+        """(cost, how many of the points lie farther than FAR spacings from the best primitive's surface);
+        (0, 0) once stopped: every loop that weighs the costs ends then, and the pieces stay as they are."""
+        if self._cancelled():
+            return 0.0, 0
         pick = index if len(index) <= FIT_POINTS else index[np.linspace(0, len(index) - 1, FIT_POINTS).astype(int)]
         value, shape = best_fit(self.points[pick], self.normals[pick], self.rng, FIT_SAMPLES, FIT_AXES,
                                 self.points[index], ellipsoid=False)

@@ -8,7 +8,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,8 +18,9 @@ from inference.assembly import PartCode, assemble, rename_part
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
+from inference.reconstruct.deadline import Deadline
 from inference.reconstruct.decompose import decompose
-from inference.reconstruct.families.primitive import fallback_box
+from inference.reconstruct.families.primitive import box_code
 from inference.reconstruct.fit import check_method, solve
 from inference.reconstruct.inputs import WorkCloud, check_points, prepare
 from inference.reconstruct.label_groups import join_label_groups
@@ -30,8 +31,9 @@ from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from inference.reconstruct.scoring import Scored, Scorer, merged_mesh
 from inference.reconstruct.segmentation import learned_hint
+from inference.reconstruct.shapes import fit_box
 from inference.reconstruct.whole import whole_revolution
-from shape_api.program import block_code, parse_blocks
+from shape_api.program import HEADER, block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
 Progress = Callable[..., None]
@@ -47,6 +49,7 @@ RESIDUAL_SHARE = 0.03
 RESIDUAL_LINK = 4.0
 RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
+DEADLINE_POLL = 0.05  # seconds between looks at the deadline while waiting on a thread
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
@@ -86,9 +89,17 @@ class _Job:
     # candidate of its own
     verified: dict[int, tuple[str, str]] = field(default_factory=dict)
     unsplit: set[int] = field(default_factory=set)  # part ids whose unexplained points are not split off
+    # solve index -> how the deadline cut the part: "box" (reached after it) or "cut" (its search stopped)
+    cut: dict[int, str] = field(default_factory=dict)
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
+
+    @functools.cached_property
+    def deadline(self) -> Deadline:
+        """The budget as a wall-clock deadline (and the caller's cancel): what is reached after it keeps its
+        best executed closed-form program."""
+        return Deadline(self.start + self.budget, self.cancel)
 
     @functools.cached_property
     def spacing(self) -> float:
@@ -143,25 +154,40 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         ids = np.zeros(len(work.points), dtype=int)
     else:
         hint = None if part_ids is None else np.asarray(part_ids).reshape(-1)[work.source]
-        learned = learned_hint(work.points, work.normals, job.warnings)
-        if learned is not None:
-            job.category = learned.category
+        # the segmenter runs beside the geometric decomposition; its labels are only a hint, so past the
+        # deadline the parts go without them
+        thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="segmenter")
+        learning = thread.submit(learned_hint, work.points, work.normals, job.warnings)
+        thread.shutdown(wait=False)
         if hint is None:
             ids = _whole_or_geometric(job)
         else:
-            ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.cancel)
+            ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.deadline)
+        learned = _in_time(learning, job)
+        if learned is not None:
+            job.category = learned.category
         if learned is not None:
             for k in np.unique(ids):
                 label = learned.label_of(ids == k)
                 if label is not None:
                     labels_of[int(k)] = label
-        if not job.verified and not job.cancelled():
+        if not job.verified and not job.deadline.is_set():
             regrouped = join_label_groups(work.points, work.normals, ids, labels_of, job.pool, job.seed,
-                                          job.spacing)
+                                          job.spacing, stop=job.deadline)
             ids, labels_of = regrouped.ids, regrouped.labels_of
             job.verified.update(regrouped.verified)
     job.report("decomposition", 1.0, f"{len(np.unique(ids))} parts")
     return ids, labels_of
+
+
+def _in_time(future: Future, job: _Job):
+    """The future's result once it is done, or None (with a warning) when the deadline comes first."""
+    while not wait([future], timeout=DEADLINE_POLL).done:
+        if job.deadline.is_set():
+            if not job.cancelled():
+                job.warnings.append("the segmenter had not finished by the deadline: parts are named by shape")
+            return None
+    return future.result()
 
 
 class _Either:
@@ -182,7 +208,8 @@ def _whole_or_geometric(job: _Job) -> np.ndarray:
     work = job.work
     stop = threading.Event()
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
-        geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, cancel=_Either(stop, job.cancel))
+        geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed,
+                                  cancel=_Either(stop, job.deadline))
         try:
             ids = _around_whole(job, stop)
         except BaseException:
@@ -221,22 +248,27 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     labels: list[str] = []
     spacing = job.spacing
     extra = 0
+    boxed: dict[int, list[tuple[Candidate, Scored]]] | None = None
     k = -1
     while k + 1 < len(groups):
         k += 1
         index = groups[k]
         pts, nrm = job.work.points[index], job.work.normals[index]
-        late = time.perf_counter() - job.start > job.budget
-        if job.cancelled():
-            runs = _box_only(pts, job.pool, job.seed)
+        if job.deadline.is_set():
+            if boxed is None:  # every part from here on: their oriented boxes, executed side by side
+                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+            runs = boxed[k]
+            job.cut[k] = "box"
         else:
-            runs = solve(pts, nrm, pool=job.pool, budget_s=0.0 if late else share, method=job.method,
-                         seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals,
-                         warnings=job.warnings, open_ends=not split)
+            runs = solve(pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
+                         cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
+                         open_ends=not split, deadline=job.deadline)
             whole = job.verified.get(int(ids[index[0]]))
             if whole is not None:
                 runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
-        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
+            if job.deadline.is_set():
+                job.cut[k] = "cut"
+        if split and not job.deadline.is_set() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
                 extra += len(residual)
@@ -260,8 +292,6 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
                                                          job.work.source[index], candidates))
     if job.cancelled():
         job.warnings.append("cancelled: parts solved after the request kept their oriented box")
-    elif time.perf_counter() - job.start > job.budget:
-        job.warnings.append(f"out of budget ({job.budget:g} s): later parts were not refined")
     return solved, labels
 
 
@@ -290,10 +320,21 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
         parts.append(ReconstructedPart(asm.names[number - 1], labels[i], best.family, best.cd, best.iou,
                                        best.seconds, blocks.get(number, ""),
                                        np.flatnonzero(assigned == int(part_ids[i])), candidates))
+    if job.cut and not job.cancelled():
+        job.warnings.append(_deadline_warning(job, [asm.names[asm.order.index(i)] for i in range(len(labels))]))
     cd, iou = _object_figures(final, kept if to_caller is not None else work.points, job.seed)
     job.report("assembly", 1.0, f"{len(parts)} parts, cd {cd:.2e}, iou {iou:.3f}")
     warnings = [w if n == 1 else f"{w} ({n} times)" for w, n in Counter(job.warnings).items()]
     return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings)
+
+
+def _deadline_warning(job: _Job, names: list[str]) -> str:
+    """What the deadline cut, naming the parts (``names``: the program's part name of each solve index)."""
+    boxed = [names[i] for i, how in sorted(job.cut.items()) if how == "box"]
+    stopped = [names[i] for i, how in sorted(job.cut.items()) if how == "cut"]
+    said = [f"the search of {', '.join(stopped)} stopped at its best executed program"] if stopped else []
+    said += [f"{', '.join(boxed)} kept their executed oriented box"] if boxed else []
+    return f"deadline of {job.budget:g} s reached: " + "; ".join(said)
 
 
 def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:
@@ -325,14 +366,24 @@ def _with_whole(runs: list[tuple[Candidate, Scored]], family: str, code: str, po
     return [(whole, scored), *runs]
 
 
-def _box_only(points: np.ndarray, pool, seed: int) -> list[tuple[Candidate, Scored]]:
-    """The executed oriented box of a part (what a cancelled reconstruction keeps for unsolved parts)."""
-    scorer = Scorer(points, pool, seed=seed)
-    box = fallback_box(points)
-    scored = scorer.run([box.code])[0]
-    if scored.mesh is None:
-        raise ReconstructionError(f"the oriented box of a part does not execute: {scored.error}")
-    return [(Candidate("box", box.code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "box"), scored)]
+def _boxes_only(groups: list[np.ndarray], job: _Job) -> list[list[tuple[Candidate, Scored]]]:
+    """The box of each group of working points (what the parts reached after the deadline keep: the smaller
+    of its principal and world-axis boxes, which needs no hull search), executed as one script per worker."""
+    scorers = [Scorer(job.work.points[g], job.pool, seed=job.seed) for g in groups]
+    named = [rename_part(box_code(fit_box(scorer.points)), "box", k) for k, scorer in enumerate(scorers)]
+    workers = len(job.pool.executors)
+    results = job.pool.map([HEADER + "\n".join(code for code, _ in named[w::workers]) for w in range(workers)])
+    out = []
+    for k, ((code, name), scorer) in enumerate(zip(named, scorers, strict=True)):
+        result = results[k % workers]
+        if not result.ok:
+            raise ReconstructionError(f"the boxes of the parts do not execute: {result.error}")
+        mesh = merged_mesh({name: result.parts[name]})
+        samples, _ = sample_surface(mesh.vertices, mesh.faces, scorer.n, seed=job.seed, normals=False)
+        scored = Scored(code, scorer.cd(samples), mesh, result.seconds * workers / len(named))
+        # the voxel IoU is not measured (NaN): past the deadline it costs more than the box's run
+        out.append([(Candidate("box", code, scored.cd, float("nan"), scored.seconds, "box"), scored)])
+    return out
 
 
 def _in_caller(candidate: Candidate, to_caller) -> Candidate:

@@ -9,6 +9,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from inference.reconstruct.deadline import NEVER, Deadline
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
@@ -54,21 +55,24 @@ def check_method(method: str) -> str:
 
 def propose(points: np.ndarray, normals: np.ndarray | None, families: Iterable[str], method: str,
             seed: int, warnings: list[str], box: bool = True,
-            model: bool = True, open_ends: bool = False) -> list[tuple[Proposal, str]]:
+            model: bool = True, open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Proposal, str]]:
     """(proposal, source) pairs: the fallback box first (with ``box``), then the proposers' and (with
     ``model``) the part model's. Each proposer draws from a random stream of its own (the seed and its name),
     so a change in how one proposer samples leaves the others' proposals as they were. ``open_ends`` goes to
-    the proposers that read whether the points are the whole shape (READS_ENDS)."""
+    the proposers that read whether the points are the whole shape (READS_ENDS). Once ``deadline`` is set,
+    the proposers not yet asked are not."""
     out = [(fallback_box(points), "box")] if box else []
     if method in ("fit", "hybrid"):
         for name in families:
+            if deadline.is_set():
+                break
             try:
                 rng = np.random.default_rng([seed, zlib.crc32(name.encode())])
                 extra = {"open_ends": open_ends} if name in READS_ENDS else {}
                 out += [(p, "fit") for p in PROPOSERS[name](points, normals, rng, **extra)]
             except Exception as exc:  # noqa: BLE001 - one failing proposer must not stop the part
                 warnings.append(f"{name} proposer failed: {type(exc).__name__}: {exc}")
-    if model and method in ("model", "hybrid"):
+    if model and method in ("model", "hybrid") and not deadline.is_set():
         out += [(Proposal("model", code, "part model"), "model")
                 for code in model_codes(points, normals, MODEL_SAMPLES, warnings, hybrid=method == "hybrid")]
     return out
@@ -80,6 +84,18 @@ def stages(families: list[str]) -> list[list[str]]:
     return [first, [f for f in families if f not in PRIMITIVE_PROPOSERS]]
 
 
+def run_until(scorer: Scorer, codes: list[str], deadline: Deadline) -> list[Scored]:
+    """The executed programs of ``codes``, a few at a time (a batch per two rounds of the workers) until
+    ``deadline`` is set; the first batch always runs (it holds the oriented box)."""
+    batch = 2 * len(scorer.pool.executors)
+    out: list[Scored] = []
+    for at in range(0, len(codes), batch):
+        if at and deadline.is_set():
+            break
+        out += scorer.run(codes[at:at + batch])
+    return out
+
+
 def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool:
     best = min(entries, key=lambda e: e[2].cd)[2]
     return best.cd <= NEAR_PERFECT * scorer.floor and scorer.scored_iou(best) >= NEAR_PERFECT_IOU
@@ -88,7 +104,7 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
-          open_ends: bool = False) -> list[tuple[Candidate, Scored]]:
+          open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -96,7 +112,9 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     mostly where it meets another part, and stays closed.
 
     The work done is planned from ``budget_s`` (not measured against the clock), so a seed always gives the
-    same result; the clock only stops refinement early when executions run far slower than planned.
+    same result; the clock only stops refinement early when executions run far slower than planned, and
+    ``deadline`` (the whole reconstruction's) stops proposing, executing and refining: the part keeps the best
+    of what was executed by then (at least its oriented box).
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
@@ -105,10 +123,12 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     entries: list[tuple[str, str, Scored]] = []
     explained = False
     for names in (first, rest):
+        if entries and deadline.is_set():
+            break
         proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=names is rest,
-                            open_ends=open_ends)
-        scored = scorer.run([p.code for p, _ in proposals])
-        entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=True)]
+                            open_ends=open_ends, deadline=deadline)
+        scored = run_until(scorer, [p.code for p, _ in proposals], deadline)
+        entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=False)]
         explained = near_perfect(entries, scorer)
         if explained:
             break
@@ -126,10 +146,13 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
         size = float(np.max(np.ptp(points, axis=0)))
         for i, (fam, _, base) in enumerate(chosen):
             share = evaluations // len(chosen)
+            if deadline.is_set():
+                break
             if time.perf_counter() - start > 2 * budget_s or (cancel is not None and cancel.is_set()):
                 warnings.append("part budget spent before refinement finished")
                 break
-            better = refine(base, scorer, share, seed + i, size, cancel, deadline=start + 2 * budget_s)
+            better = refine(base, scorer, share, seed + i, size, cancel, deadline=min(start + 2 * budget_s,
+                                                                                      deadline.at))
             if better is not base:
                 entries.append((fam, "refined", better))
     good = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)

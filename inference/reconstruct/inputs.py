@@ -16,7 +16,8 @@ from shape_api.transform import Similarity
 
 MAX_POINTS = 16384
 MIN_POINTS = 10
-FLAT_RATIO = 1e-4  # smallest / largest principal extent under which a cloud is a plane (or a line), not a solid
+# second / largest principal extent under which a cloud is a line, not a shape (a plane is a valid shape: a sheet)
+FLAT_RATIO = 1e-4
 NORMAL_NEIGHBOURS = 16
 OUTLIER_NEIGHBOURS = 8
 OUTLIER_MADS = 8.0
@@ -153,6 +154,3 @@ def _check_extent(points: np.ndarray) -> None:
         raise ReconstructionError("every point of the cloud is at the same position")
     if singular[1] < FLAT_RATIO * singular[0]:
         raise ReconstructionError("the point cloud is degenerate: its points lie on a line")
-    if singular[2] < FLAT_RATIO * singular[0]:
-        raise ReconstructionError("the point cloud is flat-degenerate: its points lie in one plane, so it "
-                                  "encloses no shape with a thickness")

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from inference.reconstruct.decompose import Stop
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
 from inference.reconstruct.linked import linked_sets, median_spacing
 from inference.reconstruct.scoring import Scorer
@@ -62,12 +63,15 @@ def label_groups(points: np.ndarray, ids: np.ndarray, labels_of: dict[int, str],
 
 
 def join_label_groups(points: np.ndarray, normals: np.ndarray, ids: np.ndarray, labels_of: dict[int, str],
-                      pool, seed: int, spacing: float) -> Regrouped:
-    """``ids`` with each label group that one executed program explains joined into one new part."""
+                      pool, seed: int, spacing: float, stop: Stop | None = None) -> Regrouped:
+    """``ids`` with each label group that one executed program explains joined into one new part (the groups
+    not reached when ``stop`` is set stay apart)."""
     ids = ids.copy()
     labels_of = dict(labels_of)
     verified: dict[int, tuple[str, str]] = {}
     for label, group in label_groups(points, ids, labels_of, seed):
+        if stop is not None and stop.is_set():
+            break
         if any(k not in labels_of for k in group):  # a part already joined into an earlier group
             continue
         index = np.flatnonzero(np.isin(ids, group))

@@ -31,6 +31,7 @@ CENTRE_ROUNDS = 3  # refine the axis on its core this many times
 SIDE_NORMAL = 0.7  # normals at least this far across the axis are a side wall's
 TRIM_ROUNDS = 3
 TRIM_KEEP = 0.7  # share of the side-wall normal lines kept in each round of the meeting point
+MEETING_PULL = 1e-9  # of the normal lines' system's trace: the pull of the meeting point to the current centre
 MIN_CORE = 0.2  # share of the points a core needs to refine an axis on
 EXPLAIN_FAR = 4.0  # spacings from the executed surface within which a point is explained
 EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's points to be kept
@@ -142,7 +143,10 @@ def _meeting_point(points: np.ndarray, normals: np.ndarray | None, axis: np.ndar
         proj = np.eye(3)[None] - d[keep, :, None] * d[keep, None, :]
         A = proj.sum(axis=0) + np.outer(axis, axis)
         b = np.einsum("nij,nj->i", proj, p[keep]) + axis * (axis @ centre)
-        centre = np.linalg.solve(A, b)
+        # lines all along one direction (a box's two large faces) fix no point along it: a small pull to
+        # the current centre keeps the system regular and leaves that coordinate where it is
+        pull = MEETING_PULL * np.trace(A)
+        centre = np.linalg.solve(A + pull * np.eye(3), b + pull * centre)
         off = p - centre
         miss = np.linalg.norm(off - np.einsum("ni,ni->n", off, d)[:, None] * d - np.outer(off @ axis, axis), axis=1)
         keep = miss <= np.quantile(miss, TRIM_KEEP)
