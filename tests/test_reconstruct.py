@@ -252,8 +252,11 @@ def test_units_and_frame_round_trip_millimetres_z_up(pool, table):
 
 def test_same_seed_same_program(pool, table):
     _, points, normals = table
-    a = reconstruct(points, normals, budget_s=4.0, pool=pool, seed=3)
-    b = reconstruct(points, normals, budget_s=4.0, pool=pool, seed=3)
+    # a budget the machine keeps up with (the table's parts are exact primitives: nothing is refined), so the
+    # deadline cuts nothing
+    a = reconstruct(points, normals, budget_s=30.0, pool=pool, seed=3)
+    b = reconstruct(points, normals, budget_s=30.0, pool=pool, seed=3)
+    assert not [w for w in a.warnings + b.warnings if "deadline" in w]
     assert a.code == b.code
 
 

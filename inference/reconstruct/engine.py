@@ -262,7 +262,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
         else:
             runs = solve(pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
                          cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                         open_ends=not split, deadline=job.deadline)
+                         open_ends=not split, deadline=job.deadline, around=job.work.points)
             whole = job.verified.get(int(ids[index[0]]))
             if whole is not None:
                 runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)

@@ -15,6 +15,7 @@ from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
 from inference.reconstruct.inputs import check_points, estimate_normals
 from inference.reconstruct.model_source import model_codes
+from inference.reconstruct.plausibility import Judge
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.refine import refine
 from inference.reconstruct.result import Candidate, ReconstructionError
@@ -104,7 +105,8 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
-          open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Candidate, Scored]]:
+          open_ends: bool = False, deadline: Deadline = NEVER,
+          around: np.ndarray | None = None) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -115,10 +117,14 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     same result; the clock only stops refinement early when executions run far slower than planned, and
     ``deadline`` (the whole reconstruction's) stops proposing, executing and refining: the part keeps the best
     of what was executed by then (at least its oriented box).
+
+    Only plausible surfaces are refined or returned (``plausibility.Judge``, against the object's points
+    ``around``, default ``points``); past the deadline the free-form candidates are not judged, so not taken.
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
     scorer = Scorer(points, pool, seed=seed)
+    judge = Judge(points if around is None else around, seed, deadline)
     first, rest = stages(families_for(family))
     entries: list[tuple[str, str, Scored]] = []
     explained = False
@@ -138,7 +144,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
         ranked = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)
         chosen, seen = [], set()
         for e in ranked:
-            if e[0] not in seen:
+            if e[0] not in seen and judge.plausible(e[0], e[2].mesh):
                 chosen.append(e)
                 seen.add(e[0])
             if len(chosen) == REFINE_TOP:
@@ -158,7 +164,9 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     good = sorted((e for e in entries if np.isfinite(e[2].cd)), key=lambda e: e[2].cd)
     unique, codes = [], set()
     for e in good:
-        if e[2].code not in codes:
+        if len(unique) == IOU_CHECKED:
+            break
+        if e[2].code not in codes and judge.plausible(e[0], e[2].mesh):
             unique.append(e)
             codes.add(e[2].code)
     if not unique:

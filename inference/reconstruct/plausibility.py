@@ -1,0 +1,216 @@
+"""Plausible surfaces only: an executed candidate whose mesh crosses itself, folds back, or lays surface where
+the object has no points is not a fit, however low its CD (a free-form sweep or bridge can bend to any point
+set and explain it by a crumpled shell).
+
+Only the free-form families are judged (FREE_FORM): a closed-form primitive, a boolean or an array of them,
+and the cutlery calls are closed, convex-piece surfaces by construction, and the oriented-box fallback must
+always remain.
+
+- **crosses itself**: two triangles of one connected piece of the mesh that share no (welded) vertex pierce
+  each other (each crosses the other's plane and their segments on the common line overlap). Coplanar or
+  merely touching triangles do not count, so a coincident double shell (a solid revolution of thickness 0)
+  is not a crossing; separate pieces (two objects of one program) may overlap.
+- **folds**: more than FOLD_SHARE of the edges between exactly two faces join faces whose normals are more
+  than 120 degrees apart (a surface turning back on itself; one sharp rim is a design, crumpling is spread).
+- **surface where no points are**: under PRECISION_BAR of its surface samples lie within tau of the
+  object's points (precision at tau = 1 % of the object's size, at least TAU_SPACINGS point spacings so a
+  sparse cloud does not fail every surface).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from inference.metrics import f_score
+from inference.pointcloud import sample_surface
+from inference.reconstruct.deadline import NEVER, Deadline
+from inference.reconstruct.linked import median_spacing
+from inference.reconstruct.scoring import Mesh
+
+FREE_FORM = frozenset({"translation", "loop", "bridge_loop", "fill_grid", "revolution"})
+FOLD_COS = -0.5  # cos 120 degrees
+FOLD_SHARE = 0.01
+TAU = 0.01  # of the object's longest side
+TAU_SPACINGS = 2.0
+PRECISION_BAR = 0.8
+SAMPLES = 2048
+WELD = 1e-7  # of the mesh's size: vertices this close are one
+PIERCE = 1e-9  # of the mesh's size: signed distances within it are on the plane
+JUDGED = 8  # free-form candidates judged per part
+PAIR_CHUNK = 200_000  # triangle pairs tested at once
+LARGE_FACE_QUANTILE = 0.95  # faces larger than this share of them are searched one by one
+
+
+@dataclass
+class Welded:
+    """A mesh with coincident vertices merged and degenerate faces dropped."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    size: float
+
+    @classmethod
+    def of(cls, mesh: Mesh) -> Welded:
+        v = np.asarray(mesh.vertices, dtype=np.float64)
+        size = float(np.ptp(v, axis=0).max()) if len(v) else 0.0
+        _, first, inverse = np.unique(np.round(v / max(size * WELD, 1e-300)), axis=0, return_index=True,
+                                      return_inverse=True)
+        faces = inverse.reshape(-1)[np.asarray(mesh.faces, dtype=np.int64)]
+        faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])]
+        return cls(v[first], faces, size)
+
+    @cached_property
+    def normals(self) -> np.ndarray:
+        """Unit face normals (zero for a zero-area face)."""
+        t = self.vertices[self.faces]
+        n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+
+def folds(mesh: Welded) -> bool:
+    """More than FOLD_SHARE of the two-face edges turn by over 120 degrees (back-to-back twins left out)."""
+    f = mesh.faces
+    edges = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+    owner = np.tile(np.arange(len(f)), 3)
+    _, inverse, counts = np.unique(edges, axis=0, return_inverse=True, return_counts=True)
+    inverse = inverse.reshape(-1)
+    two = counts[inverse] == 2
+    if not two.any():
+        return False
+    order = np.argsort(inverse[two], kind="stable")
+    pairs = owner[two][order].reshape(-1, 2)
+    a, b = pairs[:, 0], pairs[:, 1]
+    twins = np.all(np.sort(f[a], axis=1) == np.sort(f[b], axis=1), axis=1)
+    cos = np.einsum("ij,ij->i", mesh.normals[a], mesh.normals[b])
+    seen = np.any(mesh.normals[a] != 0, axis=1) & np.any(mesh.normals[b] != 0, axis=1) & ~twins
+    return bool(np.count_nonzero(seen & (cos < FOLD_COS)) > FOLD_SHARE * max(int(seen.sum()), 1))
+
+
+def crosses_itself(mesh: Welded) -> bool:
+    """Two triangles of one connected piece that share no vertex pierce each other."""
+    f, v = mesh.faces, mesh.vertices
+    if len(f) < 2:
+        return False
+    n_faces = len(f)
+    graph = coo_matrix((np.ones(3 * n_faces), (np.repeat(np.arange(n_faces), 3), f.reshape(-1))),
+                       shape=(n_faces, len(v)))
+    _, piece = connected_components(graph @ graph.T, directed=False)
+    tri = v[f]
+    centre = tri.mean(axis=1)
+    reach = np.linalg.norm(tri - centre[:, None], axis=2).max(axis=1)
+    i, j = _near_pairs(centre, reach)
+    keep = (piece[i] == piece[j]) & ~np.any(f[i][:, :, None] == f[j][:, None, :], axis=(1, 2))
+    i, j = i[keep], j[keep]
+    eps = PIERCE * mesh.size
+    for at in range(0, len(i), PAIR_CHUNK):
+        if np.any(_pierce(tri[i[at:at + PAIR_CHUNK]], tri[j[at:at + PAIR_CHUNK]], eps)):
+            return True
+    return False
+
+
+def _near_pairs(centre: np.ndarray, reach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (i < j) of faces whose bounding spheres (``centre``, ``reach``) meet. The few large faces (a
+    cap's fan) are paired with everything near them, the rest among themselves, so one large face does not
+    widen every face's search."""
+    tree = cKDTree(centre)
+    small = float(np.quantile(reach, LARGE_FACE_QUANTILE))
+    pairs = tree.query_pairs(2 * small, output_type="ndarray").reshape(-1, 2)
+    pairs = pairs[(reach[pairs[:, 0]] <= small) & (reach[pairs[:, 1]] <= small)]
+    large = np.flatnonzero(reach > small)
+    if len(large):
+        found = tree.query_ball_point(centre[large], reach[large] + float(reach.max()))
+        other = np.concatenate([np.asarray(f, dtype=np.int64) for f in found])
+        mine = np.repeat(large, [len(f) for f in found])
+        n = len(centre)
+        code = np.concatenate([pairs[:, 0] * n + pairs[:, 1], np.minimum(mine, other) * n + np.maximum(mine, other)])
+        code = np.unique(code[np.concatenate([np.ones(len(pairs), bool), mine != other])])
+        pairs = np.column_stack([code // n, code % n])
+    i, j = pairs[:, 0], pairs[:, 1]
+    near = np.linalg.norm(centre[i] - centre[j], axis=1) <= reach[i] + reach[j]
+    return i[near], j[near]
+
+
+def _pierce(a: np.ndarray, b: np.ndarray, eps: float) -> np.ndarray:
+    """Per pair of triangles (K,3,3): whether they cross transversally (the interval test on the line where
+    their planes meet)."""
+    na = np.cross(a[:, 1] - a[:, 0], a[:, 2] - a[:, 0])
+    nb = np.cross(b[:, 1] - b[:, 0], b[:, 2] - b[:, 0])
+    na /= np.maximum(np.linalg.norm(na, axis=1, keepdims=True), 1e-300)
+    nb /= np.maximum(np.linalg.norm(nb, axis=1, keepdims=True), 1e-300)
+    db = np.einsum("kij,kj->ki", b - a[:, :1], na)  # b's vertices against a's plane
+    da = np.einsum("kij,kj->ki", a - b[:, :1], nb)
+    sb, sa = _signs(db, eps), _signs(da, eps)
+    both = np.any(sb > 0, axis=1) & np.any(sb < 0, axis=1) & np.any(sa > 0, axis=1) & np.any(sa < 0, axis=1)
+    line = np.cross(na, nb)
+    both &= np.linalg.norm(line, axis=1) > 1e-9  # parallel planes cannot be crossed by both
+    lo_a, hi_a = _interval(a, da, sa, line)
+    lo_b, hi_b = _interval(b, db, sb, line)
+    return both & (np.maximum(lo_a, lo_b) < np.minimum(hi_a, hi_b) - eps)
+
+
+def _signs(d: np.ndarray, eps: float) -> np.ndarray:
+    return np.where(d > eps, 1, np.where(d < -eps, -1, 0))
+
+
+def _interval(t: np.ndarray, d: np.ndarray, s: np.ndarray, line: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The span along ``line`` of where each triangle meets the other's plane (its vertices on the plane and
+    its edges' crossings)."""
+    lo = np.full(len(t), np.inf)
+    hi = np.full(len(t), -np.inf)
+    for p, q in ((0, 1), (1, 2), (2, 0)):
+        cross = s[:, p] * s[:, q] < 0
+        w = np.divide(d[:, p], d[:, p] - d[:, q], out=np.zeros(len(t)), where=cross)
+        at = np.einsum("ki,ki->k", t[:, p] + w[:, None] * (t[:, q] - t[:, p]), line)
+        lo, hi = np.where(cross, np.minimum(lo, at), lo), np.where(cross, np.maximum(hi, at), hi)
+        on = s[:, p] == 0
+        at = np.einsum("ki,ki->k", t[:, p], line)
+        lo, hi = np.where(on, np.minimum(lo, at), lo), np.where(on, np.maximum(hi, at), hi)
+    return lo, hi
+
+
+class Judge:
+    """Tells implausible executed candidates of a part apart, against the object's points ``around``. At most
+    JUDGED free-form candidates are judged (the best ones, asked first); later ones, and any asked once
+    ``deadline`` is set, are not taken: the closed forms stand."""
+
+    def __init__(self, around: np.ndarray, seed: int = 0, deadline: Deadline = NEVER) -> None:
+        self.around = np.asarray(around, dtype=np.float64)
+        self.seed = seed
+        self.deadline = deadline
+        self._verdicts: dict[int, str | None] = {}
+
+    @cached_property
+    def tau(self) -> float:
+        return max(TAU * float(np.ptp(self.around, axis=0).max()), TAU_SPACINGS * median_spacing(self.around))
+
+    def plausible(self, family: str, mesh: Mesh | None) -> bool:
+        return self.problem(family, mesh) is None
+
+    def problem(self, family: str, mesh: Mesh | None) -> str | None:
+        """Why the candidate is not taken ('crosses itself', 'folds', 'surface where no points are', 'not
+        judged'), or None. Judged once per mesh."""
+        if family not in FREE_FORM or mesh is None:
+            return None
+        key = id(mesh)
+        if key not in self._verdicts:
+            late = self.deadline.is_set() or len(self._verdicts) >= JUDGED
+            self._verdicts[key] = "not judged" if late else self._judge(mesh)
+        return self._verdicts[key]
+
+    def _judge(self, mesh: Mesh) -> str | None:
+        samples, _ = sample_surface(mesh.vertices, mesh.faces, SAMPLES, seed=self.seed, normals=False)
+        if f_score(samples, self.around, self.tau)[1] < PRECISION_BAR:
+            return "surface where no points are"
+        welded = Welded.of(mesh)
+        if folds(welded):
+            return "folds"
+        if crosses_itself(welded):
+            return "crosses itself"
+        return None
