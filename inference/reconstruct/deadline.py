@@ -10,6 +10,12 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor, wait
+from typing import TypeVar
+
+T = TypeVar("T")
+POLL = 0.05  # seconds between looks at the deadline while waiting on a thread
 
 
 class Deadline:
@@ -24,3 +30,16 @@ class Deadline:
 
 
 NEVER = Deadline(float("inf"))
+
+
+def within(deadline: Deadline, work: Callable[[], T]) -> tuple[bool, T | None]:
+    """(True, ``work()``) when it ends before ``deadline`` is set, else (False, None) at once: ``work`` runs on
+    a thread of its own, which is left to end by itself (every stage it reaches checks the same deadline, so
+    it stops after its current step). An exception of ``work`` comes through when it ends in time."""
+    thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="within-deadline")
+    future: Future = thread.submit(work)
+    thread.shutdown(wait=False)
+    while not wait([future], timeout=POLL).done:
+        if deadline.is_set():
+            return False, None
+    return True, future.result()

@@ -8,7 +8,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Callable
-from concurrent.futures import Future, ThreadPoolExecutor, wait
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,7 +18,7 @@ from inference.assembly import PartCode, assemble, rename_part
 from inference.metrics import chamfer_distance, normalize_by_bbox, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
-from inference.reconstruct.deadline import Deadline
+from inference.reconstruct.deadline import Deadline, within
 from inference.reconstruct.decompose import decompose
 from inference.reconstruct.families.primitive import box_code
 from inference.reconstruct.fit import check_method, solve
@@ -49,7 +49,6 @@ RESIDUAL_SHARE = 0.03
 RESIDUAL_LINK = 4.0
 RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
-DEADLINE_POLL = 0.05  # seconds between looks at the deadline while waiting on a thread
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
@@ -160,9 +159,14 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         learning = thread.submit(learned_hint, work.points, work.normals, job.warnings)
         thread.shutdown(wait=False)
         if hint is None:
-            ids = _whole_or_geometric(job)
+            done, ids = within(job.deadline, lambda: _whole_or_geometric(job))
         else:
-            ids = decompose(work.points, work.normals, seed=job.seed, hint=hint, cancel=job.deadline)
+            done, ids = within(job.deadline, lambda: decompose(work.points, work.normals, seed=job.seed, hint=hint,
+                                                               cancel=job.deadline))
+        if not done:  # its current step overran the deadline: the object is one part
+            ids = np.zeros(len(work.points), dtype=int)
+            if not job.cancelled():
+                job.warnings.append("the decomposition had not finished by the deadline: the object is one part")
         learned = _in_time(learning, job)
         if learned is not None:
             job.category = learned.category
@@ -181,13 +185,11 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
 
 
 def _in_time(future: Future, job: _Job):
-    """The future's result once it is done, or None (with a warning) when the deadline comes first."""
-    while not wait([future], timeout=DEADLINE_POLL).done:
-        if job.deadline.is_set():
-            if not job.cancelled():
-                job.warnings.append("the segmenter had not finished by the deadline: parts are named by shape")
-            return None
-    return future.result()
+    """The segmenter's result once it is done, or None (with a warning) when the deadline comes first."""
+    done, result = within(job.deadline, future.result)
+    if not done and not job.cancelled():
+        job.warnings.append("the segmenter had not finished by the deadline: parts are named by shape")
+    return result
 
 
 class _Either:
@@ -224,7 +226,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     work = job.work
     spacing = job.spacing
     whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
-    if whole is None:
+    if whole is None or job.deadline.is_set():  # past it, the caller may have gone on without this
         return None
     stop.set()
     ids = np.zeros(len(work.points), dtype=int)
@@ -260,14 +262,20 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             runs = boxed[k]
             job.cut[k] = "box"
         else:
-            runs = solve(pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
-                         cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                         open_ends=not split, deadline=job.deadline, around=job.work.points)
-            whole = job.verified.get(int(ids[index[0]]))
-            if whole is not None:
-                runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
-            if job.deadline.is_set():
-                job.cut[k] = "cut"
+            done, runs = within(job.deadline, functools.partial(
+                solve, pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
+                cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings, open_ends=not split,
+                deadline=job.deadline, around=job.work.points))
+            if not done:  # a proposer or a run overran the deadline: the part gets its box with the rest
+                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+                runs = boxed[k]
+                job.cut[k] = "box"
+            else:
+                whole = job.verified.get(int(ids[index[0]]))
+                if whole is not None:
+                    runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
+                if job.deadline.is_set():
+                    job.cut[k] = "cut"
         if split and not job.deadline.is_set() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:

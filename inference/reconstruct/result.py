@@ -8,7 +8,7 @@ import numpy as np
 
 
 class ReconstructionError(ValueError):
-    """Input that cannot be reconstructed (empty, one point, flat, non-finite...); the message names the problem."""
+    """Input that cannot be reconstructed (empty, one point, a line, non-finite...); the message names the problem."""
 
 
 @dataclass
