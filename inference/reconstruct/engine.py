@@ -170,7 +170,6 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         learned = _in_time(learning, job)
         if learned is not None:
             job.category = learned.category
-        if learned is not None:
             for k in np.unique(ids):
                 label = learned.label_of(ids == k)
                 if label is not None:
