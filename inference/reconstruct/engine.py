@@ -49,6 +49,7 @@ RESIDUAL_SHARE = 0.03
 RESIDUAL_LINK = 4.0
 RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
+DECOMPOSITION_GRACE = 0.1  # of the budget: how long past the deadline a stopped decomposition is waited for
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
@@ -158,11 +159,14 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="segmenter")
         learning = thread.submit(learned_hint, work.points, work.normals, job.warnings)
         thread.shutdown(wait=False)
+        # stopped by the deadline, the decomposition returns the pieces it has after its current step: it is
+        # waited for a little longer (the pieces' boxes beat one box of the whole)
+        grace = Deadline(job.deadline.at + DECOMPOSITION_GRACE * job.budget, job.cancel)
         if hint is None:
-            done, ids = within(job.deadline, lambda: _whole_or_geometric(job))
+            done, ids = within(grace, lambda: _whole_or_geometric(job))
         else:
-            done, ids = within(job.deadline, lambda: decompose(work.points, work.normals, seed=job.seed, hint=hint,
-                                                               cancel=job.deadline))
+            done, ids = within(grace, lambda: decompose(work.points, work.normals, seed=job.seed, hint=hint,
+                                                        cancel=job.deadline))
         if not done:  # its current step overran the deadline: the object is one part
             ids = np.zeros(len(work.points), dtype=int)
             if not job.cancelled():
