@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -215,9 +216,8 @@ def table(pool):
 def test_end_to_end_table_iou_at_least_0_8(pool, table):
     mesh, points, normals = table
     stages = []
-    # a budget the machine keeps up with (the deadline does not cut: the parts are exact primitives, so the
-    # work does not grow with it)
-    result = reconstruct(points, normals, budget_s=30.0, pool=pool,
+    # the planned work to its end (a loaded machine would cut it at the deadline)
+    result = reconstruct(points, normals, budget_s=8.0, deadline_s=math.inf, pool=pool,
                          progress=lambda stage, fraction, message, part=None: stages.append((stage, part)))
     assert {"input", "decomposition", "parts", "assembly"} <= {s for s, _ in stages}
     assert any(part is not None and part.code for s, part in stages if s == "parts")
@@ -240,24 +240,23 @@ def test_units_and_frame_round_trip_millimetres_z_up(pool, table):
     mesh, points, _ = table
     to_z_up = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # Y-up -> Z-up
     mm = points @ to_z_up.T * 1000.0 + [250.0, -40.0, 700.0]
-    result = reconstruct(mm, up="z", budget_s=30.0, pool=pool)
+    result = reconstruct(mm, up="z", budget_s=5.0, deadline_s=math.inf, pool=pool)
     out = pool.map([result.code])[0]
     assert out.ok
     got = merged_mesh(out.parts)
     assert np.allclose(got.vertices.min(axis=0), mm.min(axis=0), atol=30.0)
     assert np.allclose(got.vertices.max(axis=0), mm.max(axis=0), atol=30.0)
     assert result.cd < 0.01
-    normalized = reconstruct(mm, up="z", budget_s=30.0, pool=pool, normalized=True)
+    normalized = reconstruct(mm, up="z", budget_s=5.0, deadline_s=math.inf, pool=pool, normalized=True)
     box = merged_mesh(pool.map([normalized.code])[0].parts).vertices
     assert np.isclose(np.ptp(box, axis=0).max(), 1.0, atol=0.05) and np.argmax(np.ptp(box, axis=0)) == 0
 
 
 def test_same_seed_same_program(pool, table):
     _, points, normals = table
-    # a budget the machine keeps up with (the table's parts are exact primitives: nothing is refined), so the
-    # deadline cuts nothing
-    a = reconstruct(points, normals, budget_s=30.0, pool=pool, seed=3)
-    b = reconstruct(points, normals, budget_s=30.0, pool=pool, seed=3)
+    # as when the machine keeps up: the deadline cuts nothing
+    a = reconstruct(points, normals, budget_s=4.0, deadline_s=math.inf, pool=pool, seed=3)
+    b = reconstruct(points, normals, budget_s=4.0, deadline_s=math.inf, pool=pool, seed=3)
     assert not [w for w in a.warnings + b.warnings if "deadline" in w]
     assert a.code == b.code
 

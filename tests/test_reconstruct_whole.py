@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from executed_clouds import executed_cloud
@@ -58,7 +60,7 @@ def test_vase_in_millimetres_tilted_comes_back_as_one_revolution(pool):
     points, normals = executed_cloud(pool, VASE, 16384)
     angle = np.radians(35)  # tilted off the up axis and in millimetres: the core's axis comes from the points
     R = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(angle), -np.sin(angle)], [0.0, np.sin(angle), np.cos(angle)]])
-    result = reconstruct(1000.0 * points @ R.T, normals @ R.T, budget_s=6.0, pool=pool)
+    result = reconstruct(1000.0 * points @ R.T, normals @ R.T, budget_s=6.0, deadline_s=math.inf, pool=pool)
     assert len(result.parts) == 1
     assert result.parts[0].family == "revolution"
     assert result.iou >= 0.6
@@ -97,7 +99,7 @@ def test_mug_is_a_revolved_body_and_a_handle(pool):
     """The body comes back as one revolution about the body's own axis (the handle does not pull it off),
     the handle as a part of its own, not a dozen primitives."""
     points, normals, _ = _mug(pool)
-    result = reconstruct(points, normals, budget_s=8.0, pool=pool)
+    result = reconstruct(points, normals, budget_s=8.0, deadline_s=math.inf, pool=pool)
     assert result.parts[0].family == "revolution"
     assert 2 <= len(result.parts) <= 3
     body = result.parts[0]

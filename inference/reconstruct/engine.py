@@ -56,10 +56,10 @@ def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | N
     return None
 
 
-def _check_budget(budget_s: float) -> float:
+def _check_budget(budget_s: float, name: str = "budget_s") -> float:
     if isinstance(budget_s, bool) or not isinstance(budget_s, int | float) or not math.isfinite(budget_s) \
             or budget_s <= 0:
-        raise ReconstructionError(f"budget_s must be a positive number of seconds, got {budget_s!r}")
+        raise ReconstructionError(f"{name} must be a positive number of seconds, got {budget_s!r}")
     return float(budget_s)
 
 
@@ -77,6 +77,7 @@ class _Job:
     pool: object
     start: float
     budget: float
+    limit: float  # seconds from start to the deadline
     method: str
     seed: int
     report: Progress
@@ -99,7 +100,7 @@ class _Job:
     def deadline(self) -> Deadline:
         """The budget as a wall-clock deadline (and the caller's cancel): what is reached after it keeps its
         best executed closed-form program."""
-        return Deadline(self.start + self.budget, self.cancel)
+        return Deadline(self.start + self.limit, self.cancel)
 
     @functools.cached_property
     def spacing(self) -> float:
@@ -110,17 +111,21 @@ class _Job:
 def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: str = "y", budget_s: float = 20.0,
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
-                part_ids: np.ndarray | None = None, refine_literals: bool = True) -> Reconstruction:
+                part_ids: np.ndarray | None = None, refine_literals: bool = True,
+                deadline_s: float | None = None) -> Reconstruction:
     """An executed, part-by-part program for a point cloud (see inference/reconstruct/__init__.py).
 
     Beyond the shared contract: ``pool`` an ExecutorPool to run on (a warm one for many inputs);
     ``part_ids`` a starting decomposition (one id per point, e.g. a mesh's components or named nodes);
-    ``refine_literals=False`` skips the literal refinement (for the ablation).
+    ``refine_literals=False`` skips the literal refinement (for the ablation); ``deadline_s`` the wall-clock
+    limit (default ``budget_s``; ``math.inf``: none, the planned work runs to its end whatever the machine).
     """
     start = time.perf_counter()
     report = progress or _noop
     check_method(method)
     budget = _check_budget(budget_s)
+    limit = budget if deadline_s is None else math.inf if deadline_s == math.inf else \
+        _check_budget(deadline_s, "deadline_s")
     caller_points, _ = check_points(points, None)
     if part_ids is not None and len(np.asarray(part_ids).reshape(-1)) != len(caller_points):
         raise ReconstructionError(f"part_ids has {len(np.asarray(part_ids).reshape(-1))} entries for "
@@ -136,8 +141,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
            + (" (normals estimated)" if work.estimated_normals else ""))
     # one BLAS thread: the fits' tiny systems cost more to hand to a thread pool than to solve
     with single_blas_thread(), pool_or_own(pool, wait=False) as run_pool:  # workers boot meanwhile
-        job = _Job(work, caller_points, run_pool, start, budget, method, seed, report, cancel, refine_literals,
-                   None if normalized else work.to_work.inverse(), warnings)
+        job = _Job(work, caller_points, run_pool, start, budget, limit, method, seed, report, cancel,
+                   refine_literals, None if normalized else work.to_work.inverse(), warnings)
         ids, labels_of = _decompose(job, single_part, part_ids)
         groups = [np.flatnonzero(ids == k) for k in np.unique(ids)]
         share = SINGLE_PART_BUDGET if single_part else max(budget - PLANNED_OVERHEAD, 0.0) / len(groups)
@@ -345,7 +350,7 @@ def _deadline_warning(job: _Job, names: list[str]) -> str:
     stopped = [names[i] for i, how in sorted(job.cut.items()) if how == "cut"]
     said = [f"the search of {', '.join(stopped)} stopped at its best executed program"] if stopped else []
     said += [f"{', '.join(boxed)} kept their executed oriented box"] if boxed else []
-    return f"deadline of {job.budget:g} s reached: " + "; ".join(said)
+    return f"deadline of {job.limit:g} s reached: " + "; ".join(said)
 
 
 def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:
