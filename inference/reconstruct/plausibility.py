@@ -42,7 +42,7 @@ PRECISION_BAR = 0.8
 SAMPLES = 2048
 WELD = 1e-7  # of the mesh's size: vertices this close are one
 PIERCE = 1e-9  # of the mesh's size: signed distances within it are on the plane
-JUDGED = 8  # free-form candidates judged per part
+JUDGED = 3  # free-form candidates judged per part (a crossing test costs 0.1-1 s)
 PAIR_CHUNK = 200_000  # triangle pairs tested at once
 LARGE_FACE_QUANTILE = 0.95  # faces larger than this share of them are searched one by one
 

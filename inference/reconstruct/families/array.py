@@ -97,6 +97,8 @@ def _fit(p: np.ndarray, _n: np.ndarray, rng: np.random.Generator) -> list[Propos
         return []
     centres = np.array([p[g].mean(axis=0) for g in groups])
     size = float(np.median([np.ptp(p[g], axis=0).max() for g in groups]))
+    if not size > 0:  # pieces of one point each (duplicated points) make no element
+        return []
     found = lattice(centres, size)
     if found is None:
         return joined(p, groups)
