@@ -42,7 +42,7 @@ PRECISION_BAR = 0.8
 SAMPLES = 2048
 WELD = 1e-7  # of the mesh's size: vertices this close are one
 PIERCE = 1e-9  # of the mesh's size: signed distances within it are on the plane
-JUDGED = 3  # free-form candidates judged per part (a crossing test costs 0.1-1 s)
+JUDGED = 3  # free-form candidates per part given the crossing test (it costs 0.1-1 s a sweep)
 PAIR_CHUNK = 200_000  # triangle pairs tested at once
 LARGE_FACE_QUANTILE = 0.95  # faces larger than this share of them are searched one by one
 
@@ -176,9 +176,9 @@ def _interval(t: np.ndarray, d: np.ndarray, s: np.ndarray, line: np.ndarray) -> 
 
 
 class Judge:
-    """Tells implausible executed candidates of a part apart, against the object's points ``around``. At most
-    JUDGED free-form candidates are judged (the best ones, asked first); later ones, and any asked once
-    ``deadline`` is set, are not taken: the closed forms stand."""
+    """Tells implausible executed candidates of a part apart, against the object's points ``around``. The
+    costly crossing test is made for the first JUDGED free-form candidates asked (the best ones); a free-form
+    candidate asked once ``deadline`` is set is not taken: the closed forms stand."""
 
     def __init__(self, around: np.ndarray, seed: int = 0, deadline: Deadline = NEVER) -> None:
         self.around = np.asarray(around, dtype=np.float64)
@@ -200,17 +200,17 @@ class Judge:
             return None
         key = id(mesh)
         if key not in self._verdicts:
-            late = self.deadline.is_set() or len(self._verdicts) >= JUDGED
-            self._verdicts[key] = "not judged" if late else self._judge(mesh)
+            crossing = len(self._verdicts) < JUDGED
+            self._verdicts[key] = "not judged" if self.deadline.is_set() else self._judge(mesh, crossing)
         return self._verdicts[key]
 
-    def _judge(self, mesh: Mesh) -> str | None:
+    def _judge(self, mesh: Mesh, crossing: bool) -> str | None:
         samples, _ = sample_surface(mesh.vertices, mesh.faces, SAMPLES, seed=self.seed, normals=False)
         if f_score(samples, self.around, self.tau)[1] < PRECISION_BAR:
             return "surface where no points are"
         welded = Welded.of(mesh)
         if folds(welded):
             return "folds"
-        if crosses_itself(welded):
+        if crossing and crosses_itself(welded):
             return "crosses itself"
         return None
