@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -61,7 +62,6 @@ def _scale(code: str) -> list[float]:
     (np.zeros((0, 3)), "empty"),
     (np.ones((1, 3)), "one point"),
     (np.array([[0.0, 0.0, 0.0]] * 20 + [[np.nan, 0.0, 0.0]]), "NaN"),
-    (np.column_stack([np.random.default_rng(0).random((200, 2)), np.zeros(200)]), "flat"),
     (np.tile(np.arange(50.0)[:, None], (1, 3)), "line"),
     (np.ones((5, 2)), "shape"),
 ])
@@ -217,7 +217,8 @@ def table(pool):
 def test_end_to_end_table_iou_at_least_0_8(pool, table):
     mesh, points, normals = table
     stages = []
-    result = reconstruct(points, normals, budget_s=8.0, pool=pool,
+    # the planned work to its end (a loaded machine would cut it at the deadline)
+    result = reconstruct(points, normals, budget_s=8.0, deadline_s=math.inf, pool=pool,
                          progress=lambda stage, fraction, message, part=None: stages.append((stage, part)))
     assert {"input", "decomposition", "parts", "assembly"} <= {s for s, _ in stages}
     assert any(part is not None and part.code for s, part in stages if s == "parts")
@@ -240,22 +241,24 @@ def test_units_and_frame_round_trip_millimetres_z_up(pool, table):
     mesh, points, _ = table
     to_z_up = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # Y-up -> Z-up
     mm = points @ to_z_up.T * 1000.0 + [250.0, -40.0, 700.0]
-    result = reconstruct(mm, up="z", budget_s=5.0, pool=pool)
+    result = reconstruct(mm, up="z", budget_s=5.0, deadline_s=math.inf, pool=pool)
     out = pool.map([result.code])[0]
     assert out.ok
     got = run_mesh(out.parts)
     assert np.allclose(got.vertices.min(axis=0), mm.min(axis=0), atol=30.0)
     assert np.allclose(got.vertices.max(axis=0), mm.max(axis=0), atol=30.0)
     assert result.cd < 0.01
-    normalized = reconstruct(mm, up="z", budget_s=5.0, pool=pool, normalized=True)
+    normalized = reconstruct(mm, up="z", budget_s=5.0, deadline_s=math.inf, pool=pool, normalized=True)
     box = run_mesh(pool.map([normalized.code])[0].parts).vertices
     assert np.isclose(np.ptp(box, axis=0).max(), 1.0, atol=0.05) and np.argmax(np.ptp(box, axis=0)) == 0
 
 
 def test_same_seed_same_program(pool, table):
     _, points, normals = table
-    a = reconstruct(points, normals, budget_s=4.0, pool=pool, seed=3)
-    b = reconstruct(points, normals, budget_s=4.0, pool=pool, seed=3)
+    # as when the machine keeps up: the deadline cuts nothing
+    a = reconstruct(points, normals, budget_s=4.0, deadline_s=math.inf, pool=pool, seed=3)
+    b = reconstruct(points, normals, budget_s=4.0, deadline_s=math.inf, pool=pool, seed=3)
+    assert not [w for w in a.warnings + b.warnings if "deadline" in w]
     assert a.code == b.code
 
 
@@ -292,13 +295,13 @@ def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
 
 
 def test_cli_bad_input_exit_2(tmp_path):
-    flat = tmp_path / "flat.xyz"
-    flat.write_text("\n".join(f"{i} {j} 0" for i in range(5) for j in range(5)))
-    proc = _cli(str(flat), "-o", str(tmp_path / "f.py"), cwd=tmp_path)
-    assert proc.returncode == 2 and "flat" in proc.stderr
+    line = tmp_path / "line.xyz"
+    line.write_text("\n".join(f"{i} {i} 0" for i in range(25)))
+    proc = _cli(str(line), "-o", str(tmp_path / "f.py"), cwd=tmp_path)
+    assert proc.returncode == 2 and "line" in proc.stderr
     proc = _cli(str(tmp_path / "missing.npz"), cwd=tmp_path)
     assert proc.returncode == 2 and "no such file" in proc.stderr
-    proc = _cli(str(flat), str(flat), "-o", str(tmp_path / "one.py"), cwd=tmp_path)
+    proc = _cli(str(line), str(line), "-o", str(tmp_path / "one.py"), cwd=tmp_path)
     assert proc.returncode == 2 and "OUTDIR" in proc.stderr
 
 

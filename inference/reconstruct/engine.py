@@ -8,7 +8,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -17,14 +17,16 @@ from scipy.spatial import cKDTree
 from inference.assembly import PartCode, assemble, rename_part, write_in_frame
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
+from inference.reconstruct.deadline import Deadline, within
 from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.decompose.label_groups import join_label_groups
 from inference.reconstruct.decompose.learned import learned_hint
 from inference.reconstruct.decompose.whole import whole_revolution
-from inference.reconstruct.families.primitive import fallback_box
+from inference.reconstruct.families.primitive import box_code
 from inference.reconstruct.fit.model_source import model_available
 from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
 from inference.reconstruct.fit.search import check_method, solve
+from inference.reconstruct.geometry.closed_form import fit_box
 from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import part_label
@@ -32,7 +34,7 @@ from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.relations import share_sizes
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from inference.scoring import score
-from shape_api.program import block_code, parse_blocks
+from shape_api.program import HEADER, block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
 Progress = Callable[..., None]
@@ -48,16 +50,17 @@ RESIDUAL_SHARE = 0.03
 RESIDUAL_LINK = 4.0
 RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
+DECOMPOSITION_GRACE = 0.1  # of the budget: how long past the deadline a stopped decomposition is waited for
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
     return None
 
 
-def _check_budget(budget_s: float) -> float:
+def _check_budget(budget_s: float, name: str = "budget_s") -> float:
     if isinstance(budget_s, bool) or not isinstance(budget_s, int | float) or not math.isfinite(budget_s) \
             or budget_s <= 0:
-        raise ReconstructionError(f"budget_s must be a positive number of seconds, got {budget_s!r}")
+        raise ReconstructionError(f"{name} must be a positive number of seconds, got {budget_s!r}")
     return float(budget_s)
 
 
@@ -75,6 +78,7 @@ class _Job:
     pool: object
     start: float
     budget: float
+    limit: float  # seconds from start to the deadline
     method: str
     seed: int
     report: Progress
@@ -87,9 +91,17 @@ class _Job:
     # candidate of its own
     verified: dict[int, tuple[str, str]] = field(default_factory=dict)
     unsplit: set[int] = field(default_factory=set)  # part ids whose unexplained points are not split off
+    # solve index -> how the deadline cut the part: "box" (reached after it) or "cut" (its search stopped)
+    cut: dict[int, str] = field(default_factory=dict)
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
+
+    @functools.cached_property
+    def deadline(self) -> Deadline:
+        """The budget as a wall-clock deadline (and the caller's cancel): what is reached after it keeps its
+        best executed closed-form program."""
+        return Deadline(self.start + self.limit, self.cancel)
 
     @functools.cached_property
     def spacing(self) -> float:
@@ -100,7 +112,8 @@ class _Job:
 def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: str = "y", budget_s: float = 20.0,
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
-                part_ids: np.ndarray | None = None, refine_literals: bool = True) -> Reconstruction:
+                part_ids: np.ndarray | None = None, refine_literals: bool = True,
+                deadline_s: float | None = None) -> Reconstruction:
     """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
     ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
@@ -128,6 +141,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     report = progress or _noop
     check_method(method)
     budget = _check_budget(budget_s)
+    limit = budget if deadline_s is None else math.inf if deadline_s == math.inf else \
+        _check_budget(deadline_s, "deadline_s")
     caller_points, _ = check_points(points, None)
     if part_ids is not None and len(np.asarray(part_ids).reshape(-1)) != len(caller_points):
         raise ReconstructionError(f"part_ids has {len(np.asarray(part_ids).reshape(-1))} entries for "
@@ -143,8 +158,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
            + (" (normals estimated)" if work.estimated_normals else ""))
     # one BLAS thread: the fits' tiny systems cost more to hand to a thread pool than to solve
     with single_blas_thread(), pool_or_own(pool, wait=False) as run_pool:  # workers boot meanwhile
-        job = _Job(work, caller_points, run_pool, start, budget, method, seed, report, cancel, refine_literals,
-                   None if normalized else work.to_work.inverse(), warnings)
+        job = _Job(work, caller_points, run_pool, start, budget, limit, method, seed, report, cancel,
+                   refine_literals, None if normalized else work.to_work.inverse(), warnings)
         ids, labels_of = _decompose(job, single_part, part_ids)
         groups = [np.flatnonzero(ids == k) for k in np.unique(ids)]
         share = SINGLE_PART_BUDGET if single_part else max(budget - PLANNED_OVERHEAD, 0.0) / len(groups)
@@ -161,22 +176,41 @@ def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tup
         ids = np.zeros(len(work.points), dtype=int)
     else:
         hint = None if part_ids is None else np.asarray(part_ids).reshape(-1)[work.source]
-        learned = learned_hint(work.points, work.normals, job.warnings)
+        # the segmenter runs beside the geometric decomposition; its labels are only a hint, so past the
+        # deadline the parts go without them
+        thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="segmenter")
+        learning = thread.submit(learned_hint, work.points, work.normals, job.warnings)
+        thread.shutdown(wait=False)
+        # stopped by the deadline, the decomposition returns the pieces it has after its current step: it is
+        # waited for a little longer (the pieces' boxes beat one box of the whole)
+        grace = Deadline(job.deadline.at + DECOMPOSITION_GRACE * job.budget, job.cancel)
+        done, ids = within(grace, lambda: _whole_or_geometric(job, hint))
+        if not done:  # its current step overran the deadline: the object is one part
+            ids = np.zeros(len(work.points), dtype=int)
+            if not job.cancelled():
+                job.warnings.append("the decomposition had not finished by the deadline: the object is one part")
+        learned = _in_time(learning, job)
         if learned is not None:
             job.category = learned.category
-        ids = _whole_or_geometric(job, hint)
-        if learned is not None:
             for k in np.unique(ids):
                 label = learned.label_of(ids == k)
                 if label is not None:
                     labels_of[int(k)] = label
-        if not job.verified and not job.cancelled():
+        if not job.verified and not job.deadline.is_set():
             regrouped = join_label_groups(work.points, work.normals, ids, labels_of, job.pool, job.seed,
-                                          job.spacing)
+                                          job.spacing, stop=job.deadline)
             ids, labels_of = regrouped.ids, regrouped.labels_of
             job.verified.update(regrouped.verified)
     job.report("decomposition", 1.0, f"{len(np.unique(ids))} parts")
     return ids, labels_of
+
+
+def _in_time(future: Future, job: _Job):
+    """The segmenter's result once it is done, or None (with a warning) when the deadline comes first."""
+    done, result = within(job.deadline, future.result)
+    if not done and not job.cancelled():
+        job.warnings.append("the segmenter had not finished by the deadline: parts are named by shape")
+    return result
 
 
 class _Either:
@@ -198,7 +232,7 @@ def _whole_or_geometric(job: _Job, hint: np.ndarray | None) -> np.ndarray:
     stop = threading.Event()
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
         geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, hint=hint,
-                                  cancel=_Either(stop, job.cancel))
+                                  cancel=_Either(stop, job.deadline))
         try:
             ids = _around_whole(job, stop)
         except BaseException:
@@ -213,7 +247,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     work = job.work
     spacing = job.spacing
     whole = whole_revolution(work.points, work.normals, job.pool, job.seed, spacing)
-    if whole is None:
+    if whole is None or job.deadline.is_set():  # past it, the caller may have gone on without this
         return None
     stop.set()
     ids = np.zeros(len(work.points), dtype=int)
@@ -237,22 +271,33 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     labels: list[str] = []
     spacing = job.spacing
     extra = 0
+    boxed: dict[int, list[tuple[Candidate, Scored]]] | None = None
     k = -1
     while k + 1 < len(groups):
         k += 1
         index = groups[k]
         pts, nrm = job.work.points[index], job.work.normals[index]
-        late = time.perf_counter() - job.start > job.budget
-        if job.cancelled():
-            runs = _box_only(pts, job.pool, job.seed)
+        if job.deadline.is_set():
+            if boxed is None:  # every part from here on: their oriented boxes, executed side by side
+                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+            runs = boxed[k]
+            job.cut[k] = "box"
         else:
-            runs = solve(pts, nrm, pool=job.pool, budget_s=0.0 if late else share, method=job.method,
-                         seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals,
-                         warnings=job.warnings, open_ends=not split)
-            whole = job.verified.get(int(ids[index[0]]))
-            if whole is not None:
-                runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
-        if split and not job.cancelled() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
+            done, runs = within(job.deadline, functools.partial(
+                solve, pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
+                cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings, open_ends=not split,
+                deadline=job.deadline))
+            if not done:  # a proposer or a run overran the deadline: the part gets its box with the rest
+                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+                runs = boxed[k]
+                job.cut[k] = "box"
+            else:
+                whole = job.verified.get(int(ids[index[0]]))
+                if whole is not None:
+                    runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
+                if job.deadline.is_set():
+                    job.cut[k] = "cut"
+        if split and not job.deadline.is_set() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
             residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
                 extra += len(residual)
@@ -276,8 +321,6 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
                                                          job.work.source[index], candidates))
     if job.cancelled():
         job.warnings.append("cancelled: parts solved after the request kept their oriented box")
-    elif time.perf_counter() - job.start > job.budget:
-        job.warnings.append(f"out of budget ({job.budget:g} s): later parts were not refined")
     return solved, labels
 
 
@@ -312,10 +355,21 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
         parts.append(ReconstructedPart(asm.names[number - 1], labels[i], best.family, best.cd, best.iou,
                                        best.seconds, blocks.get(number, ""),
                                        np.flatnonzero(assigned == int(part_ids[i])), candidates))
+    if job.cut and not job.cancelled():
+        job.warnings.append(_deadline_warning(job, [asm.names[asm.order.index(i)] for i in range(len(labels))]))
     cd, iou = written.cd, written.iou
     job.report("assembly", 1.0, f"{len(parts)} parts, cd {cd:.2e}, iou {iou:.3f}")
     warnings = [w if n == 1 else f"{w} ({n} times)" for w, n in Counter(job.warnings).items()]
     return Reconstruction(code, parts, cd, iou, time.perf_counter() - job.start, job.category, warnings, final)
+
+
+def _deadline_warning(job: _Job, names: list[str]) -> str:
+    """What the deadline cut, naming the parts (``names``: the program's part name of each solve index)."""
+    boxed = [names[i] for i, how in sorted(job.cut.items()) if how == "box"]
+    stopped = [names[i] for i, how in sorted(job.cut.items()) if how == "cut"]
+    said = [f"the search of {', '.join(stopped)} stopped at its best executed program"] if stopped else []
+    said += [f"{', '.join(boxed)} kept their executed oriented box"] if boxed else []
+    return f"deadline of {job.limit:g} s reached: " + "; ".join(said)
 
 
 def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:
@@ -347,14 +401,24 @@ def _with_whole(runs: list[tuple[Candidate, Scored]], family: str, code: str, po
     return [(whole, scored), *runs]
 
 
-def _box_only(points: np.ndarray, pool, seed: int) -> list[tuple[Candidate, Scored]]:
-    """The executed oriented box of a part (what a cancelled reconstruction keeps for unsolved parts)."""
-    scorer = Scorer(points, pool, seed=seed)
-    box = fallback_box(points)
-    scored = scorer.run([box.code])[0]
-    if scored.mesh is None:
-        raise ReconstructionError(f"the oriented box of a part does not execute: {scored.error}")
-    return [(Candidate("box", box.code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "box"), scored)]
+def _boxes_only(groups: list[np.ndarray], job: _Job) -> list[list[tuple[Candidate, Scored]]]:
+    """The box of each group of working points (what the parts reached after the deadline keep: the smaller
+    of its principal and world-axis boxes, which needs no hull search), executed as one script per worker."""
+    scorers = [Scorer(job.work.points[g], job.pool, seed=job.seed) for g in groups]
+    named = [rename_part(box_code(fit_box(scorer.points)), "box", k) for k, scorer in enumerate(scorers)]
+    workers = len(job.pool.executors)
+    results = job.pool.map([HEADER + "\n".join(code for code, _ in named[w::workers]) for w in range(workers)])
+    out = []
+    for k, ((code, name), scorer) in enumerate(zip(named, scorers, strict=True)):
+        result = results[k % workers]
+        if not result.ok:
+            raise ReconstructionError(f"the boxes of the parts do not execute: {result.error}")
+        mesh = run_mesh({name: result.parts[name]})
+        samples, _ = sample_surface(mesh.vertices, mesh.faces, scorer.n, seed=job.seed, normals=False)
+        scored = Scored(code, scorer.cd(samples), mesh, result.seconds * workers / len(named))
+        # the voxel IoU is not measured (NaN): past the deadline it costs more than the box's run
+        out.append([(Candidate("box", code, scored.cd, float("nan"), scored.seconds, "box"), scored)])
+    return out
 
 
 def _in_caller(candidate: Candidate, to_caller) -> Candidate:

@@ -10,7 +10,7 @@ from shape_api.executor.result import Result
 
 
 class ReconstructionError(ValueError):
-    """Input that cannot be reconstructed (empty, one point, flat, non-finite...); the message names the problem."""
+    """Input that cannot be reconstructed (empty, one point, a line, non-finite...); the message names the problem."""
 
 
 @dataclass
