@@ -37,6 +37,7 @@ from inference.synthesis.codegen import PartCalls, Placement, render_script
 from inference.synthesis.parts import array, boolean, bridge_loop, fill_grid, translation
 from inference.synthesis.parts.sections import OUTLINES, SECTIONS
 from inference.synthesis.parts.translation import TRAJECTORIES
+from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER
 
 N_POINTS = 4000
@@ -61,14 +62,9 @@ class Scored:
 
 
 def _mesh(result) -> tuple[np.ndarray, np.ndarray]:
-    verts, faces, base = [], [], 0
-    for part in result.parts.values():
-        verts.append(np.asarray(part.vertices, np.float64))
-        faces.append(np.asarray(part.faces, np.int64) + base)
-        base += len(part.vertices)
-    if not verts:
-        return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
-    return np.concatenate(verts), np.concatenate(faces)
+    """The run's meshes merged in canonical order: the same surface samples the same points in any worker."""
+    v, f = merge_parts(result.parts, sorted(result.parts), canonical=True)
+    return v.astype(np.float64), f.astype(np.int64)
 
 
 def ground_truth(executor, part: PartCalls, seed: int = 0, normalise: bool = True) -> GroundTruth | None:
