@@ -65,6 +65,12 @@ class Runner(QObject):
         return self._busy
 
     @property
+    def idle(self) -> bool:
+        """No run going or waiting for the worker, and none scheduled (posted or on the debounce timer)."""
+        return (not self._busy and self._pending is None and self._scheduled is None and not self._posted
+                and not self._timer.isActive())
+
+    @property
     def executor(self) -> Any:
         """The worker's Executor (created on first use); touch it only from jobs, except to read pids."""
         return self._executor

@@ -15,6 +15,7 @@ import pytest
 
 from shape_api.executor import Executor, ExecutorPool, Part, Result, ScriptError
 from shape_api.executor.protocol import ChannelClosed, ChannelTimeout, recv, send
+from shape_api.executor.result import merge_parts
 
 pytestmark = pytest.mark.worker  # every test here runs programs in executor workers
 
@@ -129,9 +130,10 @@ def test_timeout_kills_worker_then_next_run_works(limited):
     pid = limited.worker_pid
     res = limited.run("import bpy\nx = 0\nwhile True:\n    x += 1\n")
     assert res.error.kind == "timeout" and res.error.line in (3, 4)
-    assert 1.5 < res.seconds < 10
+    assert res.error.message == "script ran longer than the time limit of 5 s"
+    assert res.seconds >= limited.timeout  # not stopped before the limit (a hang is bounded by pytest-timeout)
+    assert limited.worker_pid != pid  # the stuck worker was killed and replaced
     assert limited.run("print('again')\n").stdout == "again\n"
-    assert limited.worker_pid != pid
 
 
 @pytest.mark.parametrize("script", [
@@ -229,16 +231,49 @@ def test_run_rejects_non_string(ex):
         ex.run(b"print(1)")
 
 
-def test_pool_keeps_order_and_uses_all_workers():
-    scripts = [f"import os, time\ntime.sleep(0.4)\nprint(os.getpid())\nprint({i})\n" for i in range(6)]
+# Each script waits (bounded) until two workers have started scripts: neither worker can take them all.
+BOTH_WORKERS = textwrap.dedent("""\
+    import os, pathlib, time
+    started = pathlib.Path({folder!r})
+    (started / str(os.getpid())).touch()
+    deadline = time.monotonic() + 240
+    while len(list(started.iterdir())) < 2 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    print(os.getpid())
+    print({i})
+""")
+
+
+def test_pool_keeps_order_and_uses_all_workers(tmp_path):
+    scripts = [BOTH_WORKERS.format(folder=str(tmp_path), i=i) for i in range(6)]
     scripts[3] = "raise ValueError('third')\n"
-    with ExecutorPool(2, trusted=True, timeout=30.0) as pool:
+    with ExecutorPool(2, trusted=True, timeout=300.0) as pool:
         results = pool.map(scripts)
         pids = {e.worker_pid for e in pool.executors}
         assert not any(e.incremental for e in pool.executors)  # batch runs are independent full runs
     assert [r.stdout.split()[1] for i, r in enumerate(results) if i != 3] == ["0", "1", "2", "4", "5"]
     assert results[3].error.message == "third"
     assert {int(r.stdout.split()[0]) for r in results if r.ok} == pids and len(pids) == 2
+
+
+def test_canonical_merge_lists_a_mesh_one_way_whatever_order_it_came_in():
+    from inference.pointcloud import sample_surface
+
+    rng = np.random.default_rng(0)
+    verts = rng.random((30, 3)).astype(np.float32)
+    verts[7] = verts[3]  # two vertices at one position: either may come first
+    faces = np.array([rng.choice(30, 3, replace=False) for _ in range(40)])
+    order = rng.permutation(30)
+    relisted = np.argsort(order)[faces]  # the same triangles over the vertices listed in another order,
+    relisted = np.roll(relisted, 1, axis=1)[rng.permutation(40)]  # each started at another corner, reordered
+    lid = Part(verts[:3], [[0, 1, 2]])
+    a = merge_parts({"p": Part(verts, faces), "lid": lid}, canonical=True)
+    b = merge_parts({"p": Part(verts[order], relisted), "lid": lid}, canonical=True)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[0][a[1]], b[0][b[1]])  # same corners, same winding
+    assert np.array_equal(a[1][-1], [30, 31, 32])  # parts keep their order: the lid's triangle comes last
+    assert np.array_equal(sample_surface(*a, 500, seed=1)[0], sample_surface(*b, 500, seed=1)[0])
+    plain = merge_parts({"p": Part(verts[order], relisted)})
+    assert np.array_equal(plain[0], verts[order])  # without canonical the listing is kept
 
 
 def test_protocol_round_trip_and_refusals():

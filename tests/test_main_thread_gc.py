@@ -40,7 +40,7 @@ def test_cycles_are_collected_on_the_gui_thread_only(qapp, qtbot):
         node.me = node
         ref = weakref.ref(node)
         del node
-        qtbot.waitUntil(lambda: ref() is None, timeout=5000)  # the GUI thread's timer collected the cycle
+        qtbot.waitUntil(lambda: ref() is None, timeout=60000)  # the GUI thread's timer collected the cycle
     finally:
         gc.callbacks.remove(note)
         collector.stop()

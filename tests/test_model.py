@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import re
-import time
 from pathlib import Path
 
 import numpy as np
@@ -190,11 +189,11 @@ def test_batches_are_a_function_of_the_step(data, tok):
     assert len(set(epoch)) == len(epoch)
 
 
+@pytest.mark.timeout(300)  # only bounds a hang (the clamp below keeps generation finite)
 def test_generation_respects_max_tokens_and_never_hangs(tok, tmp_path):
     save_model_folder(tmp_path / "m", network(tok), tok)
     model = load_model(tmp_path / "m")
     points, _ = cloud(50)
-    start = time.perf_counter()
     out = model.generate(points, n=3, temperature=1.0, max_tokens=6)
     assert len(out) == 3 and all(o.startswith(HEADER) for o in out)
     widest = max(len(tok.decode([i])) for i in range(tok.vocab_size))  # characters one token can decode to
@@ -202,7 +201,6 @@ def test_generation_respects_max_tokens_and_never_hangs(tok, tmp_path):
     assert len(model.generate(points, n=4, temperature=0.0, max_tokens=3)) == 1
     long = model.generate(points, n=1, temperature=0.0, max_tokens=10 ** 6)  # clamped to the context length
     assert len(long) - len(HEADER) <= widest * model.network.lm_config().max_position_embeddings
-    assert time.perf_counter() - start < 60
     with pytest.raises(ValueError, match="points"):
         model.generate(np.zeros((5, 2)))
     with pytest.raises(ValueError, match="NaN"):

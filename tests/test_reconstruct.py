@@ -7,7 +7,6 @@ import re
 import subprocess
 import sys
 import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -258,18 +257,17 @@ def test_same_seed_same_program(pool, table):
     assert a.code == b.code
 
 
-def test_cancel_returns_a_verified_program_soon(pool, table):
+def test_cancel_returns_a_verified_program_with_the_remaining_parts_boxed(pool, table):
     _, points, normals = table
     cancel = threading.Event()
-    when = []
 
     def progress(stage, fraction, message, part=None):
         if stage == "parts" and not cancel.is_set():
-            cancel.set()
-            when.append(time.perf_counter())
+            cancel.set()  # after the first part is solved
 
     result = reconstruct(points, normals, budget_s=60.0, pool=pool, cancel=cancel, progress=progress)
-    assert time.perf_counter() - when[0] < 20  # the remaining parts only get their executed box
+    boxed = [part for part in result.parts if [c.source for c in part.candidates] == ["box"]]
+    assert len(result.parts) >= 2 and len(boxed) >= len(result.parts) - 1  # the rest only got their executed box
     assert any("cancel" in w for w in result.warnings)
     assert pool.map([result.code])[0].ok
 

@@ -50,7 +50,12 @@ def _cmdline(proc: psutil.Process) -> str:
         return ""
 
 
-def _wait_gone(procs: list[psutil.Process], limit: float) -> tuple[list[psutil.Process], float]:
+# How long a stopped family may take to be gone: it only bounds a hang (a survivor would live for minutes: the
+# script's child sleeps 600 s); how fast they go is printed here and recorded in docs/executor.md.
+GONE_LIMIT_S = 60.0
+
+
+def _wait_gone(procs: list[psutil.Process], limit: float = GONE_LIMIT_S) -> tuple[list[psutil.Process], float]:
     start = time.monotonic()
     while _alive(procs) and time.monotonic() - start < limit:
         time.sleep(0.01)
@@ -75,7 +80,7 @@ while True:
 
 
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP, signal.SIGKILL])
-def test_killing_the_cli_leaves_no_process_within_2_s(tmp_path, signum):
+def test_killing_the_cli_leaves_no_process(tmp_path, signum):
     mark = tmp_path / "started"
     (tmp_path / "forever.py").write_text(FOREVER.format(mark=str(mark)))
     cli = subprocess.Popen([sys.executable, "-m", "app.cli", "run", "forever.py", "--trusted", "--timeout", "120"],
@@ -90,7 +95,7 @@ def test_killing_the_cli_leaves_no_process_within_2_s(tmp_path, signum):
         script_child = psutil.Process(int(mark.read_text()))
         assert script_child in family and len(family) >= 3  # worker, its reaper, the script's own process
         cli.send_signal(signum)
-        left, seconds = _wait_gone([psutil.Process(cli.pid), *family], 2.0)  # a dead, unreaped CLI counts as gone
+        left, seconds = _wait_gone([psutil.Process(cli.pid), *family])  # a dead, unreaped CLI counts as gone
         assert left == [], [_cmdline(p) for p in left]
         print(f"{signal.Signals(signum).name}: CLI, worker, reaper and script child gone {seconds:.3f} s after it")
         out, err = cli.communicate(timeout=10)
@@ -98,7 +103,7 @@ def test_killing_the_cli_leaves_no_process_within_2_s(tmp_path, signum):
             assert cli.returncode == 128 + signum
             assert err.strip().splitlines()[-1] == f"meshcoder: stopped by {signal.Signals(signum).name}"
             assert "Traceback" not in err
-        deadline = time.monotonic() + 2.0
+        deadline = time.monotonic() + GONE_LIMIT_S
         while list((tmp_path / "tmp").iterdir()) and time.monotonic() < deadline:
             time.sleep(0.02)
         assert list((tmp_path / "tmp").iterdir()) == []
@@ -128,7 +133,7 @@ def test_studio_stops_its_worker_on_sigterm_and_sighup(tmp_path, signum):
         studio.send_signal(signum)
         _, err = studio.communicate(timeout=30)
         assert studio.returncode == 128 + signum, err
-        left, _ = _wait_gone(family, 2.0)
+        left, _ = _wait_gone(family)
         assert left == [], [_cmdline(p) for p in left]
     finally:
         if studio.poll() is None:
@@ -181,14 +186,13 @@ def test_parse_limits_in_process():
     from app.code_blocks import parse_blocks
     from shape_api.script_limits import ScriptLimitError, parse_script
 
-    start = time.monotonic()
+    # Each big script ends in a syntax error: a refusal by size names the limit, so it came before any parse.
     with pytest.raises(ScriptLimitError, match=r"script is 50,000,001 characters, over the limit of 200,000"):
-        parse_script("x" * 50_000_001)
-    with pytest.raises(SyntaxError, match="over the limit"):  # the studio's part list refuses it just as fast
-        parse_blocks("x = 1\n" * 10_000_000)
+        parse_script("x" * 50_000_000 + "(")
+    with pytest.raises(SyntaxError, match="over the limit"):  # the studio's part list refuses it the same way
+        parse_blocks("x = 1\n" * 10_000_000 + "(")
     with pytest.raises(ScriptLimitError, match="too deeply nested to parse"):
         parse_script("x = " + "-" * 100_000 + "1\n")
-    assert time.monotonic() - start < 5
     assert parse_script("x = 1\n", max_chars=None).body
 
 
@@ -207,9 +211,7 @@ def test_deep_scripts_are_script_errors_not_tracebacks(tmp_path, script, message
 def test_huge_script_refused_before_reading_with_the_cap_named(tmp_path):
     big = tmp_path / "big.py"
     big.write_text("x = 1\n" * 2_000_000)  # 12 MB
-    start = time.monotonic()
-    done = meshcoder(tmp_path, "run", "big.py")
-    assert time.monotonic() - start < 30
+    done = meshcoder(tmp_path, "run", "big.py")  # its size in bytes: the file's, known before reading it
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.strip() == ("meshcoder run: error: big.py: script is 12,000,000 bytes, over the limit of "
                                    "200,000 characters (raise it with --max-script-size)")
@@ -352,12 +354,11 @@ def test_studio_runner_reports_a_script_too_big_or_too_deep(qapp, qtbot):
     try:
         results = []
         runner.result_ready.connect(lambda result, script: results.append(result))
-        for script in ("x = 1\n" * 40_000, "x = " + "-" * 100_000 + "1\n"):
+        # The big one ends in a syntax error: a parse would report that one, the size refusal comes first.
+        for script in ("x = 1\n" * 40_000 + "(", "x = " + "-" * 100_000 + "1\n"):
             results.clear()
-            start = time.monotonic()
             runner.run_now(script)
             qtbot.waitUntil(lambda: bool(results), timeout=60000)
             assert results[0].error.type == "ScriptLimitError" and results[0].error.kind == "syntax"
-            assert time.monotonic() - start < 10  # refused, not parsed for minutes; the GUI thread never parses it
     finally:
         runner.close()

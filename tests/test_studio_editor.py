@@ -69,18 +69,18 @@ def test_autocompletion_offers_api_functions_and_their_keywords(editor, qtbot):
     assert bytes(editor.autoCCurrentText()) == b"scale="
     # The completion list cancels the call tip; it comes back once a keyword is chosen (or the list is dismissed).
     editor.autoCComplete()
-    qtbot.waitUntil(editor.callTipActive, timeout=2000)
+    qtbot.waitUntil(editor.callTipActive, timeout=30000)
     qtbot.keyClicks(editor, "[1, 1, 1], loc")
     assert editor.autoCActive()
     qtbot.keyClick(editor, Qt.Key.Key_Escape)
-    qtbot.waitUntil(editor.callTipActive, timeout=2000)
+    qtbot.waitUntil(editor.callTipActive, timeout=30000)
     # The tip is anchored at the call, not at the caret, so typing arguments does not push it sideways.
     call_start = editor.text().encode().rindex(b"create_primitive(")
     assert editor.tip_anchor == call_start
     qtbot.keyClicks(editor, ", sc")
     assert editor.autoCActive() and not editor.callTipActive()
     qtbot.keyClicks(editor, "qq")  # no keyword matches: the list hides itself
-    qtbot.waitUntil(lambda: editor.callTipActive() and not editor.autoCActive(), timeout=2000)
+    qtbot.waitUntil(lambda: editor.callTipActive() and not editor.autoCActive(), timeout=30000)
 
 
 def test_ctrl_space_completion_and_nothing_to_complete(editor, qtbot):

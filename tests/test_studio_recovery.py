@@ -95,7 +95,7 @@ def studio(answers):
         win.close()
 
 
-def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbot, answers, studio):
+def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbot, qapp, answers, studio):
     from app.recovery import RecoveryStore
 
     answers.reply = "yes"
@@ -105,11 +105,12 @@ def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbo
     assert str(crashed_session) in answers.asked[0][1]
     assert win.editor.text() == "# unsaved edit\n" + SCRIPT
     assert win.script_path == crashed_session and win.is_modified()
-    qtbot.wait(3 * win.runner.debounce_ms)
-    assert win.runner.runs_started == 0 and win.safe_mode and "F5" in win.status_message.text()
+    qapp.processEvents()
+    assert win.runner.idle and win.runner.runs_started == 0  # nothing ran, nothing is due
+    assert win.safe_mode and "F5" in win.status_message.text()
     win.editor.insertText(0, "# more\n")  # editing still does not run in safe mode
-    qtbot.wait(3 * win.runner.debounce_ms)
-    assert win.runner.runs_started == 0
+    qapp.processEvents()
+    assert win.runner.idle and win.runner.runs_started == 0
     with qtbot.waitSignal(win.scene_updated, timeout=60000):
         win.run_now()  # F5
     assert list(win.parts) == ["box_1"] and not win.safe_mode
@@ -129,7 +130,7 @@ def test_declining_recovery_discards_it(crashed_session, home, qtbot, answers, s
     with qtbot.waitSignal(win.scene_updated, timeout=60000):
         win.start(crashed_session)
     assert answers.asked and win.editor.text() == SCRIPT and not win.safe_mode
-    qtbot.wait(300)
+    qtbot.waitUntil(lambda: win.runner.idle, timeout=60000)
     assert win.runner.runs_started == 1  # opening the script on start runs it once
     assert RecoveryStore(home).pending_recovery() is None  # our live session owns the lock now
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import time
 
 import numpy as np
 import pytest
@@ -31,8 +32,7 @@ def test_busy_worker_coalesces_to_the_newest_script(runner, qtbot):
     runner.result_ready.connect(lambda res, script: results.append((res, script)))
     for i in range(1, 6):
         runner.run_now(BOX.format(s=i / 10))
-    qtbot.waitUntil(lambda: bool(results) and not runner.busy, timeout=60000)
-    qtbot.wait(200)
+    qtbot.waitUntil(lambda: bool(results) and runner.idle, timeout=60000)  # nothing left to run
     # The first script was already running; 2..4 were replaced in the pending slot; only 5's result shows.
     assert runner.runs_started == 2
     assert len(results) == 1 and results[0][1] == BOX.format(s=0.5)
@@ -40,27 +40,31 @@ def test_busy_worker_coalesces_to_the_newest_script(runner, qtbot):
     assert runner.results_dropped == 4
 
 
-def test_a_single_edit_runs_at_once_and_a_burst_once_more_after_its_last_edit(runner, qtbot):
+def test_a_single_edit_runs_at_once_and_a_burst_once_more_after_its_last_edit(runner, qtbot, qapp):
+    # A debounce far longer than any stall of a busy machine: the burst below stays one burst, and a run that
+    # waited for the timer could not start within one pass of the event loop.
+    runner.debounce_ms = 3000
     results = []
     runner.result_ready.connect(lambda res, script: results.append((res, script)))
     runner.schedule(BOX.format(s=0.1))
     runner.schedule(BOX.format(s=0.1))  # the same edit's second notification (delete + insert): one run
-    qtbot.waitUntil(lambda: runner.runs_started == 1, timeout=runner.debounce_ms // 2)  # no debounce wait
+    qapp.processEvents()  # one pass of the event loop, no debounce wait
+    assert runner.runs_started == 1
     for i in range(2, 5):
         runner.schedule(BOX.format(s=i / 10))
-        qtbot.wait(30)
+    last_edit = time.monotonic()
     assert runner.runs_started == 1  # the rest of the burst waits until it ends
-    qtbot.waitUntil(lambda: bool(results) and results[-1][1] == BOX.format(s=0.4), timeout=60000)
-    qtbot.wait(2 * runner.debounce_ms)
+    qtbot.waitUntil(lambda: bool(results) and results[-1][1] == BOX.format(s=0.4) and runner.idle, timeout=60000)
     assert runner.runs_started == 2 and _width(results[-1][0]) == pytest.approx(0.8, abs=1e-4)
-    qtbot.wait(runner.debounce_ms)  # quiet again: the next edit is a single one
+    # Quiet again (a coarse timer may fire a little early, so wait for the interval itself): the next is single.
+    qtbot.waitUntil(lambda: time.monotonic() - last_edit >= runner.debounce_ms / 1000, timeout=60000)
     runner.schedule(BOX.format(s=0.45))
-    qtbot.waitUntil(lambda: runner.runs_started == 3, timeout=runner.debounce_ms // 2)
-    qtbot.waitUntil(lambda: not runner.busy, timeout=60000)
+    qapp.processEvents()
+    assert runner.runs_started == 3
+    qtbot.waitUntil(lambda: runner.idle, timeout=60000)
     runner.auto = False
     runner.schedule(BOX.format(s=0.9))
-    qtbot.wait(400)
-    assert runner.runs_started == 3
+    assert runner.idle and runner.runs_started == 3  # nothing posted, no timer: it never runs
 
 
 def test_jobs_run_on_the_worker_thread_with_the_executor(runner, qtbot, tmp_path):

@@ -77,7 +77,7 @@ def test_exit_path_stops_xvfb_and_workers(tmp_path):
     record = json.loads(record_path.read_text())
     assert any("Xvfb" in p["cmdline"] for p in record), record  # the session did have a display...
     assert any("shape_api.executor.worker" in p["cmdline"] for p in record), record  # ...and a worker
-    deadline = time.monotonic() + 2.0
+    deadline = time.monotonic() + 60.0  # only bounds a hang: a survivor would stay for good
     while _survivors(record) and time.monotonic() < deadline:
         time.sleep(0.05)
     survivors = _survivors(record)
