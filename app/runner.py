@@ -49,6 +49,7 @@ class Runner(QObject):
         self._generation = 0
         self._busy = False
         self._pending: tuple[int, str] | None = None
+        self._closed = False
         self.runs_started = 0
         self.results_dropped = 0
 
@@ -137,6 +138,8 @@ class Runner(QObject):
             self.busy_changed.emit(busy)
 
     def _on_done(self, generation: int, script: str, result: Any, error: BaseException | None) -> None:
+        if self._closed:
+            return  # a run that close() cancelled before it started (no result), or one that ended meanwhile
         if self._pending is not None:
             pending, self._pending = self._pending, None
             self.results_dropped += 1  # superseded: a newer script is already waiting
@@ -157,6 +160,7 @@ class Runner(QObject):
         return self.jobs.submit(lambda _job: fn(self._ensure_executor()), callback, name=name, cancellable=False)
 
     def close(self, wait_ms: int = 30000) -> None:
+        self._closed = True
         self._timer.stop()
         self._pending = None
         self.jobs.close(wait_ms, last=self._shutdown)

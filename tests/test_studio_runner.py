@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import threading
 import time
 
 import numpy as np
@@ -65,6 +66,20 @@ def test_a_single_edit_runs_at_once_and_a_burst_once_more_after_its_last_edit(ru
     runner.auto = False
     runner.schedule(BOX.format(s=0.9))
     assert runner.idle and runner.runs_started == 3  # nothing posted, no timer: it never runs
+
+
+def test_a_run_still_queued_when_the_runner_closes_reports_nothing(runner, qapp):
+    results, failures = [], []
+    runner.result_ready.connect(lambda res, script: results.append(res))
+    runner.run_failed.connect(failures.append)
+    release = threading.Event()
+    runner.jobs.submit(lambda _job: release.wait(60), name="gate")  # holds the worker thread
+    runner.run_now(BOX.format(s=0.2))
+    queued = runner.jobs.pending[-1]
+    threading.Thread(target=lambda: (queued.cancelled.wait(60), release.set()), daemon=True).start()
+    runner.close()  # cancels the queued run (which lets the gate go), then waits for the thread
+    qapp.processEvents()  # the cancelled run's end is delivered: no result, no failure (a busy machine's race)
+    assert queued.finished and results == [] and failures == []
 
 
 def test_jobs_run_on_the_worker_thread_with_the_executor(runner, qtbot, tmp_path):
