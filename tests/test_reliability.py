@@ -131,7 +131,7 @@ def test_studio_stops_its_worker_on_sigterm_and_sighup(tmp_path, signum):
         assert workers, studio.communicate(timeout=10)
         family = psutil.Process(studio.pid).children(recursive=True)
         studio.send_signal(signum)
-        _, err = studio.communicate(timeout=30)
+        _, err = studio.communicate(timeout=180)  # only bounds a hang: at load ~22 its exit took 30-40 s
         assert studio.returncode == 128 + signum, err
         left, _ = _wait_gone(family)
         assert left == [], [_cmdline(p) for p in left]
