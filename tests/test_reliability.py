@@ -122,7 +122,7 @@ def test_studio_stops_its_worker_on_sigterm_and_sighup(tmp_path, signum):
     studio = subprocess.Popen([sys.executable, "-m", "app.main"], cwd=tmp_path, env=env,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300  # only bounds a hang: three studios starting at load ~25 took over 120 s
         workers: list[psutil.Process] = []
         while not workers and time.monotonic() < deadline and studio.poll() is None:
             time.sleep(0.1)
