@@ -72,8 +72,6 @@ def test_the_cycle_finder_finds_a_cycle():
 # where it may grow to; a file shrinking under the limit leaves the list (the test says so).
 MAX_LINES = 500
 OVERSIZE: dict[str, tuple[int, str]] = {
-    "inference/reconstruct/families/translation.py": (650, "skeleton, sections, caps and code in one proposer: "
-                                                           "being split (issue 20, engine20)"),
     "shape_api/transform/rules.py": (680, "one table of per-function transform rules, one entry per API function, with "
                                       "the round-profile sweep and revolve rewrites of the one-frame write-back"),
     "tests/test_spec_conformance.py": (1050, "one test per clause of the API specification, in its order"),
