@@ -162,7 +162,7 @@ def test_the_budget_is_a_deadline_under_cpu_load(pool):
         stop.set()
         for p in load:
             p.join(5)
-    assert [w for w in result.warnings if w.startswith(f"deadline of {DEADLINE_BUDGET:g} s reached")], \
+    assert [w for w in result.warnings if w.startswith(f"to keep the deadline of {DEADLINE_BUDGET:g} s")], \
         result.warnings
     assert elapsed <= 1.2 * DEADLINE_BUDGET + FINAL_RUN_ALLOWANCE
     assert pool.map([result.code])[0].ok

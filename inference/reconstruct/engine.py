@@ -30,6 +30,7 @@ from inference.reconstruct.geometry.closed_form import fit_box
 from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import part_label
+from inference.reconstruct.pace import Pace
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.relations import share_sizes
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
@@ -272,6 +273,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     spacing = job.spacing
     extra = 0
     boxed: dict[int, list[tuple[Candidate, Scored]]] | None = None
+    pace = Pace()
     k = -1
     while k + 1 < len(groups):
         k += 1
@@ -283,10 +285,15 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             runs = boxed[k]
             job.cut[k] = "box"
         else:
+            family = pace.family_for(job.deadline.at, len(groups) - k)
+            began = time.perf_counter()
             done, runs = within(job.deadline, functools.partial(
-                solve, pts, nrm, pool=job.pool, budget_s=share, method=job.method, seed=job.seed + k,
-                cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings, open_ends=not split,
-                deadline=job.deadline))
+                solve, pts, nrm, pool=job.pool, family=family, budget_s=share, method=job.method,
+                seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
+                open_ends=not split, deadline=job.deadline))
+            pace.record(family, time.perf_counter() - began)
+            if family is not None:
+                job.cut[k] = "primitives"
             if not done:  # a proposer or a run overran the deadline: the part gets its box with the rest
                 boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
                 runs = boxed[k]
@@ -367,9 +374,11 @@ def _deadline_warning(job: _Job, names: list[str]) -> str:
     """What the deadline cut, naming the parts (``names``: the program's part name of each solve index)."""
     boxed = [names[i] for i, how in sorted(job.cut.items()) if how == "box"]
     stopped = [names[i] for i, how in sorted(job.cut.items()) if how == "cut"]
-    said = [f"the search of {', '.join(stopped)} stopped at its best executed program"] if stopped else []
+    held = [names[i] for i, how in sorted(job.cut.items()) if how == "primitives"]
+    said = [f"the search of {', '.join(held)} was held to the closed-form primitives"] if held else []
+    said += [f"the search of {', '.join(stopped)} stopped at its best executed program"] if stopped else []
     said += [f"{', '.join(boxed)} kept their executed oriented box"] if boxed else []
-    return f"deadline of {job.limit:g} s reached: " + "; ".join(said)
+    return f"to keep the deadline of {job.limit:g} s: " + "; ".join(said)
 
 
 def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:
