@@ -28,6 +28,8 @@ BLOCK = _box_cloud([0.4, 0.35, 0.3])
     ("drawer", BLOCK, "box", "drawer"),  # a word that promises no particular shape is kept
     (None, BLOCK, "box", "block"),
     (None, ROD, "cylinder", "rod"),
+    (None, BOARD, "sphere", "disc"),  # a flat ellipsoid
+    (None, BLOCK, "sphere", "ball"),
 ])
 def test_labels_follow_the_shape(semantic, points, family, expected):
     assert part_label(semantic, family, points) == expected

@@ -50,4 +50,6 @@ def _shape_word(family: str, ext: np.ndarray) -> str:
         return "bar" if long else "plate" if thin else "block"
     if family == "cylinder":
         return "rod" if long else "disc" if thin else "cylinder"
+    if family == "sphere":  # an ellipsoid squashed flat is a disc, stretched out a rod
+        return "rod" if long else "disc" if thin else "ball"
     return FAMILY_WORDS.get(family, "rod" if long else "plate" if thin else "part")
