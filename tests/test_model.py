@@ -252,11 +252,13 @@ def test_train_and_generate_commands(data, tmp_path, capsys):
     points, normals = cloud(300)
     np.savez(tmp_path / "cloud.npz", points=points * 5 + 3, normals=normals)
     out = tmp_path / "prog.py"
+    # eight tokens make no mesh: the program is executed, found wanting and not written (exit 1)
     assert cli(["generate", str(tmp_path / "cloud.npz"), "--model", str(run), "--max-tokens", "8",
-                "-o", str(out)]) == 0
-    assert out.read_text().startswith(HEADER)
-    assert "normalised" in capsys.readouterr().err
-    assert cli(["generate", str(tmp_path / "cloud.npz"), "--model", str(run), "-n", "2", "--max-tokens", "8"]) == 0
+                "-o", str(out)]) == 1
+    assert not out.exists()
+    err = capsys.readouterr().err
+    assert "normalised" in err and "not execute to a mesh" in err and "nothing was written" in err
+    assert cli(["generate", str(tmp_path / "cloud.npz"), "--model", str(run), "-n", "2", "--max-tokens", "8"]) == 1
     assert "best of 2" in capsys.readouterr().err
     assert cli(["generate", str(tmp_path / "cloud.npz"), "--model", "no-such-model"]) == 2
 

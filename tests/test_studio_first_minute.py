@@ -38,11 +38,8 @@ def test_splash_draws_the_points_up_as_suggested(qtbot, tmp_path):
 
 @pytest.fixture
 def window(qapp, tmp_path, monkeypatch):
-    from app.reconstruct_panel import engine
     from app.window import StudioWindow
 
-    if engine() is None:
-        pytest.skip("the reconstruction engine is not installed")
     monkeypatch.setenv("MESHCODER_STUDIO_HOME", str(tmp_path / "home"))
     dialogs.handler = lambda kind, title, text, buttons: "discard" if "discard" in buttons else buttons[-1]
     win = StudioWindow()

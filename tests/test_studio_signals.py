@@ -56,10 +56,7 @@ def home(tmp_path, monkeypatch):
 def test_sigterm_after_reconstruction_keeps_program_and_input_and_exits_143(home, tmp_path, qtbot):
     from PySide6.QtCore import QSettings
 
-    from app.reconstruct_panel import engine
 
-    if engine() is None:
-        pytest.skip("the reconstruction engine is not installed")
     settings = QSettings(str(home / "studio.ini"), QSettings.Format.IniFormat)
     settings.setValue("reconstruct/budget_s", 2.0)  # a small budget: the test is about the exit, not the fit
     settings.setValue("reconstruct/method", "fit")

@@ -93,8 +93,8 @@ def handle(args: argparse.Namespace) -> int:
         print(f"best of {len(codes)}: candidate {best + 1}, CD {scores[best].cd:.5f} ({ok} executed)",
               file=sys.stderr)
     if not scores[best].ok:
-        which = "the generated program" if len(codes) == 1 else f"none of the {len(codes)} generated programs"
-        raise ScriptFailed(f"{args.input}: {which} runs ({scores[best].error}); nothing was written")
+        which = "the generated program does" if len(codes) == 1 else f"none of the {len(codes)} generated programs does"
+        raise ScriptFailed(f"{args.input}: {which} not execute to a mesh ({scores[best].error}); nothing was written")
     code = codes[best]
     if out is None:
         sys.stdout.write(code)
