@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 import pytest
+from PySide6.QtCore import QCoreApplication
 
 from app.demo import DEMO_POINTS, DEMO_SCRIPT
 from app.main import parse_args
@@ -68,7 +69,7 @@ def test_a_single_edit_runs_at_once_and_a_burst_once_more_after_its_last_edit(ru
     assert runner.idle and runner.runs_started == 3  # nothing posted, no timer: it never runs
 
 
-def test_a_run_still_queued_when_the_runner_closes_reports_nothing(runner, qtbot):
+def test_a_run_still_queued_when_the_runner_closes_reports_nothing(runner, qapp):
     results, failures = [], []
     runner.result_ready.connect(lambda res, script: results.append(res))
     runner.run_failed.connect(failures.append)
@@ -78,9 +79,11 @@ def test_a_run_still_queued_when_the_runner_closes_reports_nothing(runner, qtbot
     queued = runner.jobs.pending[-1]
     threading.Thread(target=lambda: (queued.cancelled.wait(60), release.set()), daemon=True).start()
     runner.close()  # cancels the queued run (which lets the gate go), then waits for the thread
-    # the cancelled run's end is delivered (a queued signal: on a busy machine after a few event-loop passes)
-    qtbot.waitUntil(lambda: queued.finished, timeout=30000)
-    assert results == [] and failures == []  # no result, no failure
+    # close() has waited for the worker thread, so whatever it emitted is posted by now: deliver all of it.
+    # (Cancelled before the thread took it, the run never starts; cancelled after, its end is delivered.)
+    QCoreApplication.sendPostedEvents()
+    qapp.processEvents()
+    assert queued.cancelled.is_set() and results == [] and failures == []  # no result, no failure
 
 
 def test_jobs_run_on_the_worker_thread_with_the_executor(runner, qtbot, tmp_path):
