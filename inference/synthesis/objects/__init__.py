@@ -13,6 +13,9 @@ from inference.synthesis.objects import (
     dining_table,
     door,
     floor_lamp,
+    hardware,
+    lite_door,
+    louver_door,
     mug,
     office_chair,
     sofa,
@@ -21,5 +24,6 @@ from inference.synthesis.objects import (
 )
 
 _MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, floor_lamp, bookcase, cabinet,
-            bottle, mug, bowl, vase, door, window, bed)
+            bottle, mug, bowl, vase, door, window, bed,
+            hardware, lite_door, louver_door)
 CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}

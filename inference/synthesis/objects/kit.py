@@ -16,9 +16,10 @@ Y = np.array([0.0, 1.0, 0.0])
 
 
 def box(label: str, centre: Sequence[float], size: Sequence[float], bevel: float = 0.0,
-        apply: bool = False) -> PartCalls:
-    """An axis-aligned box of full extents ``size``; ``bevel`` is a fraction of the unit cube (local units)."""
-    calls = [primitive_call("cube", centre, np.asarray(size, dtype=float) / 2, IDENTITY_Q, apply=apply)]
+        apply: bool = False, rotation: Sequence[float] = IDENTITY_Q) -> PartCalls:
+    """A box of full extents ``size`` (axis-aligned unless turned by the quaternion ``rotation``); ``bevel`` is
+    a fraction of the unit cube (local units)."""
+    calls = [primitive_call("cube", centre, np.asarray(size, dtype=float) / 2, rotation, apply=apply)]
     if bevel > 0:
         calls.append(call("bevel", name=N(), width=round(float(bevel), 3), segments=4))
     return PartCalls(label, calls)
@@ -69,13 +70,15 @@ def arc_rod(label: str, p1: Sequence[float], p2: Sequence[float], p3: Sequence[f
 
 
 def revolve(label: str, base: Sequence[float], outline: np.ndarray, handles: Sequence[int],
-            thickness: float) -> PartCalls:
-    """A surface of revolution about the vertical through ``base``: outline X = radius, Y = height above it."""
+            thickness: float, axis: Sequence[float] = Y) -> PartCalls:
+    """A surface of revolution about ``axis`` (default the vertical) through ``base``: outline X = radius,
+    Y = distance along the axis."""
     helper = N("curve")
+    q = upright() if np.allclose(np.asarray(axis) / np.linalg.norm(axis), Y) else align([0, 0, 1], axis)
     return PartCalls(label, [call("create_curve", name=helper, control_points=L(np.asarray(outline, dtype=float)),
                              handle_type=[int(h) for h in handles]),
                         call("bezier_rotation", name=N(), profile_name=helper, location=P(base),
-                             rotation=upright().tolist(), thickness=L(thickness))])
+                             rotation=q.tolist(), thickness=L(thickness))])
 
 
 def ring(label: str, centre: Sequence[float], radius: float, tube: float, axis: Sequence[float] = Y) -> PartCalls:
@@ -111,6 +114,16 @@ def array_line(part: PartCalls, count: int, offset: Sequence[float]) -> PartCall
     """``part`` (whose last object is the element, baked) repeated ``count`` times by a world ``offset``."""
     part.calls.append(call("array_1d", name=N(), fit_type="FIXED_COUNT", count=int(count),
                            constant_offset=L(np.asarray(offset, dtype=float))))
+    return part
+
+
+def array_grid(part: PartCalls, counts: Sequence[int], offsets: Sequence[Sequence[float]]) -> PartCalls:
+    """``part`` (whose last object is the element, baked) repeated on a ``counts[0]`` x ``counts[1]`` grid by
+    two world offsets (button pads, vent slots, muntin grids)."""
+    part.calls.append(call("array_2d", name=N(), fit_type_1="FIXED_COUNT", fit_type_2="FIXED_COUNT",
+                           count_1=int(counts[0]), count_2=int(counts[1]),
+                           constant_offset_1=L(np.asarray(offsets[0], dtype=float)),
+                           constant_offset_2=L(np.asarray(offsets[1], dtype=float))))
     return part
 
 
