@@ -3,6 +3,7 @@
 from inference.synthesis.objects import (
     armchair,
     bed,
+    beverage_fridge,
     bookcase,
     bottle,
     bowl,
@@ -11,11 +12,13 @@ from inference.synthesis.objects import (
     desk,
     desk_lamp,
     dining_table,
+    dishwasher,
     door,
     floor_lamp,
     hardware,
     lite_door,
     louver_door,
+    microwave,
     mug,
     office_chair,
     sofa,
@@ -25,5 +28,6 @@ from inference.synthesis.objects import (
 
 _MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, floor_lamp, bookcase, cabinet,
             bottle, mug, bowl, vase, door, window, bed,
-            hardware, lite_door, louver_door)
+            hardware, lite_door, louver_door, beverage_fridge,
+            dishwasher, microwave)
 CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}
