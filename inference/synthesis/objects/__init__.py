@@ -8,6 +8,8 @@ from inference.synthesis.objects import (
     bottle,
     bowl,
     cabinet,
+    ceiling_classic_lamp,
+    ceiling_light,
     chair,
     desk,
     desk_lamp,
@@ -22,6 +24,7 @@ from inference.synthesis.objects import (
     mug,
     office_chair,
     sofa,
+    tv,
     vase,
     window,
 )
@@ -29,5 +32,6 @@ from inference.synthesis.objects import (
 _MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, floor_lamp, bookcase, cabinet,
             bottle, mug, bowl, vase, door, window, bed,
             hardware, lite_door, louver_door, beverage_fridge,
-            dishwasher, microwave)
+            dishwasher, microwave, tv, ceiling_light,
+            ceiling_classic_lamp)
 CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}

@@ -127,6 +127,13 @@ def array_grid(part: PartCalls, counts: Sequence[int], offsets: Sequence[Sequenc
     return part
 
 
+def array_radial(part: PartCalls, count: int, origin: Sequence[float]) -> PartCalls:
+    """``part`` repeated ``count`` times in equal turns about the vertical through ``origin`` (arms, spokes)."""
+    part.calls.append(call("array_rotate", name=N(), count=int(count), rotation_angle=round(2.0 / count, 4),
+                           rotation_origin=P(np.asarray(origin, dtype=float)), rotation_axis=[-0.5, 0.0, 0.0]))
+    return part
+
+
 def cut(part: PartCalls, cutter: PartCalls, operation: str = "DIFFERENCE") -> PartCalls:
     """``part`` combined with ``cutter``'s object (renamed to a helper) by a boolean ``operation``."""
     helper = N(f"{cutter.label}")
