@@ -87,7 +87,8 @@ def panel(rng: np.random.Generator, o: Opening, t: float) -> list[PartCalls]:
 
 def fittings(rng: np.random.Generator, x: float, w: float, h: float, t: float, hinge_side: float,
              kinds: Sequence[str] = ("lever", "knob")) -> list[PartCalls]:
-    """A handle near the free edge of a leaf (``hinge_side`` -1: hinges on its left) and 2-3 hinges."""
+    """A handle of one of ``kinds`` (lever, knob, pull) near the free edge of a leaf (``hinge_side`` -1: hinges on
+    its left) and 2-3 hinges."""
     kind = kinds[rng.integers(len(kinds))]
     free = x - hinge_side * (w / 2 - min(0.065, w * 0.2))
     at = [free, GAP + rng.uniform(0.9, 1.05) * min(1.0, h / 2.0), t / 2]

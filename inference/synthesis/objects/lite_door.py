@@ -76,7 +76,7 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
         w = rng.uniform(0.75, 0.95)
         leaf_style = style if style != "sidelites" else ("full lite", "french", "half lite")[rng.integers(3)]
         parts += _glazed_leaf(rng, 0.0, w - 0.004, h, t, leaf_style)
-        parts += door_leaf.fittings(rng, 0.0, w, h, t, hinge_side=-1)
+        parts += door_leaf.fittings(rng, 0.0, w, h, t, hinge_side=-1, kinds=("lever", "knob", "pull"))
         opening_w, centre = w, 0.0
         if style == "sidelites":
             sw = rng.uniform(0.25, 0.4)
