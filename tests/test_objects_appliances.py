@@ -1,7 +1,7 @@
 """The appliance and architecture categories of the paper's Table 2 (BeverageFridge, Dishwasher, Microwave, TV,
 LiteDoor, LouverDoor, Hardware, CeilingLight, CeilingClassicLamp): each draws, executes and samples at several
-seeds with its semantic labels in the code, its points' part ids point at the parts they lie on, and its draws
-differ in structure (which parts exist), not only in size."""
+seeds with its semantic labels in the code, in the order its own code gives, its points' part ids point at the
+parts they lie on, and its draws differ in structure (which parts exist), not only in size."""
 
 from __future__ import annotations
 
@@ -12,11 +12,12 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from inference.pointcloud import sample_surface_faces
+from inference.part_order import part_order
+from inference.pointcloud import sample_surface, sample_surface_faces
 from inference.synthesis import meshes
 from inference.synthesis.codegen import HEADER
 from inference.synthesis.objects import CATEGORIES
-from inference.synthesis.pipeline import SynthesisError, draft, executor_runner, synthesize
+from inference.synthesis.pipeline import ORDER_POINTS, SynthesisError, draft, executor_runner, synthesize
 from shape_api.executor.result import merge_parts
 
 PAPER_NAMES = {"beverage_fridge": "BeverageFridge", "dishwasher": "Dishwasher", "microwave": "Microwave", "tv": "TV",
@@ -88,6 +89,9 @@ def test_category_executes_and_samples_with_its_labels(category, samples, execut
         assert ids.shape == (len(sample.points),) and ids.min() >= 0 and ids.max() < len(sample.part_names)
         res = executor.run(code)
         assert res.ok, res.error
+        clouds = [sample_surface(res.parts[n].vertices, res.parts[n].faces, ORDER_POINTS, seed=sample.seed,
+                                 normals=False)[0] for n in sample.part_names]
+        assert part_order(clouds) == list(range(len(clouds))), f"seed {seed}: the code does not give its order"
         verts, faces = merge_parts(res.parts, sample.part_names, canonical=True)
         dense, _, tri = sample_surface_faces(verts, faces, 60000, seed=1)
         dense_ids = meshes.face_parts(res.parts, sample.part_names)[tri]

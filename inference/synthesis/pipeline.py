@@ -99,28 +99,26 @@ def _place_object(lo: np.ndarray, hi: np.ndarray) -> Placement:
     return Placement(s, tuple(float(v) for v in -s * (lo + hi) / 2))
 
 
-def _ordered(d: _Draft, result, sim: Placement) -> list[PartCalls]:
-    """The parts renumbered in the paper's order, measured on their normalised meshes."""
+def _ordered(d: _Draft, parts: dict) -> dict:
+    """Objects: the parts renumbered in the paper's order and the code rendered again, the order measured on the
+    meshes the normalised code built (the rounding of its numbers can flip near ties, so measuring the drawn
+    meshes would store an order the code does not reproduce); returns those meshes under their new names."""
     from inference.pointcloud import sample_surface
 
-    clouds = []
-    for i, part in enumerate(d.parts, 1):
-        mesh = result.parts[part.name(i)]
-        verts = np.asarray(mesh.vertices, dtype=np.float64) * sim.scale + np.asarray(sim.offset)
-        pts, _ = sample_surface(verts, mesh.faces, ORDER_POINTS, seed=d.seed, normals=False)
-        clouds.append(pts)
-    return [d.parts[i] for i in part_order(clouds)]
+    clouds = [sample_surface(parts[p.name(i)].vertices, parts[p.name(i)].faces, ORDER_POINTS, seed=d.seed,
+                             normals=False)[0] for i, p in enumerate(d.parts, 1)]
+    order = part_order(clouds)
+    renamed = {d.parts[k].name(j): parts[d.parts[k].name(k + 1)] for j, k in enumerate(order, 1)}
+    d.parts = [d.parts[k] for k in order]
+    d.code = render_script(d.parts, d.sim, d.object_name)
+    return renamed
 
 
 def _normalise(d: _Draft, result) -> None:
     names = part_names(d.parts)
     verts, _ = merge_parts(result.parts, names, canonical=True)
     lo, hi = meshes.bbox(verts)
-    if d.kind == "part":
-        d.sim = _place_part(d, lo, hi)
-    else:
-        d.sim = _place_object(lo, hi)
-        d.parts = _ordered(d, result, d.sim)
+    d.sim = _place_part(d, lo, hi) if d.kind == "part" else _place_object(lo, hi)
     d.code = render_script(d.parts, d.sim, d.object_name)
 
 
@@ -160,16 +158,16 @@ def synthesize(kind: str, jobs: Sequence[tuple[str, int]], runner: RunScripts, n
                 reasons[i] = why
         final = runner([d.code for d in placed.values()]) if placed else []
         for (i, d), res in zip(placed.items(), final, strict=True):
-            names = part_names(d.parts)
-            why = _failure(res) or meshes.problem(res.parts, names)
+            why = _failure(res) or meshes.problem(res.parts, part_names(d.parts))
             if why is None:
-                verts, faces = merge_parts(res.parts, names, canonical=True)
+                built = _ordered(d, res.parts) if kind == "object" else res.parts
+                names = part_names(d.parts)
+                verts, faces = merge_parts(built, names, canonical=True)
                 why = _bounds_problem(d, verts)
             if why is None:
                 pts, nrm, tri = sample_surface_faces(verts, faces, n_points, seed=d.seed)
                 out[i] = Sample(kind, d.name, d.seed, d.code, names, np.asarray(pts, np.float32),
-                                np.asarray(nrm, np.float32), meshes.face_parts(res.parts, names)[tri], verts,
-                                faces)
+                                np.asarray(nrm, np.float32), meshes.face_parts(built, names)[tri], verts, faces)
                 del attempts[i]
             else:
                 reasons[i] = why
