@@ -96,12 +96,12 @@ def hinge(rng: np.random.Generator, at: Sequence[float], height: float, angle: f
     leaf_w, t = height * rng.uniform(0.3, 0.5), height * rng.uniform(0.03, 0.05)
     knuckle_r = t * rng.uniform(1.4, 2.0)
     axis = at + Z * knuckle_r
-    turn = axis_angle([0.0, 1.0, 0.0], np.pi - angle)
     out_dir = np.array([np.cos(np.pi - angle), 0.0, np.sin(np.pi - angle)])  # leaf two's direction from the axis
-    normal2 = np.cross([0.0, 1.0, 0.0], out_dir) * -1
+    normal2 = -np.cross([0.0, 1.0, 0.0], out_dir)  # its face normal (+z when flat)
+    turn = axis_angle([0.0, 1.0, 0.0], angle - np.pi)  # local x onto out_dir
+    centre2 = axis + out_dir * (leaf_w / 2 + knuckle_r * 0.5) - normal2 * (knuckle_r - t / 2)
     parts = [kit.box("leaf", axis + [-leaf_w / 2 - knuckle_r * 0.5, 0.0, -knuckle_r + t / 2], [leaf_w, height, t]),
-             kit.box("leaf", axis + out_dir * (leaf_w / 2 + knuckle_r * 0.5) - Z * (knuckle_r - t / 2),
-                     [leaf_w, height, t], rotation=turn)]
+             kit.box("leaf", centre2, [leaf_w, height, t], rotation=turn)]
     n = int(rng.choice([3, 5]))
     pitch = height / n
     knuckle = kit.cylinder("knuckle", axis - [0.0, height / 2 - pitch / 2, 0.0], knuckle_r, pitch * 0.96, apply=True)
@@ -115,8 +115,7 @@ def hinge(rng: np.random.Generator, at: Sequence[float], height: float, angle: f
         rows = int(rng.integers(2, 4))
         gap = height * 0.7 / (rows - 1)
         for centre, normal in ((axis + [-leaf_w / 2 - knuckle_r * 0.5, 0.0, -knuckle_r + t], Z),
-                               (axis + out_dir * (leaf_w / 2 + knuckle_r * 0.5) - Z * (knuckle_r - t / 2)
-                                + normal2 * t / 2, normal2)):
+                               (centre2 + normal2 * t / 2, normal2)):
             screw = kit.cylinder("screw", centre - [0.0, height * 0.35, 0.0] + normal * t * 0.3, t * 1.6, t * 0.6,
                                  axis=normal, apply=True)
             parts.append(kit.array_line(screw, rows, [0.0, gap, 0.0]))
@@ -192,7 +191,8 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
         parts.append(kit.ring("ring", [0.0, boss_y - r, 0.016], r, tube, axis=Z))
     elif style == "butt hinge":
         h = rng.uniform(0.07, 0.12)
-        parts += hinge(rng, [0.0, h / 2 + 0.01, 0.0], h, angle=rng.choice([np.pi, rng.uniform(0.4, 0.9) * np.pi]))
+        parts += hinge(rng, [0.0, h / 2 + 0.01, 0.0], h, angle=rng.choice([np.pi, rng.uniform(0.4, 0.9) * np.pi]),
+                       screws=rng.random() < 0.7)
     else:
         w, h = rng.uniform(0.1, 0.2), rng.uniform(0.03, 0.05)
         plate, t = _backplate(rng, w, h)

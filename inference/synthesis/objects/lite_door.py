@@ -83,7 +83,7 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
             sides = (-1, 1) if rng.random() < 0.6 else (1,)
             for s in sides:
                 x = s * (w / 2 + 0.05 + sw / 2)
-                parts.append(kit.box("mullion", [s * (w / 2 + 0.025), GAP + h / 2, 0.0], [0.05, h + GAP, depth]))
+                parts.append(kit.box("mullion", [s * (w / 2 + 0.025), (h + GAP) / 2, 0.0], [0.05, h + GAP, depth]))
                 stile_parts, openings = door_leaf.leaf(rng, x, sw, h, t, door_leaf.rails_for(rng, h, lock=False),
                                                        stile=0.06)
                 parts += stile_parts + lite(rng, openings[0], t, (1, int(rng.integers(1, 6))))
