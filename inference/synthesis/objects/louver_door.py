@@ -1,6 +1,6 @@
 """Louvered doors: stile-and-rail leaves whose openings hold arrays of tilted slats (4-20 per opening): full louver,
 two louver sections, louvers over a panel, closet pairs, bifolds (two or four leaves on a track) and plantation
-shutters with a tilt rod; with or without a frame, a knob, lever or pull and hinges."""
+shutters with a tilt rod; with or without a frame; levers or knobs and hinges, or knobs and pivots on a bifold."""
 
 from __future__ import annotations
 
