@@ -17,11 +17,14 @@ def register(subparsers) -> None:
         description="Synthesise datasets of shape programs with their point clouds (sharded Parquet + index.json), "
                     "write a statistics report, or draw sample galleries.")
     sub = parser.add_subparsers(title="dataset commands", metavar="WHAT", required=True)
-    for what, option, helptext in (("parts", "--family", "part programs of one family (or all)"),
-                                   ("objects", "--category", "indoor objects of one category (or all)")):
+    for what, option, helptext, choice in (
+            ("parts", "--family", "part programs of one family (or all)", "a family, or 'all'"),
+            ("objects", "--category", "indoor objects of one category (or all)",
+             "a category key or paper name in any case (dining_table, TableDining), 'all' (every category) or "
+             "'paper' (the paper's 41)")):
         p = sub.add_parser(what, help=helptext, description=f"Write N {helptext} per name into DIR. Resumable: "
                            "samples already in DIR are skipped. Splits are 70/15/15 by seed.")
-        p.add_argument(option, dest="name", required=True, metavar="NAME", help="a name, or 'all'")
+        p.add_argument(option, dest="name", required=True, metavar="NAME", help=choice)
         p.add_argument("-n", type=positive_int, required=True, metavar="N", help="samples per family/category")
         p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="dataset folder")
         p.add_argument("--workers", type=positive_int, default=1, metavar="K", help="Blender workers (default 1)")

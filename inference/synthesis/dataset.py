@@ -70,9 +70,17 @@ class Shard:
 
 
 def resolve_names(kind: str, name: str) -> list[str]:
-    """``[name]``, or every family / category for 'all'; DatasetError naming the choices otherwise."""
+    """``[name]``, or every family / category for 'all'; DatasetError naming the choices otherwise. Objects
+    also take a paper name in any case, or 'paper' (see :func:`inference.synthesis.objects.select`)."""
     if kind not in KINDS:
         raise DatasetError(f"dataset: kind must be one of {KINDS}, got {kind!r}")
+    if kind == "object":
+        from inference.synthesis.objects import select
+
+        try:
+            return select(name)
+        except ValueError as exc:
+            raise DatasetError(f"dataset: {exc}") from None
     table = generators(kind)
     if name == "all":
         return list(table)

@@ -1,4 +1,8 @@
-"""Procedural indoor-object generators, one module per category: ``generate(rng) -> (object name, parts)``."""
+"""Procedural indoor-object generators, one module per category: ``generate(rng) -> (object name, parts)``.
+
+Each module has a ``NAME`` (lower-case words; its key is the name with ``_`` for spaces, as stored in datasets)
+and a ``PAPER_NAME``: the MeshCoder paper's category name (its Table 2), or None for our extras.
+"""
 
 from inference.synthesis.objects import (
     armchair,
@@ -8,18 +12,56 @@ from inference.synthesis.objects import (
     bowl,
     cabinet,
     chair,
+    chopsticks,
     desk,
     desk_lamp,
     dining_table,
     door,
     floor_lamp,
+    fork,
+    jar,
+    lamp,
+    lid,
     mug,
     office_chair,
+    plate,
     sofa,
+    spoon,
     vase,
     window,
+    wineglass,
 )
 
 _MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, floor_lamp, bookcase, cabinet,
-            bottle, mug, bowl, vase, door, window, bed)
+            bottle, mug, bowl, vase, door, window, bed,
+            chopsticks, fork, spoon, jar, lid, plate, wineglass, lamp)
 CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}
+PAPER_NAMES = {m.NAME.replace(" ", "_"): m.PAPER_NAME for m in _MODULES}  # key -> paper name (None: an extra)
+PAPER_CATEGORIES = tuple(key for key, paper in PAPER_NAMES.items() if paper)  # the keys of the paper's categories
+SELECTIONS = {"all": tuple(CATEGORIES), "paper": PAPER_CATEGORIES}
+
+
+def _spellings() -> dict[str, str]:
+    """Every accepted spelling, lower-cased: the key, its words, the paper name."""
+    out = {}
+    for key, paper in PAPER_NAMES.items():
+        out[key] = out[key.replace("_", " ")] = key
+        if paper:
+            out[paper.lower()] = key
+    return out
+
+
+def category_key(name: str) -> str:
+    """The key of a category given its key or paper name, any case (``TableDining``, ``dining_table``)."""
+    key = _spellings().get(str(name).strip().lower())
+    if key is None:
+        choices = ", ".join(f"{k} ({p})" if p else k for k, p in PAPER_NAMES.items())
+        raise ValueError(f"unknown object category {name!r}; choose a key or paper name from: {choices}; "
+                         f"or 'all' (every category) or 'paper' (the paper's {len(PAPER_CATEGORIES)})")
+    return key
+
+
+def select(name: str) -> list[str]:
+    """The category keys that ``name`` selects: 'all', 'paper', or one category by key or paper name."""
+    group = SELECTIONS.get(str(name).strip().lower())
+    return list(group) if group is not None else [category_key(name)]

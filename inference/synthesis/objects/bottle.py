@@ -10,6 +10,7 @@ from inference.synthesis.objects import kit
 from inference.synthesis.objects.vessels import profile
 
 NAME = "bottle"
+PAPER_NAME = "Bottle"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

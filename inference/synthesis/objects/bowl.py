@@ -9,6 +9,7 @@ from inference.synthesis.objects import kit
 from inference.synthesis.objects.vessels import profile
 
 NAME = "bowl"
+PAPER_NAME = "Bowl"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "cabinet"
+PAPER_NAME = None
 
 
 def handle(rng: np.random.Generator, style: str, centre: np.ndarray, vertical: bool) -> PartCalls:

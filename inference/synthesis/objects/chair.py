@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "chair"
+PAPER_NAME = "Chair"
 
 
 def legs(rng: np.random.Generator, w: float, d: float, h: float, style: str) -> list[PartCalls]:

@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "desk"
+PAPER_NAME = "SimpleDesk"
 
 
 def pedestal(rng: np.random.Generator, x: float, pw: float, d: float, h: float) -> list[PartCalls]:

@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "desk lamp"
+PAPER_NAME = "DeskLamp"
 
 
 def shade_outline(rng: np.random.Generator, kind: str, r: float, h: float) -> tuple[np.ndarray, list[int]]:

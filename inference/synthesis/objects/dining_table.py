@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "dining table"
+PAPER_NAME = "TableDining"
 
 
 def top(rng: np.random.Generator, w: float, d: float, h: float, t: float, shape: str) -> PartCalls:

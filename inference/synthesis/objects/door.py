@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "door"
+PAPER_NAME = "PanelDoor"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

@@ -9,6 +9,7 @@ from inference.synthesis.objects import kit
 from inference.synthesis.objects.desk_lamp import shade_outline
 
 NAME = "floor lamp"
+PAPER_NAME = "FloorLamp"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

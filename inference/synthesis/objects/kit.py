@@ -124,3 +124,10 @@ def cut(part: PartCalls, cutter: PartCalls, operation: str = "DIFFERENCE") -> Pa
 
 def _rename(c, helper: N):
     return type(c)(c.func, {k: (helper if isinstance(v, N) and v.base is None else v) for k, v in c.args.items()})
+
+
+def lying(location: Sequence[float], scale: float) -> dict:
+    """Placement arguments of a cutlery sheet (``create_spoon`` / ``create_fork``: length along local X, height
+    along local Z) lying flat, length along X and height up Y, its bounding box centred on ``location``."""
+    return dict(location=P(location), rotation=[round(float(v), 4) for v in align([0, 0, 1], Y)],
+                scale=L([scale] * 3))

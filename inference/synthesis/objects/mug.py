@@ -10,6 +10,7 @@ from inference.synthesis.objects import kit
 from inference.synthesis.objects.vessels import cup, profile
 
 NAME = "mug"
+PAPER_NAME = "Cup"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

@@ -9,6 +9,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 NAME = "office chair"
+PAPER_NAME = "OfficeChair"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

@@ -9,6 +9,7 @@ from inference.synthesis.objects import kit
 from inference.synthesis.objects.vessels import profile
 
 NAME = "vase"
+PAPER_NAME = "Vase"
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:

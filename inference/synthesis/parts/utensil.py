@@ -1,5 +1,6 @@
 """Spoon and fork parts: a handle-then-head anchor profile lofted into a sheet (dented into a bowl, or slotted
-into tines), then placed by a uniform scale, a random orientation and a location."""
+into tines), then placed by a uniform scale, a random orientation and a location (or by a given placement:
+the tableware objects lay them flat)."""
 
 from __future__ import annotations
 
@@ -27,16 +28,19 @@ def _placement(rng: np.random.Generator) -> dict:
     return dict(location=P([0.0, 0.0, 0.0]), rotation=orientation(rng).tolist(), scale=L([1.0, 1.0, 1.0]))
 
 
-def spoon(rng: np.random.Generator) -> PartCalls:
+def spoon(rng: np.random.Generator, placement: dict | None = None) -> PartCalls:
+    """A spoon sheet; ``placement`` (``location``, ``rotation``, ``scale`` arguments) replaces the random one."""
     xs, ys, zs = _anchors(rng, rng.uniform(0.05, 0.1), rng.uniform(0.25, 0.4))
     return PartCalls("spoon", [call("create_spoon", name=N(), z_depth=round(float(rng.uniform(0.01, 0.04)), 4),
                                thickness=round(float(rng.uniform(0.004, 0.01)), 4), x_anchors=xs, y_anchors=ys,
-                               z_anchors=zs, **_placement(rng))])
+                               z_anchors=zs, **(_placement(rng) if placement is None else placement))])
 
 
-def fork(rng: np.random.Generator) -> PartCalls:
+def fork(rng: np.random.Generator, placement: dict | None = None) -> PartCalls:
+    """A fork sheet with 3-5 tines; ``placement`` as for :func:`spoon`."""
     xs, ys, zs = _anchors(rng, rng.uniform(0.04, 0.08), rng.uniform(0.25, 0.35))
     x_tip = round(xs[3] + (xs[4] - xs[3]) * rng.uniform(0.3, 1.0), 4)
     return PartCalls("fork", [call("create_fork", name=N(), x_tip=x_tip,
                               thickness=round(float(rng.uniform(0.004, 0.01)), 4), n_cuts=int(rng.integers(2, 5)),
-                              x_anchors=xs, y_anchors=ys, z_anchors=zs, **_placement(rng))])
+                              x_anchors=xs, y_anchors=ys, z_anchors=zs,
+                              **(_placement(rng) if placement is None else placement))])
