@@ -46,6 +46,9 @@ def register(subparsers) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR")
     p.add_argument("-n", type=positive_int, default=8, metavar="N", help="samples per grid (default 8)")
     p.add_argument("--seed", type=int, default=0, metavar="S")
+    p.add_argument("--category", default=None, metavar="NAME",
+                   help="only these object categories: a key or paper name, 'all' or 'paper' (default: every "
+                        "family and category)")
     p.set_defaults(handler=handle_gallery, command="dataset gallery")
 
 
@@ -111,10 +114,15 @@ def handle_stats(args: argparse.Namespace) -> int:
 
 
 def handle_gallery(args: argparse.Namespace) -> int:
+    from inference.synthesis import dataset
     from inference.synthesis.gallery import write_galleries
     from shape_api.executor import Executor
 
+    try:
+        categories = None if args.category is None else dataset.resolve_names("object", args.category)
+    except dataset.DatasetError as exc:
+        raise InputError(str(exc)) from None
     with Executor(incremental=False) as executor:
-        paths = write_galleries(args.output, executor, args.n, args.seed)
+        paths = write_galleries(args.output, executor, args.n, args.seed, categories)
     print(f"wrote {len(paths)} galleries to {args.output}")
     return 0

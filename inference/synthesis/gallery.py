@@ -78,14 +78,18 @@ def sample_gallery(samples: Sequence, path: str | Path, title: str = "", columns
     return render_grid(meshes, path, title, columns)
 
 
-def write_galleries(out: str | Path, executor, n: int = 8, seed: int = 0) -> list[Path]:
-    """One grid per part family (``parts_<family>.png``) and per object category (``objects_<category>.png``)."""
+def write_galleries(out: str | Path, executor, n: int = 8, seed: int = 0,
+                    categories: Sequence[str] | None = None) -> list[Path]:
+    """One grid per part family (``parts_<family>.png``) and per object category (``objects_<category>.png``);
+    with ``categories`` (keys) only those object categories."""
     from inference.synthesis.pipeline import executor_runner, generators, synthesize
 
     paths = []
     runner = executor_runner(executor)
+    wanted = {"part": [] if categories is not None else list(generators("part")),
+              "object": list(generators("object")) if categories is None else list(categories)}
     for kind in ("part", "object"):
-        for name in generators(kind):
+        for name in wanted[kind]:
             samples = [s for s in synthesize(kind, [(name, seed + i) for i in range(n)], runner, n_points=256)
                        if not isinstance(s, Exception)]
             if samples:

@@ -1,5 +1,5 @@
 """Dataset statistics: a markdown report with matplotlib plots (samples per family/category, parts per object,
-code length in characters and tokens, bounding boxes).
+part labels and numeric literals per family/category, code length in characters and tokens, bounding boxes).
 
 Tokens are counted with Python's own ``tokenize`` module (every token except layout-only NEWLINE / NL /
 INDENT / DEDENT / ENDMARKER): no BPE vocabulary ships offline with the project's packages, and a code tokenizer
@@ -18,6 +18,7 @@ import pyarrow.parquet as pq
 
 from inference.synthesis.dataset import DatasetError, shard_ids
 from shape_api.atomic import atomic_path, write_text
+from shape_api.program import name_stem, program_stats
 
 LAYOUT = {tokenize.NEWLINE, tokenize.NL, tokenize.INDENT, tokenize.DEDENT, tokenize.ENDMARKER}
 
@@ -31,12 +32,14 @@ def count_tokens(code: str) -> int:
 
 
 def collect(folder: str | Path) -> dict:
-    """Per-sample figures of every shard in ``folder``: name, kind, parts, chars, tokens, bbox extent/centre."""
+    """Per-sample figures of every shard in ``folder``: name, kind, parts, part labels, numeric literals, chars,
+    tokens, bbox extent/centre."""
     folder = Path(folder)
     paths = sorted(folder.glob("*.parquet"))
     if not paths:
         raise DatasetError(f"{folder}: no dataset shards (*.parquet) found")
-    rows: dict[str, list] = {k: [] for k in ("kind", "name", "split", "parts", "chars", "tokens")}
+    rows: dict[str, list] = {k: [] for k in ("kind", "name", "split", "parts", "labels", "literals", "chars",
+                                             "tokens")}
     extents, centres = [], []
     for path in paths:
         shard_ids(path)
@@ -47,7 +50,10 @@ def collect(folder: str | Path) -> dict:
         rows["kind"] += table.column("kind").to_pylist()
         rows["name"] += table.column(name_col).to_pylist()
         rows["split"] += table.column("split").to_pylist()
-        rows["parts"] += [len(p) for p in table.column("part_names").to_pylist()]
+        part_names = table.column("part_names").to_pylist()
+        rows["parts"] += [len(p) for p in part_names]
+        rows["labels"] += [tuple(sorted({name_stem(n) for n in p})) for p in part_names]
+        rows["literals"] += [program_stats(c).literals for c in codes]
         rows["chars"] += [len(c) for c in codes]
         rows["tokens"] += [count_tokens(c) for c in codes]
         for chunk in table.column("points").chunks:
@@ -56,7 +62,10 @@ def collect(folder: str | Path) -> dict:
             lo, hi = np.minimum.reduceat(flat, starts), np.maximum.reduceat(flat, starts)
             extents.append(hi - lo)
             centres.append((hi + lo) / 2)
-    out = {k: np.array(v) for k, v in rows.items()}
+    out = {k: np.array(v) for k, v in rows.items() if k != "labels"}
+    out["labels"] = np.empty(len(rows["labels"]), dtype=object)  # one tuple per sample (a 1-D object array)
+    for i, labels in enumerate(rows["labels"]):
+        out["labels"][i] = labels
     out["extent"] = np.concatenate(extents)
     out["centre"] = np.concatenate(centres)
     return out
@@ -108,6 +117,14 @@ def _plots(data: dict, out: Path) -> list[tuple[str, str]]:
     return figures
 
 
+def _labels(per_sample: np.ndarray, shown: int = 12) -> str:
+    """The distinct part labels of some samples, most frequent first (at most ``shown``, then a count)."""
+    counts = Counter(label for labels in per_sample for label in labels)
+    names = [name for name, _ in counts.most_common()]
+    more = f" (+{len(names) - shown})" if len(names) > shown else ""
+    return f"{len(names)}: " + ", ".join(names[:shown]) + more
+
+
 def _summary(values: np.ndarray) -> str:
     return f"{values.min():.3g} / {np.median(values):.3g} / {values.mean():.3g} / {values.max():.3g}"
 
@@ -120,13 +137,15 @@ def write_report(folder: str | Path, out: str | Path | None = None) -> Path:
     data = collect(folder)
     figures = _plots(data, out)
     lines = [f"# Dataset report: {folder.name}", "", f"{len(data['name'])} samples.", "",
-             "| kind | family / category | samples | train | val | test | parts (mean) | tokens (median) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| kind | family / category | samples | train | val | test | parts (mean) | literals (mean) | "
+             "tokens (median) | part labels |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for kind, name in sorted(set(zip(data["kind"], data["name"], strict=True))):
         sel = (data["kind"] == kind) & (data["name"] == name)
         splits = Counter(data["split"][sel])
         lines.append(f"| {kind} | {name} | {sel.sum()} | {splits['train']} | {splits['val']} | {splits['test']} | "
-                     f"{data['parts'][sel].mean():.1f} | {np.median(data['tokens'][sel]):.0f} |")
+                     f"{data['parts'][sel].mean():.1f} | {data['literals'][sel].mean():.1f} | "
+                     f"{np.median(data['tokens'][sel]):.0f} | {_labels(data['labels'][sel])} |")
     longest = data["extent"].max(axis=1)
     lines += ["", "min / median / mean / max:", "",
               f"- code length, characters: {_summary(data['chars'])}",

@@ -43,7 +43,7 @@ def _body(rng: np.random.Generator, kind: str, r: float, h: float, neck: float) 
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
-    body = BODIES[rng.integers(len(BODIES))]
+    body = BODIES[rng.choice(len(BODIES), p=[0.25, 0.25, 0.25, 0.125, 0.125])]
     lid = LIDS[rng.integers(len(LIDS))]
     r, h = rng.uniform(0.035, 0.08), rng.uniform(0.07, 0.2)
     neck = r * rng.uniform(0.55, 0.9)

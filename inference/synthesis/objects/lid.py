@@ -40,7 +40,7 @@ def _grip(rng: np.random.Generator, grip: str, r: float, top: float) -> list[Par
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
-    shape = SHAPES[rng.integers(len(SHAPES))]
+    shape = SHAPES[rng.choice(len(SHAPES), p=[0.25, 0.25, 0.2, 0.2, 0.1])]
     r = rng.uniform(0.06, 0.15)
     t = rng.uniform(0.003, 0.006)
     if shape == "screw cap":

@@ -63,7 +63,7 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
     t = rng.uniform(0.004, 0.007)
     if style == "square":
         side, corner = 2 * r * 0.9, r * rng.uniform(0.1, 0.4)
-        outline = kit.rounded_outline([0.0, 0.0, 0.0], side, side, rng.uniform(0.75, 0.95), knots=8)
+        outline = kit.rounded_outline([0.0, 0.0, 0.0], side, side, rng.uniform(0.85, 1.0), knots=16)
         parts.append(kit.panel("plate", outline, t))
         parts.append(_rim_frame(side * 1.02, t + 0.004, rng.uniform(0.004, 0.007), corner))
         return NAME, parts
