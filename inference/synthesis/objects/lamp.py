@@ -66,7 +66,8 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
                                           [0.0, top + 0.01, 0.0]], wire, smooth=True))
         parts.append(kit.sphere("finial", [0.0, top + 0.02, 0.0], [0.012] * 3))
     if rng.random() < 0.4:
-        parts.append(kit.box("switch", [half * 0.6, y - stem_h + 0.006, half * 0.4],
-                             [0.02, 0.012, 0.012]) if base_kind in ("disc", "square") else
-                     kit.cylinder("switch", [0.0, y + 0.035, sr * 2], 0.006, 0.012, axis=[0.0, 0.0, 1.0]))
+        if base_kind in ("disc", "square"):  # on the base, else a turn knob on the socket
+            parts.append(kit.box("switch", [half * 0.6, y - stem_h + 0.006, half * 0.4], [0.02, 0.012, 0.012]))
+        else:
+            parts.append(kit.cylinder("switch", [0.0, y + 0.015, sr * 2], 0.006, 0.012, axis=[0.0, 0.0, 1.0]))
     return NAME, parts

@@ -41,7 +41,7 @@ def _rim_frame(side: float, y: float, tube: float, corner: float) -> PartCalls:
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
-    style = STYLES[rng.integers(len(STYLES))]
+    style = STYLES[rng.choice(len(STYLES), p=[0.2, 0.2, 0.2, 0.15, 0.1, 0.15])]
     r = rng.uniform(0.1, 0.15)
     parts: list[PartCalls] = []
     if style in ("flat", "rimmed", "soup", "divided"):

@@ -1,5 +1,5 @@
 """Wine glasses: a tulip, balloon, flute, coupe or martini bowl of revolution on a plain, knopped or faceted
-stem and a flat or domed foot; or a stemless tumbler."""
+stem and a flat or domed foot; or a stemless tulip, balloon or flute tumbler."""
 
 from __future__ import annotations
 
@@ -29,8 +29,10 @@ def _bowl(kind: str, r: float, h: float) -> list[list[float]]:
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
-    kind = BOWLS[rng.integers(len(BOWLS))]
-    stem = STEMS[rng.integers(len(STEMS))]
+    kind = BOWLS[rng.choice(len(BOWLS), p=[0.25, 0.25, 0.2, 0.15, 0.15])]
+    stem = STEMS[rng.choice(len(STEMS), p=[0.35, 0.25, 0.2, 0.2])]
+    if stem == "stemless" and kind in ("coupe", "martini"):  # without a stem these are bowls, not glasses
+        stem = "plain"
     r, h = rng.uniform(0.035, 0.05), rng.uniform(0.07, 0.11)
     parts: list[PartCalls] = []
     if stem == "stemless":
