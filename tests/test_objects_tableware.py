@@ -91,7 +91,8 @@ def test_unknown_category_names_the_value_and_the_choices():
 
 
 def test_all_and_paper_selections():
-    assert select("all") == list(CATEGORIES) == dataset.resolve_names("object", "all")
+    assert select("all") == select("ALL") == list(CATEGORIES) == dataset.resolve_names("object", "all")
+    assert select("Paper") == list(PAPER_CATEGORIES)
     paper = dataset.resolve_names("object", "paper")
     assert paper == list(PAPER_CATEGORIES) and "bed" not in paper and "cabinet" not in paper
     assert set(paper) | {"bed", "cabinet"} == set(CATEGORIES)
@@ -162,3 +163,12 @@ def test_cli_takes_paper_names_and_stats_report_labels_and_literals(tmp_path, ca
     assert float(values["literals (mean)"]) > 10
     assert values["part labels"].split(": ")[1].split(", ")[0] == "bowl"
     assert int(values["part labels"].split(":")[0]) >= 1
+
+
+@pytest.mark.worker
+def test_cli_gallery_of_one_category_by_paper_name(tmp_path, capsys):
+    assert main(["dataset", "gallery", "-o", str(tmp_path), "--category", "Lid", "-n", "2"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["objects_lid.png"]
+    assert (tmp_path / "objects_lid.png").read_bytes()[:4] == b"\x89PNG"
+    assert main(["dataset", "gallery", "-o", str(tmp_path), "--category", "saucepan"]) == 2
+    assert "unknown object category 'saucepan'" in capsys.readouterr().err
