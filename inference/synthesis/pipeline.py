@@ -96,7 +96,8 @@ def _place_part(d: _Draft, lo: np.ndarray, hi: np.ndarray) -> Placement:
 
 def _place_object(lo: np.ndarray, hi: np.ndarray) -> Placement:
     s = OBJECT_SIDE / float(np.max(hi - lo))
-    return Placement(s, tuple(float(v) for v in -s * (lo + hi) / 2))
+    # The offset rounded to 0.1 mm of the unit object: a centred axis is written 0.0, not float noise (1e-07).
+    return Placement(s, tuple(round(float(v), 4) + 0.0 for v in -s * (lo + hi) / 2))
 
 
 def _ordered(d: _Draft, result, sim: Placement) -> list[PartCalls]:
