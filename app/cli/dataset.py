@@ -17,11 +17,14 @@ def register(subparsers) -> None:
         description="Synthesise datasets of shape programs with their point clouds (sharded Parquet + index.json), "
                     "write a statistics report, or draw sample galleries.")
     sub = parser.add_subparsers(title="dataset commands", metavar="WHAT", required=True)
-    for what, option, helptext in (("parts", "--family", "part programs of one family (or all)"),
-                                   ("objects", "--category", "indoor objects of one category (or all)")):
+    for what, option, helptext, choice in (
+            ("parts", "--family", "part programs of one family (or all)", "a family, or 'all'"),
+            ("objects", "--category", "indoor objects of one category (or all)",
+             "a category key or paper name in any case (dining_table, TableDining), 'all' (every category) or "
+             "'paper' (the paper's 41)")):
         p = sub.add_parser(what, help=helptext, description=f"Write N {helptext} per name into DIR. Resumable: "
                            "samples already in DIR are skipped. Splits are 70/15/15 by seed.")
-        p.add_argument(option, dest="name", required=True, metavar="NAME", help="a name, or 'all'")
+        p.add_argument(option, dest="name", required=True, metavar="NAME", help=choice)
         p.add_argument("-n", type=positive_int, required=True, metavar="N", help="samples per family/category")
         p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="dataset folder")
         p.add_argument("--workers", type=positive_int, default=1, metavar="K", help="Blender workers (default 1)")
@@ -43,6 +46,9 @@ def register(subparsers) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR")
     p.add_argument("-n", type=positive_int, default=8, metavar="N", help="samples per grid (default 8)")
     p.add_argument("--seed", type=int, default=0, metavar="S")
+    p.add_argument("--category", default=None, metavar="NAME",
+                   help="only these object categories: a key or paper name, 'all' or 'paper' (default: every "
+                        "family and category)")
     p.set_defaults(handler=handle_gallery, command="dataset gallery")
 
 
@@ -108,10 +114,15 @@ def handle_stats(args: argparse.Namespace) -> int:
 
 
 def handle_gallery(args: argparse.Namespace) -> int:
+    from inference.synthesis import dataset
     from inference.synthesis.gallery import write_galleries
     from shape_api.executor import Executor
 
+    try:
+        categories = None if args.category is None else dataset.resolve_names("object", args.category)
+    except dataset.DatasetError as exc:
+        raise InputError(str(exc)) from None
     with Executor(incremental=False) as executor:
-        paths = write_galleries(args.output, executor, args.n, args.seed)
+        paths = write_galleries(args.output, executor, args.n, args.seed, categories)
     print(f"wrote {len(paths)} galleries to {args.output}")
     return 0
