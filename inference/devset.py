@@ -5,8 +5,10 @@ each entry names one mesh: ``name``, ``source`` (``package``, ``cad`` or ``refer
 ``version`` (what made or shipped it), ``licence``, ``category``, ``units``, ``up`` (the axis that is up in the
 file's own frame: y -y z -z x -x), ``split``, ``path`` (relative to the manifest's folder; for a ``reference``
 original relative to the shared folder ``../shared``, where it is read in place), ``program`` (a
-published program, or null), ``notes``, and for a rotated/scaled copy ``copy_of``, ``rotation`` (3×3, applied
-to the original's vertices) and ``scale``.
+published program, or null), ``notes``, for a rotated/scaled copy ``copy_of``, ``rotation`` (3×3, applied
+to the original's vertices) and ``scale``; and ``parts`` where the true parts are known (the CAD models): an
+``.npz`` (relative to the manifest's folder) of dense surface samples of the original, ``points`` (M,3) in the
+original's frame, ``part`` (M,) each sample's part instance and ``labels`` (one per instance).
 
 The split is a stated hash rule, so anyone can recompute it: an object is in ``val`` when the first byte of
 SHA-256 of its *original's* UTF-8 name is below 128, else in ``test``; a copy shares its original's half, so a
@@ -48,6 +50,7 @@ class Entry:
     rotation: list[list[float]] | None = None
     scale: float | None = None
     notes: str = ""
+    parts: str | None = None
 
 
 def split_of(original_name: str) -> str:

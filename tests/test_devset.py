@@ -112,18 +112,24 @@ def test_manifest_round_trips_and_bad_entries_name_the_entry_and_field(tmp_path)
 
 def test_cad_models_build_valid_solids_with_their_parameters():
     pytest.importorskip("build123d", reason="the dev set's CAD kernel (build123d) is not installed")
-    from benchmarks.devset.cad_models import MODELS, peg_rack, stool
+    from benchmarks.devset.cad_models import MODELS, fuse, peg_rack, stool
 
     categories = {category for _, category, _, _ in MODELS}
     assert len(MODELS) >= 12 and {"stool", "bench", "crate", "rack", "shelf", "bathtub", "toilet", "window", "box",
                                   "tray"} <= categories
     for name, _, model, params in MODELS:
-        part = model(**params)
+        groups = model(**params)
+        assert all(label and pieces for label, pieces in groups), name
+        part = fuse(groups)
         assert part.is_valid and part.volume > 0, name
         box = part.bounding_box()
         assert box.min.Z == pytest.approx(0, abs=1e-6), f"{name} rests on z = 0"
-    tall = stool(seat_d=380, height=760).bounding_box()
+    tall = fuse(stool(seat_d=380, height=760)).bounding_box()
     assert (tall.size.X, tall.size.Z) == (pytest.approx(380), pytest.approx(760))
     # twelve identical pegs and six identical pegs on the same board: the pegs' volume scales with their count
-    board = peg_rack(pegs=2).volume
-    assert peg_rack(pegs=12).volume - board == pytest.approx(5 * (peg_rack(pegs=4).volume - board), rel=1e-3)
+    def volume(pegs: int) -> float:
+        return fuse(peg_rack(pegs=pegs)).volume
+
+    board = volume(2)
+    assert volume(12) - board == pytest.approx(5 * (volume(4) - board), rel=1e-3)
+    assert [len(pieces) for label, pieces in peg_rack(pegs=12) if label == "peg"] == [12]

@@ -95,21 +95,46 @@ def package_entries(out: Path) -> list[Entry]:
     return entries
 
 
+PART_SAMPLES = 40_000  # dense samples of a CAD model's labelled parts, spread by area
+
+
+def write_parts(groups, target: Path, tolerance: float, seed: int) -> None:
+    """The labelled parts of a CAD model as dense surface samples: ``points``, ``part`` and ``labels``."""
+    import numpy as np
+    import trimesh
+
+    meshes, labels = [], []
+    for label, pieces in groups:
+        for piece in pieces:
+            vertices, triangles = piece.tessellate(tolerance, 0.2)
+            meshes.append(trimesh.Trimesh([tuple(v) for v in vertices], triangles, process=False))
+            labels.append(label)
+    areas = np.array([m.area for m in meshes])
+    counts = np.maximum((PART_SAMPLES * areas / areas.sum()).astype(int), 16)
+    points = [np.asarray(trimesh.sample.sample_surface(m, int(c), seed=seed + k)[0])
+              for k, (m, c) in enumerate(zip(meshes, counts, strict=True))]
+    np.savez_compressed(target, points=np.concatenate(points).astype(np.float32),
+                        part=np.repeat(np.arange(len(meshes)), counts).astype(np.int32), labels=np.array(labels))
+
+
 def cad_entries(out: Path, tolerance: float) -> list[Entry]:
     from build123d import export_stl
 
-    from benchmarks.devset.cad_models import MODELS
+    from benchmarks.devset.cad_models import MODELS, fuse
 
     entries = []
-    for name, category, model, params in MODELS:
+    for k, (name, category, model, params) in enumerate(MODELS):
         target = out / "cad" / f"{name}.stl"
         target.parent.mkdir(parents=True, exist_ok=True)
-        if not export_stl(model(**params), str(target), tolerance=tolerance, angular_tolerance=0.2):
+        groups = model(**params)
+        if not export_stl(fuse(groups), str(target), tolerance=tolerance, angular_tolerance=0.2):
             raise RuntimeError(f"{name}: build123d could not export {target}")
+        parts = target.with_name(f"{name}.parts.npz")
+        write_parts(groups, parts, tolerance, seed=k)
         entries.append(Entry(name=name, source="cad", package="build123d", version=version("build123d"),
                              licence="this project's (modelled in benchmarks/devset/cad_models.py)",
                              category=category, units="mm", up="z", split=split_of(name),
-                             path=target.relative_to(out).as_posix(),
+                             path=target.relative_to(out).as_posix(), parts=parts.relative_to(out).as_posix(),
                              notes=f"{model.__name__}({', '.join(f'{k}={v}' for k, v in params.items())})"))
     return entries
 

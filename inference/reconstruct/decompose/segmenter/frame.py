@@ -19,11 +19,21 @@ def rotation_y(angle: float) -> np.ndarray:
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
+def random_rotation(rng: np.random.Generator) -> np.ndarray:
+    """A rotation drawn uniformly from SO(3) (QR of a Gaussian matrix, signs fixed)."""
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
 def augment(points: np.ndarray, normals: np.ndarray, centres: np.ndarray, rng: np.random.Generator,
-            noise: float = 0.005, stretch: float = 0.15) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A random turn about Y, a per-axis stretch in [1-stretch, 1+stretch], Gaussian jitter up to ``noise``
-    (object side 1), then back into the working frame. ``centres`` (one point per part) move with the points."""
-    linear = rotation_y(rng.uniform(0, 2 * np.pi)) @ np.diag(rng.uniform(1 - stretch, 1 + stretch, 3))
+            noise: float = 0.005, stretch: float = 0.15,
+            any_rotation: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A random turn about Y (or, with ``any_rotation``, a uniform rotation of SO(3)), a per-axis stretch in
+    [1-stretch, 1+stretch], Gaussian jitter up to ``noise`` (object side 1), then back into the working frame.
+    ``centres`` (one point per part) move with the points."""
+    turn = random_rotation(rng) if any_rotation else rotation_y(rng.uniform(0, 2 * np.pi))
+    linear = turn @ np.diag(rng.uniform(1 - stretch, 1 + stretch, 3))
     pts = points @ linear.T
     cts = centres @ linear.T
     nrm = normals @ np.linalg.inv(linear)  # normals transform by the inverse transpose

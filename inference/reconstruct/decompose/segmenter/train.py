@@ -2,7 +2,7 @@
 
     python -m inference.reconstruct.decompose.segmenter.train --data DIR [DIR ...] --out RUN_DIR
         [--weights OUT.safetensors] [--minutes 40] [--steps N] [--batch 16] [--points 1024] [--width 64]
-        [--lr 3e-3] [--seed 0]
+        [--lr 3e-3] [--seed 0] [--any-rotation 0.25] [--partial 0.3]
 
 The run stops at ``--steps`` or after ``--minutes`` of training, whichever comes first; the learning rate
 follows a cosine over that budget. ``RUN_DIR/checkpoint.pt`` is written every ``--checkpoint-minutes`` and at
@@ -33,6 +33,7 @@ from inference.reconstruct.decompose.segmenter.frame import augment
 from inference.reconstruct.decompose.segmenter.instances import ClusterParams
 from inference.reconstruct.decompose.segmenter.network import NetConfig, SegNet
 from inference.reconstruct.decompose.segmenter.segmenter import Segmenter
+from inference.reconstruct.decompose.segmenter.views import partial_view
 
 OFFSET_WEIGHT = 5.0
 CATEGORY_WEIGHT = 0.5
@@ -63,16 +64,22 @@ class Encoded:
                         zip(objects.points, objects.part_ids, objects.part_labels, strict=True)]
 
 
-def make_batch(data: Encoded, rng: np.random.Generator, size: int, n_points: int) -> Batch:
+def make_batch(data: Encoded, rng: np.random.Generator, size: int, n_points: int, any_rotation: float = 0.25,
+               partial: float = 0.3) -> Batch:
     """``size`` random objects, each a random subset of n (one n per batch, n_points/2..n_points) points,
-    turned, stretched and jittered."""
+    a share ``partial`` seen from one to three viewpoints only (as a scan), turned about the up axis (a share
+    ``any_rotation`` by a uniform rotation of SO(3) instead), stretched and jittered."""
     n = int(rng.integers(n_points // 2, n_points + 1))
     obj = data.objects
     cols: list[list[np.ndarray]] = [[], [], [], []]
     which = rng.choice(len(obj), size, replace=len(obj) < size)
     for k in which:
-        sel = rng.choice(len(obj.points[k]), n, replace=len(obj.points[k]) < n)
-        pts, nrm, cts = augment(obj.points[k][sel], obj.normals[k][sel], data.centres[k], rng)
+        pool = np.arange(len(obj.points[k]))
+        if rng.random() < partial:
+            pool = partial_view(obj.points[k], rng, int(rng.integers(1, 4)))
+        sel = rng.choice(pool, n, replace=len(pool) < n)
+        pts, nrm, cts = augment(obj.points[k][sel], obj.normals[k][sel], data.centres[k], rng,
+                                any_rotation=rng.random() < any_rotation)
         if rng.random() < NO_NORMALS:
             nrm = np.zeros_like(nrm)
         ids = obj.part_ids[k][sel]
@@ -102,6 +109,8 @@ class RunConfig:
     lr: float = 3e-3
     seed: int = 0
     checkpoint_minutes: float = 3.0
+    any_rotation: float = 0.25  # share of clouds turned by a uniform rotation of SO(3), not only about up
+    partial: float = 0.3  # share of clouds shown as a partial view (the points one to three viewpoints see)
 
 
 def _save_checkpoint(path: Path, net: SegNet, opt: torch.optim.Optimizer, state: dict) -> None:
@@ -147,7 +156,7 @@ def train(data: Encoded, labels: list[str], categories: list[str], run: RunConfi
         lr = run.lr * min(1.0, (state["step"] + 1) / WARMUP) * 0.5 * (1 + math.cos(math.pi * frac))
         for group in opt.param_groups:
             group["lr"] = lr
-        loss, parts = loss_of(net, make_batch(data, rng, run.batch, run.points))
+        loss, parts = loss_of(net, make_batch(data, rng, run.batch, run.points, run.any_rotation, run.partial))
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -174,7 +183,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--out", required=True, help="run folder: checkpoint.pt, train.log, metrics.json")
     ap.add_argument("--weights", help="where to write the final weights (default RUN_DIR/segmenter.safetensors)")
     defaults = RunConfig()
-    for name in ("steps", "minutes", "batch", "points", "width", "lr", "seed", "checkpoint_minutes"):
+    for name in RunConfig.__dataclass_fields__:
         value = getattr(defaults, name)
         ap.add_argument("--" + name.replace("_", "-"), type=type(value), default=value)
     ap.add_argument("--eval-objects", type=int, default=400, help="at most this many val / test objects scored")
