@@ -31,6 +31,12 @@ def cylinder(label: str, centre: Sequence[float], radius: float, height: float,
     return PartCalls(label, [primitive_call(kind, centre, [radius, radius, height / 2], q, apply=apply)])
 
 
+def oval_cylinder(label: str, centre: Sequence[float], rx: float, rz: float, height: float,
+                  kind: str = "cylinder", apply: bool = False) -> PartCalls:
+    """An upright cylinder (or cone) with an elliptical section: half-widths ``rx`` along X and ``rz`` along Z."""
+    return PartCalls(label, [primitive_call(kind, centre, [rx, rz, height / 2], upright(), apply=apply)])
+
+
 def sphere(label: str, centre: Sequence[float], radii: Sequence[float]) -> PartCalls:
     return PartCalls(label, [primitive_call("uv_sphere", centre, radii, upright())])
 
@@ -124,3 +130,8 @@ def cut(part: PartCalls, cutter: PartCalls, operation: str = "DIFFERENCE") -> Pa
 
 def _rename(c, helper: N):
     return type(c)(c.func, {k: (helper if isinstance(v, N) and v.base is None else v) for k, v in c.args.items()})
+
+
+def dim(rng: np.random.Generator, lo: float, hi: float, step: float = 0.01) -> float:
+    """A size drawn uniformly in [lo, hi] and rounded to ``step`` (centimetres by default), as a designer would."""
+    return round(round(float(rng.uniform(lo, hi)) / step) * step, 4)
