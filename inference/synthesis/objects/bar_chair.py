@@ -83,7 +83,7 @@ def seat(rng: np.random.Generator, shape: str, w: float, d: float, h: float, t: 
         return kit.cylinder("seat", [0.0, h + t / 2, 0.0], w / 2, t)
     if shape == "square":
         return kit.box("seat", [0.0, h + t / 2, 0.0], [w, t, d], bevel=kit.dim(rng, 0.05, 0.3, 0.05))
-    return kit.panel("seat", kit.rounded_outline([0.0, h, 0.0], w, d, kit.dim(rng, 0.4, 0.9, 0.1)), t)
+    return kit.panel("seat", kit.rounded_outline([0.0, h + t, 0.0], w, d, kit.dim(rng, 0.4, 0.9, 0.1)), t)
 
 
 def back(rng: np.random.Generator, w: float, d: float, y0: float) -> list[PartCalls]:

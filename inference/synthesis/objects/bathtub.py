@@ -24,7 +24,7 @@ def oval_tub(length: float, width: float, y0: float, rim: float, wall: float) ->
 def box_tub(rng: np.random.Generator, length: float, width: float, y0: float, rim: float,
             wall: float) -> PartCalls:
     """A rounded box shell: a bevelled box minus a bevelled basin box reaching down to ``wall`` above its floor."""
-    tub = kit.box("tub", [0.0, (y0 + rim) / 2, 0.0], [length, rim - y0, width], bevel=kit.dim(rng, 0.0, 0.1, 0.05))
+    tub = kit.box("tub", [0.0, (y0 + rim) / 2, 0.0], [length, rim - y0, width], bevel=kit.dim(rng, 0.0, 0.05, 0.01))
     depth = rim - y0 - wall
     return kit.cut(tub, kit.box("basin", [0.0, rim, 0.0], [length - 2 * wall, 2 * depth, width - 2 * wall],
                                 bevel=kit.dim(rng, 0.2, 0.5, 0.1)))
@@ -48,8 +48,8 @@ def faucet(rng: np.random.Generator, length: float, width: float, rim: float, wa
                    for sz in (-1, 1)]
     else:
         x = rim_x(0.0)
-        handles = [kit.cylinder("handle", [rim_x(sz * 0.09), rim + 0.02, sz * 0.09], 0.02, 0.04) for sz in (-1, 1)]
-    foot = 0.0 if floor_standing else rim
+        handles = [kit.cylinder("handle", [rim_x(sz * 0.09), rim + 0.01, sz * 0.09], 0.02, 0.06) for sz in (-1, 1)]
+    foot = 0.0 if floor_standing else rim - 0.02
     spout = kit.rod("faucet", [[x, foot, 0.0], [x, top, 0.0], [x + reach, top, 0.0], [x + reach, top - 0.05, 0.0]],
                     r)
     return [spout] + handles

@@ -12,7 +12,7 @@ from inference.synthesis.codegen import PartCalls
 from inference.synthesis.objects import kit
 
 HANDLES = ("bar", "knob", "none")
-GAP = 0.01  # the reveal between neighbouring fronts
+GAP = 0.003  # the reveal around a drawer front or door
 FRONT = 0.02  # thickness of a drawer front or door
 
 

@@ -17,7 +17,7 @@ def top(rng: np.random.Generator, shape: str, w: float, d: float, h: float, t: f
     if shape == "round":
         return kit.cylinder("table top", [0.0, h - t / 2, 0.0], w / 2, t)
     if shape == "oval":
-        return kit.panel("table top", kit.rounded_outline([0.0, h - t, 0.0], w, d, kit.dim(rng, 0.3, 0.8, 0.1)), t)
+        return kit.panel("table top", kit.rounded_outline([0.0, h, 0.0], w, d, kit.dim(rng, 0.3, 0.8, 0.1)), t)
     return kit.box("table top", [0.0, h - t / 2, 0.0], [w, t, d], bevel=kit.dim(rng, 0.0, 0.2, 0.05))
 
 

@@ -1,7 +1,7 @@
 """Side tables: small square or round tops on four legs with an apron (and a drawer, a lower shelf), a
-nightstand carcass with 1-4 drawers or a drawer over an open niche on short legs or a plinth, a pedestal
-column on a disc base with an optional lower tier, a C-frame that slides under a sofa, or a three-legged tray
-table with a rim."""
+nightstand carcass with 1-4 drawers or a drawer over an open niche on short legs or a plinth, a pedestal column
+on a disc or on radiating feet with an optional lower tier, a C-frame that slides under a sofa, or a tray table
+on three or four splayed legs with a rim."""
 
 from __future__ import annotations
 
@@ -61,12 +61,18 @@ def nightstand(rng: np.random.Generator, w: float, d: float, h: float) -> list[P
 
 
 def pedestal(rng: np.random.Generator, w: float, h: float, t: float) -> list[PartCalls]:
-    """A column on a disc (or cone) base, with an optional round lower tier."""
-    base_r, base_t = round(w * kit.dim(rng, 0.3, 0.45, 0.05), 2), kit.dim(rng, 0.02, 0.04)
+    """A column on a disc base or on three or four radiating feet, with an optional round lower tier."""
     col_r = kit.dim(rng, 0.02, 0.05, 0.005)
-    parts = [kit.cylinder("base", [0.0, base_t / 2, 0.0], base_r, base_t),
-             kit.rod("column", [[0.0, base_t, 0.0], [0.0, h - t, 0.0]], col_r,
-                     radii=[kit.dim(rng, 1.0, 1.6, 0.1), 1.0])]
+    foot_t = kit.dim(rng, 0.02, 0.04)
+    if rng.random() < 0.6:
+        base_r = round(w * kit.dim(rng, 0.3, 0.45, 0.05), 2)
+        parts = [kit.cylinder("base", [0.0, foot_t / 2, 0.0], base_r, foot_t)]
+    else:
+        n, reach = int(rng.integers(3, 5)), round(w * kit.dim(rng, 0.35, 0.45, 0.05), 2)
+        parts = [kit.rod("foot", [[0.0, foot_t / 2, 0.0], [reach * np.cos(a), foot_t / 2, reach * np.sin(a)]],
+                         foot_t / 2, "square") for a in np.pi / 2 + 2 * np.pi * np.arange(n) / n]
+    parts.append(kit.rod("column", [[0.0, foot_t, 0.0], [0.0, h - t, 0.0]], col_r,
+                         radii=[kit.dim(rng, 1.0, 1.6, 0.1), 1.0]))
     if rng.random() < 0.5:
         y = round((h - t) * kit.dim(rng, 0.35, 0.55, 0.05), 2)
         parts.append(kit.cylinder("shelf", [0.0, y, 0.0], round(w * 0.35, 2), 0.02))
@@ -88,27 +94,38 @@ def c_frame(rng: np.random.Generator, w: float, d: float, h: float, t: float) ->
 
 
 def tray(rng: np.random.Generator, w: float, h: float, t: float) -> list[PartCalls]:
-    """Three splayed legs meeting under a round tray, its rim a ring."""
+    """Three or four splayed legs under a round tray, its rim a ring (or a plain top), an optional lower shelf."""
     r, splay = kit.dim(rng, 0.01, 0.018, 0.002), kit.dim(rng, 0.03, 0.1)
+    n = int(rng.integers(3, 5))
     parts = []
-    for k in range(3):
-        a = np.pi / 2 + 2 * np.pi * k / 3
+    for k in range(n):
+        a = np.pi / 2 + 2 * np.pi * k / n
         u = np.array([np.cos(a), 0.0, np.sin(a)])
         tip = u * (w / 2 - 0.06) + [0.0, h - t, 0.0]
         parts.append(kit.rod("leg", [tip + u * splay - [0.0, h - t, 0.0], tip], r, radii=[0.7, 1.0]))
-    rim = kit.dim(rng, 0.01, 0.02, 0.005)
-    parts.append(kit.ring("rim", [0.0, h + rim * 0.5, 0.0], w / 2 - rim, rim))
+    if rng.random() < 0.4:  # a round shelf between the legs, reaching their axes at its height
+        y = round((h - t) * kit.dim(rng, 0.25, 0.45, 0.05), 2)
+        reach = w / 2 - 0.06 + splay * (1 - y / (h - t))
+        parts.append(kit.cylinder("shelf", [0.0, y, 0.0], round(reach, 3), 0.02))
+    if rng.random() < 0.7:
+        rim = kit.dim(rng, 0.01, 0.02, 0.005)
+        parts.append(kit.ring("rim", [0.0, h + rim * 0.5, 0.0], w / 2 - rim, rim))
     return parts
 
 
 def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
     style = ("legs", "nightstand", "pedestal", "c-frame", "tray")[rng.integers(5)]
     w = kit.dim(rng, 0.4, 0.6)
-    d = kit.dim(rng, 0.35, 0.5) if style in ("legs", "nightstand", "c-frame") else w
+    round_top = style in ("pedestal", "tray") or (style == "legs" and rng.random() < 0.3)
+    d = w if round_top else kit.dim(rng, 0.35, 0.5)
     h, t = kit.dim(rng, 0.45, 0.7), kit.dim(rng, 0.02, 0.04)
     if style == "nightstand":
         return NAME, nightstand(rng, w, d, h)
-    parts = {"legs": lambda: legged(rng, w, d, h, t), "pedestal": lambda: pedestal(rng, w, h, t),
-             "c-frame": lambda: c_frame(rng, w, d, h, t), "tray": lambda: tray(rng, w, h, t)}[style]()
-    parts.append(top(rng, style in ("pedestal", "tray") or (style == "legs" and rng.random() < 0.3), w, d, h, t))
+    if style == "legs":  # under a round top the leg frame is the square inscribed in it
+        frame = round(w * 0.7, 2) if round_top else w
+        parts = legged(rng, frame, frame if round_top else d, h, t)
+    else:
+        parts = {"pedestal": lambda: pedestal(rng, w, h, t), "c-frame": lambda: c_frame(rng, w, d, h, t),
+                 "tray": lambda: tray(rng, w, h, t)}[style]()
+    parts.append(top(rng, round_top, w, d, h, t))
     return NAME, parts

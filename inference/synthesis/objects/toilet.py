@@ -30,16 +30,15 @@ def seat(bw: float, bl: float, zc: float, top: float, st: float) -> PartCalls:
     return PartCalls("seat", [primitive_call("torus", [0.0, top - st / 2, zc + 0.03], scale, upright())])
 
 
-def lid(rng: np.random.Generator, bw: float, bl: float, zc: float, top: float) -> list[PartCalls]:
+def lid(rng: np.random.Generator, bw: float, bl: float, zc: float, top: float, st: float) -> list[PartCalls]:
     """Closed on the seat, raised upright behind it, or none."""
     lt, rx, rz = 0.02, bw / 2 * 0.97, (bl - 0.06) / 2
     kind = ("closed", "raised", "none")[rng.integers(3)]
     if kind == "closed":
         return [kit.oval_cylinder("lid", [0.0, top + lt / 2, zc + 0.03], rx, rz, lt)]
-    if kind == "raised":
-        back = zc + 0.03 - rz
-        return [PartCalls("lid", [primitive_call("cylinder", [0.0, top + rz, back - lt / 2], [rx, rz, lt / 2],
-                                                 kit.IDENTITY_Q)])]
+    if kind == "raised":  # upright, its lower edge resting on the seat's rear edge
+        return [PartCalls("lid", [primitive_call("cylinder", [0.0, top - st / 2 + rz, zc + 0.03 - rz],
+                                                 [rx, rz, lt / 2], kit.IDENTITY_Q)])]
     return []
 
 
@@ -107,5 +106,5 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
         parts += high_tank(rng, bw, back, top)
     else:
         parts += flush_valve(rng, back, top)
-    parts += lid(rng, bw, bl, zc, hs)
+    parts += lid(rng, bw, bl, zc, hs, st)
     return NAME, parts

@@ -28,7 +28,8 @@ def outline(shape: str, size: float, cut: float) -> np.ndarray:
 
 def tier(shape: str, corner: np.ndarray, size: float, cut: float, y: float, t: float) -> PartCalls:
     xz = outline(shape, size, cut) + corner
-    return kit.panel("shelf", np.stack([xz[:, 0], np.full(len(xz), y), xz[:, 1]], axis=1), t, smooth=False)
+    # A grid-filled panel grows its thickness downwards from the outline: the outline is the tier's top face.
+    return kit.panel("shelf", np.stack([xz[:, 0], np.full(len(xz), y + t), xz[:, 1]], axis=1), t, smooth=False)
 
 
 def posts(rng: np.random.Generator, shape: str, corner: np.ndarray, sizes: list[float], heights: list[float],
