@@ -36,28 +36,31 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
             parts.append(casework.repeat(foot, bays + 1, [(w - 2 * r) / bays, 0.0, 0.0]))
         elif base == "casters":
             wheel = lift / 2 - 0.005
-            for k in range(bays + 1):
-                x = x0 + k * (w - 2 * r) / bays
-                parts.append(kit.rod("caster fork", [[x, wheel, sz * z], [x, lift, sz * z]], r * 0.6))
-                parts.append(kit.cylinder("caster wheel", [x, wheel, sz * z], wheel, 0.02, axis=[1.0, 0.0, 0.0]))
+            fork = kit.rod("caster fork", [[x0, wheel, sz * z], [x0, lift, sz * z]], r * 0.6)
+            parts.append(casework.repeat(fork, bays + 1, [(w - 2 * r) / bays, 0.0, 0.0]))
+            tyre = kit.cylinder("caster wheel", [x0, wheel, sz * z], wheel, 0.02, axis=[1.0, 0.0, 0.0], apply=True)
+            parts.append(casework.repeat(tyre, bays + 1, [(w - 2 * r) / bays, 0.0, 0.0]))
     bottom = lift + kit.dim(rng, 0.08, 0.2)
-    pitch = (h - bottom - 0.02) / (levels - 1)
+    pitch = round((h - bottom - 0.02) / (levels - 1), 3)
     inner_w = (w - 2 * r) / bays - 2 * r
-    wire = rng.random() < 0.35
-    beam_h = kit.dim(rng, 0.03, 0.06)
-    for k in range(levels):
-        y = round(bottom + k * pitch, 3)
-        if wire:  # a wire shelf: bars from front to back over the whole width, hung on two side rails
-            bars = int(rng.integers(8, 16)) * bays
-            bar = kit.rod("wire shelf", [[x0 + r, y, -z], [x0 + r, y, z]], 0.004)
-            parts.append(kit.array_line(bar, bars, [(w - 4 * r) / (bars - 1), 0.0, 0.0]))
-            for sz in (-1, 1):
-                parts.append(kit.rod("rail", [[x0, y - 0.008, sz * (z - r)], [-x0, y - 0.008, sz * (z - r)]], 0.006))
-            continue
+    rise = [0.0, pitch, 0.0]
+    if rng.random() < 0.35:  # wire shelves: bars from front to back over the whole width, on front and back rails
         for sz in (-1, 1):
-            parts.append(kit.box("beam", [0.0, y - beam_h / 2, sz * z], [w - 2 * r, beam_h, 0.01]))
-        board = kit.box("shelf", [x0 + (w - 2 * r) / bays / 2, y + 0.01, 0.0], [inner_w, 0.02, 2 * z], apply=True)
-        parts.append(casework.repeat(board, bays, [(w - 2 * r) / bays, 0.0, 0.0]))
+            rail = kit.rod("rail", [[x0, bottom - 0.008, sz * (z - r)], [-x0, bottom - 0.008, sz * (z - r)]], 0.006)
+            parts.append(kit.array_line(rail, levels, rise))
+        bars = int(rng.integers(8, 16)) * bays
+        for k in range(levels):
+            bar = kit.rod("wire shelf", [[x0 + r, bottom + k * pitch, -z], [x0 + r, bottom + k * pitch, z]], 0.004)
+            parts.append(kit.array_line(bar, bars, [(w - 4 * r) / (bars - 1), 0.0, 0.0]))
+    else:  # boards on a front and a back beam at every level
+        beam_h = kit.dim(rng, 0.03, 0.06)
+        for sz in (-1, 1):
+            beam = kit.box("beam", [0.0, bottom - beam_h / 2, sz * z], [w - 2 * r, beam_h, 0.01], apply=True)
+            parts.append(kit.array_line(beam, levels, rise))
+        for k in range(levels):
+            board = kit.box("shelf", [x0 + (w - 2 * r) / bays / 2, bottom + k * pitch + 0.01, 0.0],
+                            [inner_w, 0.02, 2 * z], apply=True)
+            parts.append(casework.repeat(board, bays, [(w - 2 * r) / bays, 0.0, 0.0]))
     where = ("none", "ends", "back", "both")[rng.integers(4)]
     low, high = lift + 0.05, h - 0.05
     br = 0.005

@@ -1,7 +1,7 @@
-"""Toilets: a round or elongated bowl (an elliptical shell with its basin cut out) on an oval pedestal or a
-square skirt, or hung on a wall cistern panel with a flush plate; a close-coupled tank with a lid and a
-button or lever, a high tank on a flush pipe, a bare flush valve, or none; a ring seat with a lid closed,
-raised or missing.
+"""Toilets: a round or elongated bowl with its basin cut out (a body bridged through elliptical loops down to
+the floor in one piece, an elliptical drum on an oval pedestal or a square skirt, or either hung on a wall
+cistern panel with a flush plate); a close-coupled tank with a lid and a button or lever, a high tank on a
+flush pipe, a bare flush valve, or none; a ring seat with a lid closed, raised or missing.
 
 The back is towards -z (the wall), the front towards +z."""
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from inference.synthesis.codegen import PartCalls
+from inference.synthesis.codegen import L, N, P, PartCalls, call
 from inference.synthesis.objects import kit
 from inference.synthesis.parts.primitive import primitive_call
 from inference.synthesis.sampling import upright
@@ -18,10 +18,33 @@ NAME = "toilet"
 PAPER_NAME = "Toilet"
 
 
-def bowl(rng: np.random.Generator, bw: float, bl: float, zc: float, top: float, bh: float) -> PartCalls:
+def bowl(rng: np.random.Generator, bw: float, bl: float, zc: float, top: float, bh: float,
+         foot: bool | None) -> PartCalls:
+    """The bowl with its basin cut out: a plain elliptical drum (``foot`` None), or a body bridged through
+    elliptical loops, flaring from a narrow waist under the rim down to the floor (``foot``) or ending there."""
     wall = kit.dim(rng, 0.025, 0.04, 0.005)
-    shell = kit.oval_cylinder("bowl", [0.0, top - bh / 2, zc], bw / 2, bl / 2, bh)
+    if foot is None:
+        shell = kit.oval_cylinder("bowl", [0.0, top - bh / 2, zc], bw / 2, bl / 2, bh)
+    else:
+        waist = kit.dim(rng, 0.6, 0.75, 0.05)
+        loops = [(top - bh, zc - bl * 0.05, waist * 0.9), (top - 0.06, zc, 0.95), (top, zc, 1.0)]
+        if foot:
+            loops = [(0.0, zc - bl * 0.08, waist * 0.85), (top - bh, zc - bl * 0.05, waist * 0.75)] + loops[1:]
+        shell = bridged("bowl", loops, bw / 2, bl / 2, kit.dim(rng, 0.5, 1.0, 0.1))
     return kit.cut(shell, kit.sphere("basin", [0.0, top + 0.02, zc + 0.01], [bw / 2 - wall, bl / 2 - wall, bh]))
+
+
+def bridged(label: str, loops: list[tuple[float, float, float]], rx: float, rz: float, smoothness: float) -> PartCalls:
+    """A closed body bridged through horizontal ellipses ``(y, z, scale)`` of half-widths ``scale * (rx, rz)``."""
+    calls, names = [], []
+    for k, (y, z, scale) in enumerate(loops):
+        name = N(f"ellipse {k + 1}")
+        calls.append(call("create_circle", name=name, radius=L(round(rx * scale, 3)), location=P([0.0, y, z]),
+                          rotation=upright().tolist(), scale=[1.0, round(rz / rx, 3), 1.0]))
+        names.append(name)
+    calls.append(call("bridge_edge_loops", name=N(), profile_name=names, number_cuts=4, smoothness=smoothness,
+                      interpolation="PATH", fill_caps="both"))
+    return PartCalls(label, calls)
 
 
 def seat(bw: float, bl: float, zc: float, top: float, st: float) -> PartCalls:
@@ -80,12 +103,13 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
     bw = kit.dim(rng, 0.34, 0.4)
     bl = round(bw * (kit.dim(rng, 1.2, 1.35, 0.05) if elongated else kit.dim(rng, 1.05, 1.12)), 2)
     hs, st = kit.dim(rng, 0.38, 0.43), kit.dim(rng, 0.03, 0.05)
-    mount = ("pedestal", "skirt", "wall")[rng.integers(3)]
+    mount = ("one piece", "pedestal", "skirt", "wall")[rng.integers(4)]
     flush = "panel" if mount == "wall" else ("tank", "tank", "high tank", "valve")[rng.integers(4)]
     top, bh = hs - st, kit.dim(rng, 0.14, 0.2)
-    zc = bl / 2
-    back = zc - bl / 2
-    parts = [bowl(rng, bw, bl, zc, top, bh), seat(bw, bl, zc, hs, st)]
+    back = 0.0  # the wall; the bowl's rear touches it
+    zc = back + bl / 2
+    foot = {"one piece": True, "wall": False if rng.random() < 0.7 else None}.get(mount)
+    parts = [bowl(rng, bw, bl, zc, top, bh, foot), seat(bw, bl, zc, hs, st)]
     if mount == "pedestal":
         ph = top - bh + 0.01
         parts.append(kit.oval_cylinder("pedestal", [0.0, ph / 2, zc - bl * 0.08], round(bw * 0.3, 3),
