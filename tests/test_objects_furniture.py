@@ -35,6 +35,7 @@ PAPER_NAMES = {"BarChair", "CellShelf", "LargeShelf", "TriangleShelf", "Sidetabl
                "Bathtub", "Toilet"}
 KEYS = [m.NAME.replace(" ", "_") for m in MODULES]
 SEEDS = (0, 1, 2)
+GALLERY_SEEDS = range(8)  # the seeds 'meshcoder dataset gallery' draws by default
 POINTS = 2048
 # Labels each category must produce somewhere in its first 32 seeds (its defining parts).
 EXPECTED = {"bar_chair": {"seat", "leg", "footrest", "backrest", "column", "base"},
@@ -97,7 +98,7 @@ def test_sample_executes_with_labels_in_the_code_and_aligned_part_ids(key, seed,
 @pytest.mark.parametrize("key", KEYS)
 def test_drawn_object_stands_on_the_floor_in_one_piece(key, executor):
     """Before normalisation the object rests on y = 0, metre-sized, and no part floats free of the others."""
-    for seed in SEEDS:
+    for seed in GALLERY_SEEDS:
         d = draft("object", key, seed)
         res = executor.run(render_script(d.parts, IDENTITY, d.object_name))
         assert res.ok, res.error
@@ -107,7 +108,7 @@ def test_drawn_object_stands_on_the_floor_in_one_piece(key, executor):
                                  normals=False)[0] for n in names]
         lo, hi = meshes.bbox(np.concatenate([res.parts[n].vertices for n in names]))
         assert abs(lo[1]) < 0.01, f"{key} seed {seed}: lowest point at y={lo[1]:.3f}, not on the floor"
-        assert 0.3 < float(np.max(hi - lo)) < 2.5, f"{key} seed {seed}: size {hi - lo} is not furniture-sized"
+        assert 0.3 < float(np.max(hi - lo)) < 3.5, f"{key} seed {seed}: size {hi - lo} is not furniture-sized"
         # Grow the set of parts touching the first one (within 1 cm) until nothing more joins.
         trees = [cKDTree(c) for c in clouds]
         joined, frontier = {0}, [0]

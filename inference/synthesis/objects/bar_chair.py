@@ -78,20 +78,29 @@ def sled(rng: np.random.Generator, w: float, d: float, h: float) -> list[PartCal
     return parts
 
 
-def seat(rng: np.random.Generator, shape: str, w: float, d: float, h: float, t: float) -> PartCalls:
+def seat(rng: np.random.Generator, shape: str, w: float, d: float, h: float, t: float,
+         roundness: float) -> PartCalls:
     if shape == "round":
         return kit.cylinder("seat", [0.0, h + t / 2, 0.0], w / 2, t)
     if shape == "square":
         return kit.box("seat", [0.0, h + t / 2, 0.0], [w, t, d], bevel=kit.dim(rng, 0.05, 0.3, 0.05))
-    return kit.panel("seat", kit.rounded_outline([0.0, h + t, 0.0], w, d, kit.dim(rng, 0.4, 0.9, 0.1)), t)
+    return kit.panel("seat", kit.rounded_outline([0.0, h + t, 0.0], w, d, roundness), t)
 
 
-def back(rng: np.random.Generator, w: float, d: float, y0: float) -> list[PartCalls]:
-    """A bent tube hoop, or two posts with a backrest board (or a padded one), at the seat's rear edge."""
+def rear(w: float, d: float, p: float | None, x: float) -> float:
+    """The seat's rear edge at ``x``: a rectangle (``p`` None) or a superellipse of exponent ``p`` (2: a circle),
+    as ``kit.rounded_outline`` draws it."""
+    if p is None:
+        return -d / 2
+    return -d / 2 * (1 - min(abs(2 * x / w), 1.0) ** p) ** (1 / p)
+
+
+def back(rng: np.random.Generator, w: float, d: float, y0: float, p: float | None) -> list[PartCalls]:
+    """A bent tube hoop, or two posts with a backrest board (or a padded one), just inside the seat's rear edge."""
     bh, tilt = kit.dim(rng, 0.2, 0.4), kit.dim(rng, 0.0, 0.08)
-    z = -d / 2 + 0.03
     r = kit.dim(rng, 0.01, 0.016, 0.002)
-    x = w / 2 - 0.05
+    x = w / 2 - 0.05 if p is None else round(w / 2 * 0.55, 3)
+    z = round(rear(w, d, p, x) + 0.03, 3)
     if rng.random() < 0.4:
         return [kit.rod("backrest", [[-x, y0, z], [-x, y0 + bh * 0.75, z - tilt * 0.75], [0.0, y0 + bh, z - tilt],
                                      [x, y0 + bh * 0.75, z - tilt * 0.75], [x, y0, z]], r, smooth=True)]
@@ -107,14 +116,18 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
     w = kit.dim(rng, 0.34, 0.46)
     d = w if shape == "round" else kit.dim(rng, 0.32, 0.42)
     h, t = kit.dim(rng, 0.6, 0.8), kit.dim(rng, 0.03, 0.07)
+    roundness = kit.dim(rng, 0.4, 0.9, 0.1)
+    p = {"round": 2.0, "rounded": 1 + 3 * roundness}.get(shape)  # the outline's superellipse exponent
+    k = 1.0 if p is None else round(2 ** (-1 / p), 2)  # how far out along the diagonal the outline reaches
     base = ("legs", "pedestal", "sled")[rng.choice(3, p=[0.55, 0.3, 0.15])]
     if base == "legs":
-        parts = leg_frame(rng, w, d, h, shape == "round")
+        parts = leg_frame(rng, w * k if shape == "rounded" else w, d * k if shape == "rounded" else d, h,
+                          shape == "round")
     elif base == "pedestal":
         parts = pedestal(rng, h)
     else:
-        parts = sled(rng, w, d, h)
-    parts.append(seat(rng, shape, w, d, h, t))
+        parts = sled(rng, w * k, d * k, h)
+    parts.append(seat(rng, shape, w, d, h, t, roundness))
     if rng.random() < 0.6:
-        parts += back(rng, w, d, h + t)
+        parts += back(rng, w, d, h + t, p)
     return NAME, parts

@@ -32,8 +32,8 @@ def box_tub(rng: np.random.Generator, length: float, width: float, y0: float, ri
 
 def faucet(rng: np.random.Generator, length: float, width: float, rim: float, wall: float, oval: bool,
            floor_standing: bool) -> list[PartCalls]:
-    """A spout bent over the basin at the -x end, on a column from the floor beside the tub (handles on the
-    column) or mounted on the rim (handles on the rim to either side)."""
+    """A spout bent over the basin at the -x end, on a column from the floor against the tub's end (handles on
+    the column) or mounted on the rim (handles on the rim to either side)."""
     r, reach = kit.dim(rng, 0.01, 0.018, 0.002), kit.dim(rng, 0.1, 0.18)
     top = rim + kit.dim(rng, 0.12, 0.25)
 
@@ -42,8 +42,8 @@ def faucet(rng: np.random.Generator, length: float, width: float, rim: float, wa
         return -end + wall / 2
 
     if floor_standing:
-        x = -length / 2 - 0.12
-        reach += 0.12 + wall
+        x = -length / 2 - r + 0.005  # standing against the tub's end
+        reach += r + wall
         handles = [kit.cylinder("handle", [x, top - 0.1, sz * (r + 0.02)], 0.015, 0.04, axis=[0.0, 0.0, 1.0])
                    for sz in (-1, 1)]
     else:
