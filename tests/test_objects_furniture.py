@@ -50,7 +50,7 @@ EXPECTED = {"bar_chair": {"seat", "leg", "footrest", "backrest", "column", "base
 
 
 def dense(part) -> int:
-    """Enough surface points for a spacing of about 5 mm on the part."""
+    """Enough surface points for a spacing of about 5 mm (in the part's units) on the part."""
     return int(np.clip(surface_area(part.vertices, part.faces) * 40000, 500, 200000))
 
 
@@ -90,9 +90,9 @@ def test_sample_executes_with_labels_in_the_code_and_aligned_part_ids(key, seed,
         if len(mine) == 0:
             continue
         part = res.parts[name]
-        surface, _ = sample_surface(part.vertices, part.faces, 20000, seed=1, normals=False)
+        surface, _ = sample_surface(part.vertices, part.faces, dense(part), seed=1, normals=False)
         near, _ = cKDTree(surface).query(mine)
-        assert np.percentile(near, 95) < 0.02, f"{name}: points labelled with it lie off its surface"
+        assert np.percentile(near, 95) < 0.01, f"{name}: points labelled with it lie off its surface"
 
 
 @pytest.mark.parametrize("key", KEYS)

@@ -33,7 +33,7 @@ def legged(rng: np.random.Generator, w: float, d: float, h: float, t: float) -> 
         parts.append(kit.box("apron", [sx * x, h - t - ah / 2, 0.0], [0.02, ah, 2 * z - 0.02]))
     if rng.random() < 0.5:
         style = ("bar", "knob")[rng.integers(2)]
-        parts += casework.drawers(0.0, h - t - ah, 2 * x - 0.1, ah, 1, z + 0.02, style)
+        parts += casework.drawers(0.0, h - t - ah, 2 * x - 0.1, ah, 1, z + 0.03, style)  # on the apron
     if rng.random() < 0.5:
         y = kit.dim(rng, 0.1, 0.2)
         parts.append(kit.box("shelf", [0.0, y, 0.0], [2 * x + 2 * r, 0.02, 2 * z + 2 * r]))
