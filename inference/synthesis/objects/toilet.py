@@ -115,7 +115,8 @@ def generate(rng: np.random.Generator) -> tuple[str, list[PartCalls]]:
         parts.append(kit.oval_cylinder("pedestal", [0.0, ph / 2, zc - bl * 0.08], round(bw * 0.3, 3),
                                        round(bl * 0.35, 3), ph))
     elif mount == "skirt":
-        parts.append(kit.box("pedestal", [0.0, (top - bh / 2) / 2, zc - 0.02], [bw * 0.85, top - bh / 2, bl * 0.8],
+        sh = top - bh + 0.01  # a square skirt up to the bowl's underside
+        parts.append(kit.box("pedestal", [0.0, sh / 2, zc - 0.02], [bw * 0.85, sh, bl * 0.8],
                              bevel=kit.dim(rng, 0.05, 0.2, 0.05)))
     if flush == "panel":
         ph, pd, pw = kit.dim(rng, 0.95, 1.15), kit.dim(rng, 0.12, 0.2), kit.dim(rng, 0.45, 0.6)
