@@ -52,8 +52,6 @@ def _signature(category: str, seed: int) -> tuple:
     return tuple(sorted((p.label, tuple(c.func for c in p.calls)) for p in draft("object", category, seed).parts))
 
 
-@pytest.mark.xfail(strict=True, reason="the other 18 paper categories arrive with branches cats22a and cats22b; "
-                                       "remove this marker once all three are merged")
 def test_every_paper_category_of_issue_22_has_a_generator():
     assert len(ISSUE_22_NAMES) == 41
     missing = sorted(set(ISSUE_22_NAMES) - set(PAPER_NAMES.values()))

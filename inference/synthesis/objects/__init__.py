@@ -6,6 +6,8 @@ and a ``PAPER_NAME``: the MeshCoder paper's category name (its Table 2), or None
 
 from inference.synthesis.objects import (
     armchair,
+    bar_chair,
+    bathtub,
     bed,
     beverage_fridge,
     bookcase,
@@ -14,8 +16,10 @@ from inference.synthesis.objects import (
     cabinet,
     ceiling_classic_lamp,
     ceiling_light,
+    cell_shelf,
     chair,
     chopsticks,
+    cocktail_table,
     desk,
     desk_lamp,
     dining_table,
@@ -26,6 +30,7 @@ from inference.synthesis.objects import (
     hardware,
     jar,
     lamp,
+    large_shelf,
     lid,
     lite_door,
     louver_door,
@@ -33,9 +38,13 @@ from inference.synthesis.objects import (
     mug,
     office_chair,
     plate,
+    sidetable_desk,
     sofa,
     spoon,
+    toilet,
+    triangle_shelf,
     tv,
+    tv_stand,
     vase,
     window,
     wineglass,
@@ -45,7 +54,9 @@ _MODULES = (chair, armchair, office_chair, sofa, dining_table, desk, desk_lamp, 
             bottle, mug, bowl, vase, door, window, bed,
             hardware, lite_door, louver_door, beverage_fridge, dishwasher, microwave, tv, ceiling_light,
             ceiling_classic_lamp,
-            chopsticks, fork, spoon, jar, lid, plate, wineglass, lamp)
+            chopsticks, fork, spoon, jar, lid, plate, wineglass, lamp,
+            bar_chair, cell_shelf, large_shelf, triangle_shelf, sidetable_desk, cocktail_table, tv_stand, bathtub,
+            toilet)
 CATEGORIES = {m.NAME.replace(" ", "_"): m.generate for m in _MODULES}
 PAPER_NAMES = {m.NAME.replace(" ", "_"): m.PAPER_NAME for m in _MODULES}  # key -> paper name (None: an extra)
 PAPER_CATEGORIES = tuple(key for key, paper in PAPER_NAMES.items() if paper)  # the keys of the paper's categories
