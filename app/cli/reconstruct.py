@@ -40,6 +40,9 @@ def register(subparsers) -> None:
                         help="seconds per object, at most 3600 (default: 20; 2 with --single-part)")
     parser.add_argument("--method", choices=("hybrid", "fit", "model"), default="hybrid",
                         help="candidate sources: analytic fitters, the learned part model, or both (default)")
+    parser.add_argument("--family-prior", action=argparse.BooleanOptionalAction, default=None,
+                        help="the part searches ask the families the learned family prior finds likely first and "
+                             "stop once the execution confirms them (default: the engine's)")
     parser.add_argument("--up", choices=list(UP_ROTATIONS), default="y", help="the input's up axis (default: y)")
     parser.add_argument("--single-part", action="store_true",
                         help="treat the whole input as one part (no decomposition)")
@@ -86,6 +89,8 @@ def handle(args: argparse.Namespace) -> int:
         raise InputError("--glb takes one input, reconstructed here: leave out --ray")
     options = {"up": args.up, "budget_s": budget, "method": args.method, "single_part": args.single_part,
                "normalized": args.normalized}
+    if args.family_prior is not None:
+        options["family_prior"] = args.family_prior
     results = []
     if args.ray:
         from app.cli.reconstruct_ray import reconstruct_on_ray

@@ -94,6 +94,7 @@ class _Job:
     unsplit: set[int] = field(default_factory=set)  # part ids whose unexplained points are not split off
     # solve index -> how the deadline cut the part: "box" (reached after it) or "cut" (its search stopped)
     cut: dict[int, str] = field(default_factory=dict)
+    family_prior: bool = False  # the part searches ask the likely families first and stop once confirmed
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -114,7 +115,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
                 part_ids: np.ndarray | None = None, refine_literals: bool = True,
-                deadline_s: float | None = None) -> Reconstruction:
+                deadline_s: float | None = None, family_prior: bool = False) -> Reconstruction:
     """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
     ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
@@ -132,7 +133,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     executed oriented box. ``pool``: an ExecutorPool to run on (a warm one for many inputs; else one is
     started and closed). ``part_ids``: proposed parts, one id per point (a mesh's pieces or named nodes),
     verified like the engine's own splits, never kept as they are. ``refine_literals=False`` skips the
-    literal refinement (the ablation).
+    literal refinement (the ablation). ``family_prior``: each part's search asks the families the learned
+    family prior finds likely first and stops once the execution confirms them (``fit.prior_stages``).
 
     Returns a Reconstruction: the program, its parts (names, labels, families, per-part figures, the input
     points each explains), the object's CD and IoU against the input (``inference.scoring.score``),
@@ -160,7 +162,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     # one BLAS thread: the fits' tiny systems cost more to hand to a thread pool than to solve
     with single_blas_thread(), pool_or_own(pool, wait=False) as run_pool:  # workers boot meanwhile
         job = _Job(work, caller_points, run_pool, start, budget, limit, method, seed, report, cancel,
-                   refine_literals, None if normalized else work.to_work.inverse(), warnings)
+                   refine_literals, None if normalized else work.to_work.inverse(), warnings,
+                   family_prior=family_prior)
         ids, labels_of = _decompose(job, single_part, part_ids)
         groups = [np.flatnonzero(ids == k) for k in np.unique(ids)]
         share = SINGLE_PART_BUDGET if single_part else max(budget - PLANNED_OVERHEAD, 0.0) / len(groups)
@@ -290,7 +293,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             done, runs = within(job.deadline, functools.partial(
                 solve, pts, nrm, pool=job.pool, family=family, budget_s=share, method=job.method,
                 seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                open_ends=not split, deadline=job.deadline))
+                open_ends=not split, deadline=job.deadline, family_prior=job.family_prior))
             pace.record(family, time.perf_counter() - began)
             if family is not None:
                 job.cut[k] = "primitives"

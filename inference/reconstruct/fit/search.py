@@ -16,6 +16,7 @@ from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallba
 from inference.reconstruct.fit.design_cost import literal_count, rank_by_design
 from inference.reconstruct.fit.model_source import model_codes
 from inference.reconstruct.fit.plausibility import Judge
+from inference.reconstruct.fit.prior_stages import plan_for
 from inference.reconstruct.fit.refine import refine
 from inference.reconstruct.fit.scoring import Scored, Scorer
 from inference.reconstruct.geometry.normals import estimate_normals
@@ -107,7 +108,8 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
-          open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Candidate, Scored]]:
+          open_ends: bool = False, deadline: Deadline = NEVER,
+          family_prior: bool = False) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -122,22 +124,30 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     Only plausible surfaces (``plausibility.Judge``: none crossing itself or folding) are refined or returned;
     past the deadline the free-form candidates are not judged, so not taken. They are ranked by
     ``design_cost``: the error plus the price of their literals.
+
+    ``family_prior``: the learned family prior orders the proposers and the search stops once the execution
+    confirms the likely families (``fit.prior_stages``); without it (or with ``family``) every family is asked.
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
     scorer = Scorer(points, pool, seed=seed)
     judge = Judge(deadline)
     first, rest = stages(families_for(family))
+    plan = plan_for(points, seed) if family_prior and family is None else None
     entries: list[tuple[str, str, Scored]] = []
     explained = False
-    for names in (first, rest):
+    asked: list[str] = []
+    for k, names in enumerate(plan.stages(first, rest) if plan else (first, rest)):
         if entries and deadline.is_set():
             break
-        proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=names is rest,
+        proposals = propose(points, normals, names, method, seed, warnings, box=not entries, model=k == 1,
                             open_ends=open_ends, deadline=deadline)
         scored = run_until(scorer, [p.code for p, _ in proposals], deadline)
         entries += [(p.family, source, s) for (p, source), s in zip(proposals, scored, strict=False)]
-        explained = near_perfect(entries, scorer)
+        asked += names
+        explained = near_perfect(entries, scorer) or (
+            plan is not None and plan.confirmed(
+                asked, next((e[2].cd for e in _by_design(entries, scorer)), float("inf")), scorer.floor))
         if explained:
             break
     workers = len(pool.executors)
@@ -193,11 +203,12 @@ def _by_design(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> list[t
 
 def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: str | None = None,
              budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, pool=None,
-             cancel: threading.Event | None = None, refine_literals: bool = True) -> list[Candidate]:
+             cancel: threading.Event | None = None, refine_literals: bool = True,
+             family_prior: bool = False) -> list[Candidate]:
     """Executed candidate programs for one part, best first, in the coordinates of ``points``.
 
     ``family`` forces one family (or 'primitive' for all primitives); ``pool`` an ExecutorPool to run on
-    (one of two workers is started and closed otherwise).
+    (one of two workers is started and closed otherwise); ``family_prior`` as in :func:`solve`.
     """
     check_method(method)
     pts, nrm = check_points(points, normals)
@@ -212,7 +223,7 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     nrm = estimate_normals(local) if nrm is None else nrm
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,
-                       cancel=cancel, refine_literals=refine_literals, open_ends=True)
+                       cancel=cancel, refine_literals=refine_literals, open_ends=True, family_prior=family_prior)
     out = []
     for cand, _ in solved:
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)
