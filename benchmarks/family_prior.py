@@ -3,7 +3,8 @@
 Part level (``--single-part`` as ``meshcoder eval parts`` runs it, scored by the evaluation's own
 ``run_sample``): IoU, CD and CPU seconds per part (this process and the executor pool's Blender workers, read
 from /proc) per family, with the prior's ratios to the baseline measured in the same run; the order of the two
-runs alternates from sample to sample. Also the classifier's top-1 / top-2 accuracy against the generator's
+runs alternates from sample to sample. No deadline (``deadline_s=inf``): both runs do their planned work
+whatever the machine's load, so the figures do not depend on it and the CPU seconds compare the work. Also the classifier's top-1 / top-2 accuracy against the generator's
 family and its agreement with the family the full search keeps. With ``--devset N``, the same on the first N
 val objects of the development set (no deadline, so both runs do their planned work), time per part from the
 parts stage::
@@ -75,7 +76,8 @@ def part_rows(samples: list[Sample], pool, budget: float, out: Path) -> list[dic
 
                 def method(points, normals, part_ids=None, prior=prior, kept=kept):
                     result, cpu, wall = timed(pool, lambda: reconstruct(
-                        points, normals, budget_s=budget, single_part=True, pool=pool, family_prior=prior))
+                        points, normals, budget_s=budget, single_part=True, pool=pool, family_prior=prior,
+                        deadline_s=math.inf))
                     kept.update(cpu=cpu, wall=wall, chosen=result.parts[0].family)
                     return Program(result.code, len(result.parts))
 

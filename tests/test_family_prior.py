@@ -40,15 +40,19 @@ def held_out(pool):
     return [s for s in synthesize("part", jobs, pool.map, n_points=4096) if not isinstance(s, Exception)]
 
 
+def _torus(n: int, rng: np.random.Generator) -> np.ndarray:
+    u, v = rng.uniform(0, 2 * np.pi, (2, n))
+    return np.stack([(1 + 0.3 * np.cos(v)) * np.cos(u), (1 + 0.3 * np.cos(v)) * np.sin(u), 0.3 * np.sin(v)], 1)
+
+
 def test_the_descriptor_ignores_position_rotation_scale_and_density():
     rng = np.random.default_rng(3)
-    u = rng.uniform(0, 2 * np.pi, 3000)
-    v = rng.uniform(0, 2 * np.pi, 3000)
-    torus = np.stack([(1 + 0.3 * np.cos(v)) * np.cos(u), (1 + 0.3 * np.cos(v)) * np.sin(u), 0.3 * np.sin(v)], 1)
+    torus = _torus(3000, rng)
     turned = torus @ quat_to_matrix([0.8, 0.2, -0.5, 0.3]).T * 37.0 + [5.0, -2.0, 9.0]
     assert np.allclose(descriptor(torus, seed=1), descriptor(turned, seed=1), atol=1e-6)
-    denser = np.concatenate([torus, torus + rng.normal(scale=1e-4, size=torus.shape)])
-    assert np.abs(descriptor(torus, seed=1) - descriptor(denser, seed=2)).max() < 0.1
+    sparse, dense, box = descriptor(_torus(600, rng)), descriptor(_torus(12000, rng)), descriptor(rng.uniform(
+        -1, 1, (3000, 3)) * [1.0, 0.5, 0.2])
+    assert np.abs(sparse - dense).mean() < 0.5 * np.abs(dense - box).mean()
     with pytest.raises(ValueError, match="N x 3"):
         descriptor(np.zeros((3, 3)))
 

@@ -74,7 +74,7 @@ class FamilyPrior:
 
 def read_prior(path: str | Path) -> FamilyPrior:
     """The prior stored at ``path``; PriorError naming the file when it is missing or not a prior."""
-    from safetensors import safe_open
+    from safetensors import SafetensorError, safe_open
 
     path = Path(path)
     if not path.is_file():
@@ -90,7 +90,7 @@ def read_prior(path: str | Path) -> FamilyPrior:
             i = len(layers)
             layers.append((tensors[f"w{i}"], tensors[f"b{i}"]))
         prior = FamilyPrior(families, tensors["mean"], tensors["std"], tuple(layers), record)
-    except (KeyError, ValueError, OSError, json.JSONDecodeError) as exc:
+    except (KeyError, ValueError, OSError, SafetensorError) as exc:
         raise PriorError(f"{path}: not a family prior ({type(exc).__name__}: {exc})") from None
     unknown = [f for f in families if f not in BY_NAME]
     if unknown or not layers or layers[-1][0].shape[1] != len(families):

@@ -26,7 +26,7 @@ from inference.reconstruct.family_prior.classifier import FamilyPrior
 from inference.reconstruct.family_prior.features import descriptor
 from inference.registry import FAMILIES, family_of_generator
 
-CONFIG = {"hidden": [64, 64], "epochs": 300, "batch": 256, "lr": 3e-3, "weight_decay": 1e-4, "train_views": 3,
+CONFIG = {"hidden": [64, 64], "epochs": 200, "batch": 256, "lr": 3e-3, "weight_decay": 1e-3, "train_views": 3,
           "eval_views": 1, "min_points": 300, "max_points": 4096, "noise": 0.003, "seed": 0}
 CHECKPOINT_EVERY = 25
 FEATURE_CHUNK = 200
@@ -46,29 +46,38 @@ def view(points: np.ndarray, rng: np.random.Generator, config: dict) -> np.ndarr
     return subset + rng.normal(scale=config["noise"] * size, size=subset.shape)
 
 
-def _features(data: Path, out: Path, config: dict) -> dict[str, np.ndarray]:
-    """Descriptors of every sample's views, cached in ``out`` chunk by chunk (resumable)."""
+def _views(item: tuple[str, str, str, str, np.ndarray, dict]) -> list[tuple[str, str, int, np.ndarray]]:
+    """(id, split, label, descriptor) of each view of one sample (a process pool's job)."""
+    sample_id, split, generator, code, points, config = item
+    views = config["train_views"] if split == "train" else config["eval_views"]
+    rng = np.random.default_rng([config["seed"], *sample_id.encode()])
+    label = FAMILY_INDEX[family_label(generator, code)]
+    return [(sample_id, split, label, descriptor(view(points, rng, config), seed=v)) for v in range(views)]
+
+
+def _features(data: Path, out: Path, config: dict, workers: int) -> dict[str, np.ndarray]:
+    """Descriptors of every sample's views, cached in ``out`` chunk by chunk (resumable), on ``workers``
+    processes."""
+    from concurrent.futures import ProcessPoolExecutor
+
     from inference.evaluate.samples import dataset_samples
 
     cache = out / "features.npz"
     done: dict[str, np.ndarray] = dict(np.load(cache, allow_pickle=False)) if cache.exists() else {}
     have = set(done.get("ids", np.array([], dtype=str)).tolist())
     rows = {k: list(done.get(k, [])) for k in ("ids", "split", "label", "x")}
-    pending = 0
     split_of = _splits(data)
-    for sample in dataset_samples(data, "parts", split="all", skip=frozenset(have)):
-        split = split_of[sample.id]
-        views = config["train_views"] if split == "train" else config["eval_views"]
-        rng = np.random.default_rng([config["seed"], *sample.id.encode()])
-        label = FAMILY_INDEX[family_label(sample.group, sample.reference_code or "")]
-        for v in range(views):
-            rows["ids"].append(sample.id)
-            rows["split"].append(split)
-            rows["label"].append(label)
-            rows["x"].append(descriptor(view(sample.points, rng, config), seed=v))
-        pending += 1
-        if pending % FEATURE_CHUNK == 0:
-            _save(cache, rows)
+    items = ((s.id, split_of[s.id], s.group, s.reference_code or "", s.points, config)
+             for s in dataset_samples(data, "parts", split="all", skip=frozenset(have)))
+    with ProcessPoolExecutor(workers) as processes:
+        for i, views in enumerate(processes.map(_views, items, chunksize=8), start=1):
+            for sample_id, split, label, x in views:
+                rows["ids"].append(sample_id)
+                rows["split"].append(split)
+                rows["label"].append(label)
+                rows["x"].append(x)
+            if i % FEATURE_CHUNK == 0:
+                _save(cache, rows)
     _save(cache, rows)
     return {k: np.asarray(v) for k, v in rows.items()}
 
@@ -132,10 +141,10 @@ def _accuracy(prior: FamilyPrior, x: np.ndarray, y: np.ndarray) -> dict:
             "top2": round(float(np.mean((top[:, :2] == y[:, None]).any(axis=1))), 4), "per_family": per}
 
 
-def train(data: Path, out: Path, weights: Path, config: dict, command: str) -> FamilyPrior:
+def train(data: Path, out: Path, weights: Path, config: dict, command: str, workers: int = 1) -> FamilyPrior:
     out.mkdir(parents=True, exist_ok=True)
     began = time.perf_counter()
-    feats = _features(data, out, config)
+    feats = _features(data, out, config, workers)
     x, y, split = feats["x"].astype(float), feats["label"].astype(int), feats["split"]
     train_rows = split == "train"
     mean = x[train_rows].mean(axis=0)
@@ -196,11 +205,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, required=True, help="working folder: descriptor cache, checkpoint")
     parser.add_argument("--weights", type=Path, required=True, help="the .safetensors file to write")
     parser.add_argument("--epochs", type=int, default=CONFIG["epochs"])
+    parser.add_argument("--workers", type=int, default=1, help="processes computing the descriptors")
     args = parser.parse_args(argv)
     config = {**CONFIG, "epochs": args.epochs}
     command = "python -m inference.reconstruct.family_prior.train " + " ".join(argv if argv is not None
                                                                                else sys.argv[1:])
-    prior = train(args.data, args.out, args.weights, config, command)
+    prior = train(args.data, args.out, args.weights, config, command, args.workers)
     print(json.dumps(prior.record["figures"], indent=1))
 
 
