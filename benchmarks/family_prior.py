@@ -4,13 +4,13 @@ Part level (``--single-part`` as ``meshcoder eval parts`` runs it, scored by the
 ``run_sample``): IoU, CD and CPU seconds per part (this process and the executor pool's Blender workers, read
 from /proc) per family, with the prior's ratios to the baseline measured in the same run; the order of the two
 runs alternates from sample to sample. No deadline (``deadline_s=inf``): both runs do their planned work
-whatever the machine's load, so the figures do not depend on it and the CPU seconds compare the work. Also the classifier's top-1 / top-2 accuracy against the generator's
-family and its agreement with the family the full search keeps. With ``--devset N``, the same on the first N
-val objects of the development set (no deadline, so both runs do their planned work), time per part from the
-parts stage::
+whatever the machine's load, so the figures do not depend on it and the CPU seconds compare the work. Also
+the classifier's top-1 / top-2 accuracy against the generator's family and its agreement with the family the
+full search keeps. With ``--devset N``, the same on the first N val objects of the development set (no
+deadline either), time per part from the parts stage::
 
     PYTHONPATH=. nice -n 15 python benchmarks/family_prior.py --split test
-    PYTHONPATH=. nice -n 15 python benchmarks/family_prior.py --split val --devset 3 --families none
+    PYTHONPATH=. nice -n 15 python benchmarks/family_prior.py --families none --devset 3
 """
 
 from __future__ import annotations
@@ -124,7 +124,7 @@ def accuracy(rows: list[dict]) -> None:
     print(f"classifier vs the family the full search keeps: top-1 {100 * agree1:.1f} %, top-2 {100 * agree2:.1f} %")
 
 
-def devset_rows(n: int, pool, seed: int) -> list[dict]:
+def devset_rows(n: int, pool, seed: int, start: int = 0) -> list[dict]:
     from benchmarks._shared import reference_examples
     from benchmarks.devset_reconstruct import DEFAULT_DATA, sample_of
     from inference.devset import read_manifest, select
@@ -134,7 +134,7 @@ def devset_rows(n: int, pool, seed: int) -> list[dict]:
     examples = reference_examples()
     shared = examples.parents[1] if examples is not None else None
     entries = sorted((e for e in select(read_manifest(DEFAULT_DATA), "val", copies=False)
-                      if e.source != "reference"), key=lambda e: e.name)[:n]
+                      if e.source != "reference"), key=lambda e: e.name)[start:start + n]
     rows = []
     for i, entry in enumerate(entries):
         sample = sample_of(entry, DEFAULT_DATA, shared, seed)
@@ -167,7 +167,8 @@ def main() -> None:
     parser.add_argument("--limit", type=int, default=None, help="samples per family")
     parser.add_argument("--families", nargs="*", default=None, help="generators to run ('none': no parts)")
     parser.add_argument("--budget", type=float, default=2.0)
-    parser.add_argument("--devset", type=int, default=0, help="also the first N dev-set val objects")
+    parser.add_argument("--devset", type=int, default=0, help="also N dev-set val objects (by name)")
+    parser.add_argument("--devset-start", type=int, default=0, help="from the K-th (0: the first)")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     pool = make_pool(2)
@@ -180,7 +181,7 @@ def main() -> None:
             summarise(rows)
             accuracy(rows)
         if args.devset:
-            rows = devset_rows(args.devset, pool, args.seed)
+            rows = devset_rows(args.devset, pool, args.seed, args.devset_start)
             summarise(rows)
             per_part = statistics.mean(r["on"]["per_part"] / r["off"]["per_part"] for r in rows)
             print(f"wall seconds per part (parts stage), with / without: mean ratio {per_part:.2f}x")

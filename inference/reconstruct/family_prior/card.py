@@ -34,9 +34,10 @@ def write_card(path: str | Path, record: dict) -> Path:
         "first and stops when the execution confirms them (docs/reconstruct.md, \"The family prior\").",
         "",
         f"- Parameters: {record['parameters']:,} (float32 in `family_prior.safetensors`).",
-        f"- Data: `{record['data']}`, {record['samples']} synthesized parts, {record['views']} views",
-        "  (`meshcoder dataset parts --family all`; seeds and the exact command below). Trained on the 'train'",
-        "  split only; 'val' and 'test' are the dataset's held-out splits (by a hash of the seed).",
+        f"- Data: `{record['data']}`, {record['samples']} synthesized parts, {record['views']} views, made by",
+        *(f"  `{c}`" for c in record.get("data_commands", ["`meshcoder dataset parts --family all`"])),
+        "  Trained on the 'train' split only; 'val' and 'test' are the dataset's held-out splits (by a hash of",
+        "  the seed). The evaluation set (`/work/data/eval/parts`, seeds 0-39) is not in it.",
         f"- Training views per family: {json.dumps(record['train_counts'])}.",
         f"- Config: `{json.dumps(record['config'])}`.",
         f"- Command: `{record['command']}`",
@@ -52,8 +53,8 @@ def write_card(path: str | Path, record: dict) -> Path:
         "scans are farther from its data; the search therefore only orders and stops early on its word when",
         "the executed candidate is near the sampling floor, and asks every family otherwise.",
     ]
-    for extra in record.get("notes", []):
-        lines.append(extra)
+    if record.get("notes"):
+        lines += ["", "## Notes", "", *(f"- {n}" for n in record["notes"])]
     path = Path(path)
     with atomic_path(path) as tmp:
         tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
