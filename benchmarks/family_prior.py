@@ -29,7 +29,7 @@ import numpy as np
 from inference.evaluate import Sample
 from inference.evaluate.methods import Program
 from inference.evaluate.runner import run_sample, sample_executor
-from inference.evaluate.samples import dataset_samples
+from inference.evaluate.samples import dataset_ids, dataset_samples
 from inference.reconstruct import reconstruct
 from inference.reconstruct.family_prior.classifier import bundled_prior
 from inference.reconstruct.family_prior.train import family_label
@@ -165,6 +165,7 @@ def main() -> None:
     parser.add_argument("--data", type=Path, default=Path("/work/data/eval/parts"))
     parser.add_argument("--split", default="test")
     parser.add_argument("--limit", type=int, default=None, help="samples per family")
+    parser.add_argument("--skip", type=int, default=0, help="leave out the first K samples of each family")
     parser.add_argument("--families", nargs="*", default=None, help="generators to run ('none': no parts)")
     parser.add_argument("--budget", type=float, default=2.0)
     parser.add_argument("--devset", type=int, default=0, help="also N dev-set val objects (by name)")
@@ -174,7 +175,10 @@ def main() -> None:
     pool = make_pool(2)
     try:
         if args.families != ["none"]:
-            samples = [s for s in dataset_samples(args.data, "parts", args.split, args.limit)
+            chosen = dataset_ids(args.data, "parts", args.split, args.limit)
+            skipped = frozenset(i for g in {i.rsplit("-", 1)[0] for i in chosen}
+                                for i in [c for c in chosen if c.rsplit("-", 1)[0] == g][:args.skip])
+            samples = [s for s in dataset_samples(args.data, "parts", args.split, args.limit, skip=skipped)
                        if args.families is None or s.group in args.families]
             with tempfile.TemporaryDirectory(prefix="family-prior-") as out:
                 rows = part_rows(samples, pool, args.budget, Path(out))
