@@ -14,7 +14,7 @@ from inference.reconstruct import fit_part
 from inference.reconstruct.family_prior.classifier import WEIGHTS, PriorError, bundled_prior, read_prior
 from inference.reconstruct.family_prior.features import descriptor
 from inference.reconstruct.family_prior.train import family_label
-from inference.reconstruct.fit.prior_stages import ASK_P, CONFIRM_FLOOR, PriorPlan
+from inference.reconstruct.fit.prior_stages import ASK_P, CONFIRM_FLOOR, PriorPlan, plan_for
 from inference.reconstruct.pools import make_pool
 from inference.registry import BY_NAME
 from inference.synthesis.parts import FAMILIES as GENERATORS
@@ -92,6 +92,8 @@ def test_the_plan_asks_likely_families_first_and_confirms_only_near_the_floor():
     assert not plan.confirmed(first + likely, CONFIRM_FLOOR * 1.01, 1.0)
     assert not plan.confirmed(first + likely, 0.0, 0.0)  # no floor measured: nothing is confirmed
     assert ASK_P > 0.04
+    assert plan_for(np.zeros((3, 3)), seed=0) is None  # too few points to describe: every family is asked
+    assert set(plan_for(np.random.default_rng(0).normal(size=(200, 3)), seed=0).probabilities) <= set(BY_NAME)
 
 
 @pytest.mark.worker

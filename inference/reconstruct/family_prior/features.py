@@ -23,6 +23,7 @@ NEIGHBOURS = 12
 PAIRS = 3000
 LINK_SPACINGS = 4.0  # points closer than this many median spacings are one piece
 BINS = 10
+MIN_POINTS = 4
 _TINY = 1e-12
 
 
@@ -46,8 +47,8 @@ def _local_shape(pts: np.ndarray, tree: cKDTree, centres: np.ndarray) -> tuple[n
 def descriptor(points: np.ndarray, seed: int = 0) -> np.ndarray:
     """The descriptor of ``points`` (N x 3, N >= 4) as float64; the same points and seed give the same vector."""
     pts = np.asarray(points, dtype=float)
-    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 4:
-        raise ValueError(f"a part descriptor needs N x 3 points with N >= 4, got shape {pts.shape}")
+    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < MIN_POINTS:
+        raise ValueError(f"a part descriptor needs N x 3 points with N >= {MIN_POINTS}, got shape {pts.shape}")
     rng = np.random.default_rng(seed)
     if len(pts) > SAMPLE:
         pts = pts[rng.choice(len(pts), SAMPLE, replace=False)]

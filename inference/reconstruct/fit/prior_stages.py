@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from inference.reconstruct.family_prior.classifier import FamilyPrior, bundled_prior
+from inference.reconstruct.family_prior.features import MIN_POINTS
 from inference.registry import FAMILIES
 
 CONFIRM_FLOOR = 1.6  # a confirmed part's best CD is within this factor of its sampling floor
@@ -45,6 +46,9 @@ class PriorPlan:
         return floor > 0 and best_cd <= CONFIRM_FLOOR * floor and unasked < ASK_P
 
 
-def plan_for(points: np.ndarray, seed: int, prior: FamilyPrior | None = None) -> PriorPlan:
-    """The prior's plan for a part's points (the bundled prior unless ``prior``)."""
+def plan_for(points: np.ndarray, seed: int, prior: FamilyPrior | None = None) -> PriorPlan | None:
+    """The prior's plan for a part's points (the bundled prior unless ``prior``); None for a part of too few
+    points to describe (it gets every family)."""
+    if len(points) < MIN_POINTS:
+        return None
     return PriorPlan((prior or bundled_prior()).probabilities(points, seed))

@@ -133,7 +133,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     scorer = Scorer(points, pool, seed=seed)
     judge = Judge(deadline)
     first, rest = stages(families_for(family))
-    plan = plan_for(points, seed) if family_prior and family is None else None
+    plan = plan_for(points, seed) if family_prior and family is None else None  # None: every family
     entries: list[tuple[str, str, Scored]] = []
     explained = False
     asked: list[str] = []
