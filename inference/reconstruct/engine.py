@@ -19,6 +19,7 @@ from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
 from inference.reconstruct.deadline import Deadline, within
 from inference.reconstruct.decompose.chunks import decompose
+from inference.reconstruct.decompose.joins import join_parts
 from inference.reconstruct.decompose.label_groups import join_label_groups
 from inference.reconstruct.decompose.learned import learned_hint
 from inference.reconstruct.decompose.whole import whole_revolution
@@ -165,6 +166,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
         groups = [np.flatnonzero(ids == k) for k in np.unique(ids)]
         share = SINGLE_PART_BUDGET if single_part else max(budget - PLANNED_OVERHEAD, 0.0) / len(groups)
         solved, labels = _solve_parts(job, groups, ids, labels_of, min(share, budget), split=not single_part)
+        if not single_part and not job.cancelled():
+            groups, solved, labels = _join(job, groups, ids, solved, labels)
         return _assemble(job, groups, ids, solved, labels)
 
 
@@ -329,6 +332,30 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     if job.cancelled():
         job.warnings.append("cancelled: parts solved after the request kept their oriented box")
     return solved, labels
+
+
+def _join(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[list[Candidate]],
+          labels: list[str]) -> tuple[list[np.ndarray], list[list[Candidate]], list[str]]:
+    """The parts after the verified joins (``decompose/joins.py``): each join's members become its first
+    member's part (``ids`` rewritten in place), whose one candidate is the joined program."""
+    work = job.work
+    joins = join_parts(work.points, work.normals, groups, [c[0] for c in solved], job.pool, job.spacing,
+                       job.seed, stop=job.cancel)
+    gone: set[int] = set()
+    groups, solved, labels = list(groups), list(solved), list(labels)
+    for join in joins:
+        first, rest = join.members[0], join.members[1:]
+        for m in rest:
+            ids[groups[m]] = ids[groups[first][0]]
+        groups[first] = np.sort(np.concatenate([groups[m] for m in join.members]))
+        solved[first] = [join.candidate]
+        labels[first] = part_label(None, join.candidate.family, join.mesh.vertices)
+        gone.update(rest)
+    keep = [k for k in range(len(groups)) if k not in gone]
+    # the deadline's record follows the parts (a joined part is no longer cut: its program is the join's)
+    joined = {j.members[0] for j in joins}
+    job.cut = {new: job.cut[old] for new, old in enumerate(keep) if old in job.cut and old not in joined}
+    return [groups[k] for k in keep], [solved[k] for k in keep], [labels[k] for k in keep]
 
 
 def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[list[Candidate]],

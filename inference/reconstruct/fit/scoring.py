@@ -103,3 +103,17 @@ class Scorer:
         value, _ = voxel_iou((self.normalise(mesh.vertices), mesh.faces), self.normalise(self.points),
                              resolution=IOU_RESOLUTION)
         return float(value)
+
+
+def run_together(pool: ExecutorPool, batches: Sequence[tuple[Scorer, Sequence[str]]]) -> list[list[Scored]]:
+    """Each (scorer, codes) pair's programs executed and scored by that scorer, all in one map on ``pool``
+    (many small point sets, each with a few programs, keep every worker busy)."""
+    codes = [(scorer, code) for scorer, batch in batches for code in batch]
+    results = pool.map([HEADER + code for _, code in codes])
+    scored = [scorer._score(code, result) for (scorer, code), result in zip(codes, results, strict=True)]
+    out, at = [], 0
+    for scorer, batch in batches:
+        scorer.executions += len(batch)
+        out.append(scored[at:at + len(batch)])
+        at += len(batch)
+    return out
