@@ -53,6 +53,7 @@ RESIDUAL_LINK = 4.0
 RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
 DECOMPOSITION_GRACE = 0.1  # of the budget: how long past the deadline a stopped decomposition is waited for
+JOIN_GRACE = 0.1  # of the budget: how long past the deadline the joins of solved parts may still start a round
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
@@ -339,8 +340,10 @@ def _join(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[lis
     """The parts after the verified joins (``decompose/joins.py``): each join's members become its first
     member's part (``ids`` rewritten in place), whose one candidate is the joined program."""
     work = job.work
+    # past the deadline the joins get a short grace; a round of them runs as one batch, so it ends soon after
+    stop = Deadline(job.deadline.at + JOIN_GRACE * job.budget, job.cancel)
     joins = join_parts(work.points, work.normals, groups, [c[0] for c in solved], job.pool, job.spacing,
-                       job.seed, stop=job.cancel)
+                       job.seed, stop=stop)
     gone: set[int] = set()
     groups, solved, labels = list(groups), list(solved), list(labels)
     for join in joins:

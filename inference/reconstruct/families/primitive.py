@@ -19,6 +19,7 @@ from inference.reconstruct.geometry.closed_form import (
     two_sided,
 )
 from inference.reconstruct.geometry.frames import axes_with_z, principal_axes, proper
+from inference.reconstruct.geometry.rounded_edges import rounded_edges
 from shape_api.transform import canonical_frame
 from shape_api.transform.rotations import matrix_to_quat
 
@@ -82,7 +83,21 @@ def propose_box(points: np.ndarray, normals: np.ndarray | None, rng: np.random.G
     slab = slab_box(points, normals)
     if slab is not None:
         proposals.append(Proposal("box", box_code(slab), "plate between its dense faces"))
-    return proposals
+    return proposals + bevelled_boxes(points, normals)
+
+
+BEVEL_SEGMENTS = 4
+
+
+def bevelled_boxes(points: np.ndarray, normals: np.ndarray | None) -> list[Proposal]:
+    """The min-volume box baked with its edges rounded and chamfered (``bevel``), when its points show them."""
+    edges = rounded_edges(points, normals, _frames(points))
+    if edges is None:
+        return []
+    cube = box_code(edges.box)[:-1] + ", apply=True)"
+    return [Proposal("box", f"{cube}\nbevel(name='part', width={round(width, DIGITS)}, segments={segments})",
+                     f"box with {what} edges") for width, segments, what in
+            ((edges.radius, BEVEL_SEGMENTS, "rounded"), (edges.chamfer, 1, "chamfered"))]
 
 
 CYLINDER_KEEP = 2  # circle-fit axis candidates kept, by their closed-form two-sided distance
