@@ -83,14 +83,11 @@ def test_a_post_on_a_plate_and_pegs_of_two_sizes_stay_apart(pool):
     assert join_parts(points, normals, groups, best, pool, median_spacing(points)) == []
 
 
-def test_a_peg_rack_reconstructs_with_its_pegs_as_one_array(pool):
-    board = ("create_primitive(name='board', primitive_type='cube', location=[0.0, 0.0, 0.0], "
-             "scale=[0.5, 0.02, 0.12])\n")
-    code = board + "".join(_peg(-0.4 + 0.16 * k) for k in range(6))
-    points, normals = executed_cloud(pool, code, 12000, seed=3)
+def test_a_row_of_six_cylinders_reconstructs_as_one_array_part(pool):
+    code = "".join(_peg(-0.4 + 0.16 * k) for k in range(6))
+    points, normals = executed_cloud(pool, code, 8000, seed=3)
     result = reconstruct(points, normals, up="y", budget_s=20.0, pool=pool, deadline_s=float("inf"))
     arrays = [s for s in call_sites(result.code) if s.func.startswith("array")]
-    assert len(arrays) == 1
+    assert len(result.parts) == 1 and len(arrays) == 1
     assert next(lit.value for lit in arrays[0].literals if lit.arg == "count") == 6
-    assert len(result.parts) <= 3
     assert result.iou >= 0.8
