@@ -34,7 +34,7 @@ CONGRUENT_EXTENT = 0.15  # relative difference of any sorted principal extent
 TOUCH = 3.0  # spacings: parts with points this close are adjacent
 FAR = 3.0  # spacings from the union's closed-form primitive beyond which a point is unexplained
 MERGE_FAR_SHARE = 0.03  # a pair is tried only when its union's best closed form leaves this share unexplained
-MAX_PAIRS = 8  # merge candidates executed per round (the most-touching pairs first)
+MAX_PAIRS = 8  # adjacent pairs looked at per round (the most-touching first)
 MERGE_ROUNDS = 2
 FIT_POINTS = 400  # points of a union its closed-form primitive is fitted to
 FIT_SAMPLES = 160  # surface samples of that primitive
@@ -163,13 +163,12 @@ def _merge_adjacent(points: np.ndarray, normals: np.ndarray, parts: list[_Part],
             break
         contacts = _contacts(points, parts, spacing)
         pairs, offers = [], []
-        for i, j in sorted(contacts, key=lambda ij: (-contacts[ij], ij)):
-            key = (parts[i].members, parts[j].members)
-            if len(offers) >= MAX_PAIRS:
+        fresh = [ij for ij in sorted(contacts, key=lambda ij: (-contacts[ij], ij))
+                 if (parts[ij[0]].members, parts[ij[1]].members) not in tried]
+        for i, j in fresh[:MAX_PAIRS]:
+            if _stopped(stop):
                 break
-            if key in tried:
-                continue
-            tried.add(key)
+            tried.add((parts[i].members, parts[j].members))
             index = _union([parts[i], parts[j]])
             proposal = _one_primitive(points, normals, index, spacing, rng)
             if proposal is not None:
@@ -222,6 +221,8 @@ def _arrays(points: np.ndarray, normals: np.ndarray, parts: list[_Part], pool, r
         return parts
     sets, offers = [], []
     for members in congruent_sets(points, [p.index for p in parts]):
+        if _stopped(stop):
+            break
         chosen = [parts[k] for k in members]
         index = _union(chosen)
         proposals = [p for p in array.propose(points[index], normals[index], rng) if "array_" in p.code]
