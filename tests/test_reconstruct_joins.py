@@ -86,7 +86,7 @@ def test_a_post_on_a_plate_and_pegs_of_two_sizes_stay_apart(pool):
 def test_a_row_of_six_cylinders_reconstructs_as_one_array_part(pool):
     code = "".join(_peg(-0.4 + 0.16 * k) for k in range(6))
     points, normals = executed_cloud(pool, code, 8000, seed=3)
-    result = reconstruct(points, normals, up="y", budget_s=20.0, pool=pool, deadline_s=float("inf"))
+    result = reconstruct(points, normals, up="y", budget_s=10.0, pool=pool, deadline_s=float("inf"))
     arrays = [s for s in call_sites(result.code) if s.func.startswith("array")]
     assert len(result.parts) == 1 and len(arrays) == 1
     assert next(lit.value for lit in arrays[0].literals if lit.arg == "count") == 6

@@ -61,12 +61,17 @@ class _Part:
 def join_parts(points: np.ndarray, normals: np.ndarray, groups: Sequence[np.ndarray],
                best: Sequence[Candidate], pool, spacing: float, seed: int = 0,
                stop: Stop | None = None) -> list[Join]:
-    """The joins of solved parts (``groups``: their point indices; ``best``: their programs), adjacent merges
-    first, then arrays of what the merges left; each member is in at most one join."""
+    """The joins of solved parts (``groups``: their point indices; ``best``: their programs); each member is in
+    at most one join."""
     parts = [_Part((k,), np.asarray(g), c) for k, (g, c) in enumerate(zip(groups, best, strict=True))]
     rng = np.random.default_rng(seed)
-    parts = _merge_adjacent(points, normals, parts, pool, spacing, rng, seed, stop)
+    # arrays first (past the deadline there may be time for one batch only, and a row of boxed pegs is worth
+    # the most), then merges, then arrays of what the merges made whole
     parts = _arrays(points, normals, parts, pool, rng, seed, stop)
+    merged = _merge_adjacent(points, normals, parts, pool, spacing, rng, seed, stop)
+    if len(merged) < len(parts):
+        merged = _arrays(points, normals, merged, pool, rng, seed, stop)
+    parts = merged
     return [Join(p.members, p.candidate, p.mesh) for p in parts if len(p.members) > 1 and p.mesh is not None]
 
 
