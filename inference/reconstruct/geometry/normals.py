@@ -1,30 +1,162 @@
-"""The engine's one normal estimate for a cloud that comes without normals."""
+"""The engine's one normal estimate for a cloud that comes without normals, and its measure of the cloud's noise.
+
+Estimation is robust to a scan's noise and stray points: the neighbourhood grows with the measured noise
+(from NORMAL_NEIGHBOURS up to MAX_NEIGHBOURS points, the smallest whose radius is NOISE_RADII noise deviations),
+and each plane is a weighted PCA, reweighted twice so that points off the local plane (noise tails, the other
+side of an edge) count less. Orientation needs no closed surface: toward the sensor when the viewpoints are
+known; else the signs are propagated along a minimum spanning tree of surface neighbours (edges weighted by
+how much the normals turn) and each tree's overall sign is voted by a convexity prior: points on the convex
+hull face out of it, and a tree with none of those faces away from its wider neighbourhoods' centres.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
-from scipy.spatial import cKDTree
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import breadth_first_order, connected_components, minimum_spanning_tree
+from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 NORMAL_NEIGHBOURS = 16
+MAX_NEIGHBOURS = 48
+NOISE_RADII = 12.0  # the neighbourhood radius in noise deviations: a plane then tilts by about 1/12 rad of noise
+REWEIGHTS = 2
+RESIDUAL_SCALE = 2.0  # noise deviations at which a neighbour's weight has fallen to 1/e
+TREE_NEIGHBOURS = 10  # neighbours each point links to in the orientation graph
+TANGENT_SLOPE = 0.6  # a link leaving the tangent plane steeper than this (beyond the noise) crosses a gap
+HULL_POINTS = 2000  # the hull is taken of a seeded subset (its facets are compared with every point)
+HULL_NOISES = 3.0  # a point within this many noise deviations (or one spacing) of the convex hull is on it
+MAD_TO_SIGMA = 1.4826
 
 
-def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS) -> np.ndarray:
-    """Unit normals from the PCA of each point's k neighbours, turned away from the neighbourhood's centre
-    (a wider one, so both faces of a thin plate point outwards) or else from the cloud's centre."""
+@dataclass(frozen=True)
+class CloudNoise:
+    """A cloud's measured ``spacing`` (median nearest-neighbour distance) and ``noise`` (robust standard deviation
+    of the points' distances to their neighbours' planes), both in the cloud's units."""
+
+    spacing: float
+    noise: float
+
+
+def measure_noise(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, tree: cKDTree | None = None) -> CloudNoise:
+    """The cloud's point spacing and noise (the residual of local planes; curvature adds a little on a clean
+    curved surface: about a tenth of the spacing at ten spacings' radius of curvature)."""
+    tree = cKDTree(points) if tree is None else tree
     k = min(k, len(points))
+    distance, near = tree.query(points, k=k)
+    normals, centres = _weighted_planes(points[near], np.ones(near.shape))
+    residual = np.abs(np.einsum("ij,ij->i", points - centres, normals))
+    return CloudNoise(float(np.median(distance[:, 1])), MAD_TO_SIGMA * float(np.median(residual)))
+
+
+def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, viewpoints: np.ndarray | None = None,
+                     noise: CloudNoise | None = None) -> np.ndarray:
+    """Unit normals of ``points`` (see the module docstring). ``k``: the smallest neighbourhood;
+    ``viewpoints``: the sensor position each point was seen from ((N, 3), or (3,) for one sensor), when known;
+    ``noise``: the cloud's measure, if already taken."""
+    points = np.asarray(points, dtype=np.float64)
     tree = cKDTree(points)
-    _, near = tree.query(points, k=k)
-    nbrs = points[near]
-    centred = nbrs - nbrs.mean(axis=1, keepdims=True)
-    cov = np.einsum("nki,nkj->nij", centred, centred)
-    _, vecs = np.linalg.eigh(cov)
-    normals = vecs[:, :, 0]
-    _, wide = tree.query(points, k=min(4 * k, len(points)))
-    away = points - points[wide].mean(axis=1)
-    scale = np.linalg.norm(away, axis=1)
-    fallback = points - points.mean(axis=0)
-    use_wide = scale > 1e-3 * np.ptp(points, axis=0).max()
-    direction = np.where(use_wide[:, None], away, fallback)
-    flip = np.einsum("ij,ij->i", normals, direction) < 0
+    noise = measure_noise(points, k, tree) if noise is None else noise
+    near, radius = _neighbourhoods(points, tree, k, noise)
+    normals = _robust_planes(points, near, radius, noise)
+    if viewpoints is not None:
+        toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
+        flip = np.einsum("ij,ij->i", normals, toward) < 0
+    else:
+        flip = _propagated_flips(points, normals, near, noise)
     normals[flip] *= -1
     return normals
+
+
+def _neighbourhoods(points: np.ndarray, tree: cKDTree, k: int, noise: CloudNoise) -> tuple[np.ndarray, np.ndarray]:
+    """Each point's neighbours (the smallest count from k to MAX_NEIGHBOURS whose median radius reaches
+    NOISE_RADII noise deviations) and its own radius (its farthest neighbour's distance)."""
+    most = min(max(k, MAX_NEIGHBOURS), len(points))
+    distance, near = tree.query(points, k=most)
+    counts = [c for c in range(min(k, most), most + 1, 4)] + [most]
+    count = next((c for c in counts if np.median(distance[:, c - 1]) >= NOISE_RADII * noise.noise), most)
+    return near[:, :count], np.maximum(distance[:, count - 1], 1e-12)
+
+
+def _weighted_planes(nbrs: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The normal (least eigenvector of the weighted covariance) and weighted centre of each neighbourhood."""
+    w = weights / np.maximum(weights.sum(axis=1, keepdims=True), 1e-300)
+    centres = np.einsum("nk,nki->ni", w, nbrs)
+    centred = nbrs - centres[:, None, :]
+    cov = np.einsum("nk,nki,nkj->nij", w, centred, centred)
+    _, vecs = np.linalg.eigh(cov)
+    return vecs[:, :, 0].copy(), centres
+
+
+def _robust_planes(points: np.ndarray, near: np.ndarray, radius: np.ndarray, noise: CloudNoise) -> np.ndarray:
+    """Weighted PCA normals: Gaussian in distance, then reweighted by each neighbour's distance to the plane."""
+    nbrs = points[near]
+    offset = nbrs - points[:, None, :]
+    spatial = np.exp(-np.einsum("nki,nki->nk", offset, offset) / (radius[:, None] ** 2))
+    normals, centres = _weighted_planes(nbrs, spatial)
+    scale = RESIDUAL_SCALE * max(noise.noise, 0.1 * noise.spacing)
+    for _ in range(REWEIGHTS):
+        residual = np.einsum("nki,ni->nk", nbrs - centres[:, None, :], normals)
+        normals, centres = _weighted_planes(nbrs, spatial * np.exp(-(residual / scale) ** 2))
+    return normals
+
+
+def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, noise: CloudNoise) -> np.ndarray:
+    """Which normals to flip: signs propagated along a minimum spanning tree of surface links, each tree's
+    overall sign voted by the convexity prior."""
+    n = len(points)
+    cols = near[:, 1:min(TREE_NEIGHBOURS + 1, near.shape[1])]
+    rows = np.repeat(np.arange(n), cols.shape[1])
+    cols = cols.reshape(-1)
+    link = points[cols] - points[rows]
+    rise = np.abs(np.einsum("ij,ij->i", link, normals[rows]))
+    along = (rise <= TANGENT_SLOPE * np.linalg.norm(link, axis=1) + 2.0 * noise.noise) & (rows != cols)
+    rows, cols = rows[along], cols[along]
+    turn = 1.0 - np.abs(np.einsum("ij,ij->i", normals[rows], normals[cols])) + 1e-6
+    graph = coo_matrix((turn, (rows, cols)), shape=(n, n)).tocsr()
+    tree = minimum_spanning_tree(graph.maximum(graph.T))
+    tree = tree.maximum(tree.T)
+    count, labels = connected_components(tree, directed=False)
+    sign = np.ones(n)
+    visited = np.zeros(n, dtype=bool)
+    for root in range(n):
+        if visited[root]:
+            continue
+        order, parent = breadth_first_order(tree, root, directed=False)
+        visited[order] = True
+        turn_sign = np.where(np.einsum("ij,ij->i", normals[order[1:]], normals[parent[order[1:]]]) >= 0, 1.0, -1.0)
+        for node, step in zip(order[1:], turn_sign, strict=True):
+            sign[node] = sign[parent[node]] * step
+    oriented = normals * sign[:, None]
+    vote = _convexity_votes(points, oriented, noise)
+    tree_vote = np.bincount(labels, weights=vote, minlength=count)
+    outward_sign = np.where(tree_vote[labels] < 0, -sign, sign)
+    return outward_sign < 0
+
+
+def _convexity_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise) -> np.ndarray:
+    """Per point, how much its normal agrees with pointing outwards: out of the convex hull for points on it
+    (weight 1 each), else (weight 0.01) away from its wider neighbourhood's centre or the cloud's centre."""
+    vote = np.zeros(len(points))
+    on_hull = np.zeros(len(points), dtype=bool)
+    probe = np.random.default_rng(0).choice(len(points), min(len(points), HULL_POINTS), replace=False)
+    try:
+        equations = ConvexHull(points[probe]).equations
+    except QhullError:  # a flat or degenerate cloud has no hull of volume
+        equations = None
+    tolerance = max(HULL_NOISES * noise.noise, noise.spacing)
+    for chunk in np.array_split(np.arange(len(points)), max(1, len(points) // 2048)) if equations is not None else ():
+        height = points[chunk] @ equations[:, :3].T + equations[:, 3]
+        facet = np.argmax(height, axis=1)
+        near = -height[np.arange(len(chunk)), facet] <= tolerance
+        on_hull[chunk[near]] = True
+        vote[chunk[near]] = np.einsum("ij,ij->i", normals[chunk[near]], equations[facet[near], :3])
+    wide = cKDTree(points).query(points, k=min(4 * NORMAL_NEIGHBOURS, len(points)))[1]
+    away = points - points[wide].mean(axis=1)
+    fallback = points - points.mean(axis=0)
+    use_wide = np.linalg.norm(away, axis=1) > 1e-3 * np.ptp(points, axis=0).max()
+    direction = np.where(use_wide[:, None], away, fallback)
+    direction /= np.maximum(np.linalg.norm(direction, axis=1, keepdims=True), 1e-300)
+    vote[~on_hull] = 0.01 * np.einsum("ij,ij->i", normals[~on_hull], direction[~on_hull])
+    return vote
