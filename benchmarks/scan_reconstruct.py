@@ -88,7 +88,8 @@ def main() -> int:
         print(f"{views:5d} {iou:6.3f} {fscore:6.3f} {seconds:6.1f}")
     for views, rows in curve:
         iou, fscore, seconds = summary(rows)
-        print(f"{views} views: IoU {iou:.3f} (target >= {TARGETS['iou']}: {'met' if iou >= TARGETS['iou'] else 'MISSED'}), "
+        print(f"{views} views: IoU {iou:.3f} (target >= {TARGETS['iou']}: "
+              f"{'met' if iou >= TARGETS['iou'] else 'MISSED'}), "
               f"F {fscore:.3f} (>= {TARGETS['fscore']}: {'met' if fscore >= TARGETS['fscore'] else 'MISSED'}), "
               f"{seconds:.1f} s/object (<= {TARGETS['seconds']:g}: "
               f"{'met' if seconds <= TARGETS['seconds'] else 'MISSED'})")

@@ -45,6 +45,11 @@ class ScanSettings:
             raise ValueError(f"scan noise must be a fraction of the diagonal in [0, 0.5), got {self.noise!r}")
         check_up(self.up)  # ValueError naming an unknown axis
 
+    def record(self) -> dict:
+        """The settings as an evaluation's records and run.json say them."""
+        return {"views": self.views, "elevation_deg": self.elevation_deg, "noise": self.noise, "up": self.up,
+                "normals": self.keep_normals}
+
 
 def camera_positions(centre: np.ndarray, radius: float, settings: ScanSettings, seed: int = 0) -> np.ndarray:
     """(views, 3) camera centres on the ring, evenly spaced in azimuth from a seeded start."""
@@ -60,16 +65,36 @@ def camera_positions(centre: np.ndarray, radius: float, settings: ScanSettings, 
     return centre + CAMERA_DISTANCE * radius * directions
 
 
+@dataclass
+class Scan:
+    """A scan's points (and true normals when kept) and, per point, the camera position it was seen from."""
+
+    cloud: PointCloud
+    viewpoints: np.ndarray
+
+
 def scan_mesh(vertices: np.ndarray, faces: np.ndarray, n: int, settings: ScanSettings = ScanSettings(),
               seed: int = 0) -> PointCloud:
     """A simulated scan of a triangle mesh: up to ``n`` seen points (fewer when less is visible)."""
+    return mesh_scan(vertices, faces, n, settings, seed).cloud
+
+
+def mesh_scan(vertices: np.ndarray, faces: np.ndarray, n: int, settings: ScanSettings = ScanSettings(),
+              seed: int = 0) -> Scan:
+    """:func:`scan_mesh` with the viewpoint of each point."""
     points, normals = sample_surface(vertices, faces, DENSE_FACTOR * int(n), seed=seed)
-    return scan_points(points, normals, n, settings, seed)
+    return surface_scan(points, normals, n, settings, seed)
 
 
 def scan_points(points: np.ndarray, normals: np.ndarray | None, n: int, settings: ScanSettings = ScanSettings(),
                 seed: int = 0) -> PointCloud:
     """A simulated scan of a dense surface sample (normals, when known, also cull back faces)."""
+    return surface_scan(points, normals, n, settings, seed).cloud
+
+
+def surface_scan(points: np.ndarray, normals: np.ndarray | None, n: int, settings: ScanSettings = ScanSettings(),
+                 seed: int = 0) -> Scan:
+    """:func:`scan_points` with the viewpoint of each point."""
     points = np.asarray(points, dtype=np.float64)
     low, high = points.min(axis=0), points.max(axis=0)
     centre, diagonal = (low + high) / 2.0, float(np.linalg.norm(high - low))
@@ -90,7 +115,8 @@ def scan_points(points: np.ndarray, normals: np.ndarray | None, n: int, settings
     sigma = settings.noise * diagonal * distance / distance.mean()
     noisy = points[index] + (rng.standard_normal(len(index)) * sigma / distance)[:, None] * ray
     kept = normals[index] if settings.keep_normals and normals is not None else None
-    return PointCloud(noisy.astype(np.float32), None if kept is None else np.asarray(kept, dtype=np.float32))
+    cloud = PointCloud(noisy.astype(np.float32), None if kept is None else np.asarray(kept, dtype=np.float32))
+    return Scan(cloud, cameras[first_view[index]])
 
 
 def _visible(points: np.ndarray, normals: np.ndarray | None, camera: np.ndarray, target: np.ndarray,

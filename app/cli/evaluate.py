@@ -10,6 +10,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from app.cli._common import InputError, positive_float, positive_int, worker_count
+from app.cli._scan import add_scan_options, scan_settings, scan_words
 from inference.reconstruct.inputs.cloud import UP_ROTATIONS
 
 
@@ -35,6 +36,11 @@ def register(subparsers) -> None:
                                    "with its own points).")
     p.add_argument("inputs", nargs="+", type=Path, metavar="DIR_OR_FILE")
     p.add_argument("--up", choices=list(UP_ROTATIONS), default="y", help="the inputs' up axis (default: y)")
+    scan = p.add_argument_group("simulated scan", "reconstruct from what a depth sensor sees of each file from "
+                                "VIEWS viewpoints on a ring around the up axis (no normals unless --normals), "
+                                "and compare the program with the whole surface")
+    add_scan_options(scan)
+    scan.add_argument("--normals", action="store_true", help="keep the seen points' true normals")
     _common(p, "meshes", "at most N files")
 
 
@@ -70,10 +76,11 @@ def handle(args: argparse.Namespace) -> int:
 
     level = args.level
     args.workers = worker_count(args)
+    scan = scan_settings(args) if level == "meshes" else None
     config = {"level": level, "method": args.method, "data": str(args.data) if level != "meshes" else None,
               "split": args.split if level != "meshes" else None, "seed": args.seed, "budget_s": args.budget,
               "cd_points": args.cd_points, "voxels": args.voxels, "limit": args.limit, "workers": args.workers,
-              "command": _command(args)}
+              "scan": None if scan is None else scan.record(), "command": _command(args)}
     pools = WarmPools()  # the engine's executor pools stay warm from one sample to the next
     try:
         method = resolve_method(args.method, level, args.budget, args.seed, getattr(args, "up", "y"), pools)
@@ -85,7 +92,7 @@ def handle(args: argparse.Namespace) -> int:
         rows = read_results(args.output)
         done = frozenset(r["id"] for r in rows) & frozenset(planned)
         if level == "meshes":
-            samples = mesh_samples(args.inputs, args.limit, seed=args.seed, skip=done)
+            samples = mesh_samples(args.inputs, args.limit, seed=args.seed, skip=done, scan=scan)
         else:
             samples = dataset_samples(args.data, level, args.split, args.limit, skip=done)
         bar = tqdm(total=len(planned), initial=len(done), desc=f"eval {level} ({args.method})", unit="sample",
@@ -128,6 +135,7 @@ def _command(args: argparse.Namespace) -> str:
     words = ["meshcoder", "eval", args.level]
     if args.level == "meshes":
         words += [str(p) for p in args.inputs] + ["--up", args.up]
+        words += scan_words(args) + (["--normals"] if args.scan is not None and args.normals else [])
     else:
         words += ["--data", str(args.data), "--split", args.split]
     words += ["--method", args.method, "--seed", str(args.seed), "--budget", f"{args.budget:g}"]

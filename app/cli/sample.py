@@ -9,6 +9,7 @@ import numpy as np
 
 from app.cli._common import InputError, Stages, add_execution_options, cannot_write, output_file, positive_int
 from app.cli._geometry import GeometryLoader
+from app.cli._scan import add_scan_options, scan_settings
 from shape_api.transform.rotations import UP_ROTATIONS
 
 OUTPUT_SUFFIXES = (".npz", ".ply")
@@ -31,11 +32,7 @@ def register(subparsers) -> None:
     scan = parser.add_argument_group("simulated scan", "instead of the whole surface, what a depth sensor sees "
                                      "from VIEWS viewpoints on a ring around the up axis (at most N points; "
                                      "no normals unless --normals)")
-    scan.add_argument("--scan", type=positive_int, metavar="VIEWS", help="number of viewpoints (e.g. 3)")
-    scan.add_argument("--elevation", type=float, default=30.0, metavar="DEG",
-                      help="the views' height above the horizon in degrees (default: 30)")
-    scan.add_argument("--noise", type=float, default=0.005, metavar="F",
-                      help="range noise, as a fraction of the bounding-box diagonal (default: 0.005)")
+    add_scan_options(scan)
     scan.add_argument("--up", choices=list(UP_ROTATIONS), default="y", help="the input's up axis (default: y)")
     add_execution_options(parser)
     parser.set_defaults(handler=handle, command="sample")
@@ -45,7 +42,7 @@ def handle(args: argparse.Namespace) -> int:
     from inference.pointcloud import PointCloud, sample_surface, save_points
 
     out = output_file(args.output, OUTPUT_SUFFIXES, "output")
-    settings = _scan_settings(args)
+    settings = scan_settings(args)
     with Stages(["loading", "sampling", "writing"]) as stages:
         stages.next(f"loading {args.input.name}")
         with GeometryLoader(args.timeout, args.trusted, args.max_script_size) as loader:
@@ -81,18 +78,6 @@ def _subsample(args: argparse.Namespace, cloud):
     if not args.normals:
         cloud.normals = None
     return cloud
-
-
-def _scan_settings(args: argparse.Namespace):
-    from inference.scan import ScanSettings
-
-    if args.scan is None:
-        return None
-    try:
-        return ScanSettings(views=args.scan, elevation_deg=args.elevation, noise=args.noise, up=args.up,
-                            keep_normals=args.normals)
-    except ValueError as exc:
-        raise InputError(str(exc)) from None
 
 
 def _scan(args: argparse.Namespace, geometry, settings):

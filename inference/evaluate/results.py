@@ -12,7 +12,7 @@ from inference.evaluate.methods import EvaluationError
 RESULTS = "results.jsonl"
 RUN = "run.json"
 # run.json keys that must match for a rerun to resume into the same folder
-IDENTITY_KEYS = ("level", "method", "data", "split", "seed", "budget_s", "cd_points", "voxels")
+IDENTITY_KEYS = ("level", "method", "data", "split", "seed", "budget_s", "cd_points", "voxels", "scan")
 
 
 def read_results(out_dir: str | Path) -> list[dict]:

@@ -77,12 +77,13 @@ def run_sample(sample: Sample, method: Method, executor, out: Path, cd_points: i
     ``precision`` and ``recall``, ``normal_consistency``, ``seconds`` (reconstruction plus one execution of the
     program), ``parts``, the program's ``literals``, ``characters`` and ``calls`` with their ``*_ratio`` to the
     sample's reference program (null without one), ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
-    ``error``. Failures have ``ok`` false, IoU and F-score 0 and CD null. Also writes the program and a
-    gallery preview."""
+    ``error``, and ``scan`` (its settings) for a simulated scan. Failures have ``ok`` false, IoU and F-score 0
+    and CD null. Also writes the program and a gallery preview."""
     row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "fscore": 0.0,
            "precision": 0.0, "recall": 0.0, "normal_consistency": None, "seconds": None, "parts": 0,
            "literals": None, "characters": None, "calls": None, **{f"{k}_ratio": None for k in SIZE_FIGURES},
-           "ok": False, "program": None, "iou_mode": None, "error": None}
+           "ok": False, "program": None, "iou_mode": None, "error": None,
+           **({} if sample.scan is None else {"scan": sample.scan})}
     for folder in (PROGRAMS, PREVIEWS):
         (out / folder).mkdir(parents=True, exist_ok=True)
     prediction = _measure(sample, method, executor, out, row, cd_points, voxels)

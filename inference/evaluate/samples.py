@@ -10,8 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from inference.loading import INPUT_POINTS, load_input
+from inference.loading import INPUT_POINTS, LoadedInput, load_input
 from inference.pointcloud import SUFFIXES, PointCloudError, is_mesh_file, load_mesh
+from inference.scan import ScanSettings, scan_mesh, scan_points
 
 LEVELS = ("parts", "objects", "meshes")
 SPLITS = ("test", "val", "train", "all")
@@ -38,6 +39,7 @@ class Sample:
     reference: tuple[np.ndarray, np.ndarray | None] | None = None
     part_ids: np.ndarray | None = None
     published_code: str | None = None
+    scan: dict | None = None  # the simulated scan's settings (``inference.scan.ScanSettings.record``), if scanned
 
     @property
     def reference_program(self) -> str | None:
@@ -128,22 +130,41 @@ def mesh_files(inputs: Sequence[str | Path]) -> list[tuple[str, Path]]:
 
 
 def mesh_samples(inputs: Sequence[str | Path], limit: int | None = None, n_points: int = INPUT_POINTS,
-                 seed: int = 0, skip: frozenset[str] = frozenset()) -> Iterator[Sample]:
+                 seed: int = 0, skip: frozenset[str] = frozenset(),
+                 scan: ScanSettings | None = None) -> Iterator[Sample]:
     """Each file's input as ``meshcoder reconstruct`` and the studio read it (:func:`inference.loading.load_input`:
     meshes sampled to ``n_points`` with their pieces as part ids, point files whole), compared with the mesh's
     own surface or with all the file's points. A mesh's published program is the ``.py`` file of the same stem
-    beside it, when there is one."""
+    beside it, when there is one. With ``scan``, the input is instead a simulated scan of the file's surface
+    (``inference.scan``, at most ``n_points``, no part ids), still compared with the whole surface."""
     for sample_id, path in mesh_files(inputs)[:limit]:
         if sample_id in skip:
             continue
         try:
-            loaded = load_input(path, n_points, seed=seed)
-            reference = load_mesh(path) if is_mesh_file(path) else (loaded.points, None)
+            loaded, reference = _input_and_reference(path, n_points, seed, scan)
             published = _published_program(path) if is_mesh_file(path) else None
         except (PointCloudError, OSError, ValueError) as exc:
             raise SampleError(str(exc) if str(path) in str(exc) else f"{path}: {exc}") from None
         yield Sample(sample_id, "file", sample_id, loaded.points, loaded.normals, reference=reference,
-                     part_ids=loaded.part_ids, published_code=published)
+                     part_ids=loaded.part_ids, published_code=published,
+                     scan=None if scan is None else scan.record())
+
+
+def _input_and_reference(path: Path, n_points: int, seed: int, scan: ScanSettings | None
+                         ) -> tuple[LoadedInput, tuple[np.ndarray, np.ndarray | None]]:
+    """The file's input (as read, or a simulated scan of it) and its whole surface (a point file: all its points;
+    their normals, if any, cull the scan's back faces)."""
+    if is_mesh_file(path):
+        mesh = load_mesh(path)
+        if scan is None:
+            return load_input(path, n_points, seed=seed), mesh
+        cloud = scan_mesh(*mesh, n_points, scan, seed=seed)
+        return LoadedInput(cloud.points, cloud.normals, None, None), mesh
+    whole = load_input(path, n_points, seed=seed)
+    if scan is None:
+        return whole, (whole.points, None)
+    cloud = scan_points(whole.points, whole.normals, n_points, scan, seed=seed)
+    return LoadedInput(cloud.points, cloud.normals, None, None), (whole.points, None)
 
 
 def _published_program(mesh: Path) -> str | None:

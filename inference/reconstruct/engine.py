@@ -114,7 +114,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
                 part_ids: np.ndarray | None = None, refine_literals: bool = True,
-                deadline_s: float | None = None) -> Reconstruction:
+                deadline_s: float | None = None, viewpoints: np.ndarray | None = None) -> Reconstruction:
     """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
     ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
@@ -132,7 +132,8 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     executed oriented box. ``pool``: an ExecutorPool to run on (a warm one for many inputs; else one is
     started and closed). ``part_ids``: proposed parts, one id per point (a mesh's pieces or named nodes),
     verified like the engine's own splits, never kept as they are. ``refine_literals=False`` skips the
-    literal refinement (the ablation).
+    literal refinement (the ablation). ``viewpoints``: the sensor position each point was seen from ((N, 3),
+    or (3,) for one), when known: estimated normals face it.
 
     Returns a Reconstruction: the program, its parts (names, labels, families, per-part figures, the input
     points each explains), the object's CD and IoU against the input (``inference.scoring.score``),
@@ -152,7 +153,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     if method == "model" and not model_available():
         warnings.append("no part model is installed: method 'model' can only return each part's oriented box")
     report("input", 0.0, "checking the point cloud")
-    work = prepare(points, normals, up=up, seed=seed)
+    work = prepare(points, normals, up=up, seed=seed, viewpoints=viewpoints)
     if work.dropped_outliers:
         warnings.append(f"dropped {work.dropped_outliers} outlier points")
     report("input", 1.0, f"{len(work.points)} points in the working frame"
@@ -290,7 +291,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             done, runs = within(job.deadline, functools.partial(
                 solve, pts, nrm, pool=job.pool, family=family, budget_s=share, method=job.method,
                 seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                open_ends=not split, deadline=job.deadline))
+                open_ends=not split, deadline=job.deadline, noise=job.work.noise.noise))
             pace.record(family, time.perf_counter() - began)
             if family is not None:
                 job.cut[k] = "primitives"

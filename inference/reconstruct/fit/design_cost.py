@@ -4,8 +4,9 @@ Choosing by distance alone lets a free-form family (bridge loops of traced secti
 per-knot radii, polygon sections) win on any point set, and the program comes out crumpled and several times
 longer than a person's. The cost here is a description length: ``log(CD) + LITERAL_PRICE * literals``, with
 the CD clamped at the part's sampling floor (below it the difference is sampling noise, so the shorter program
-wins). On top of that a free-form candidate must beat the best closed-form one (a primitive or the box) by
-FREE_FORM_MARGIN in CD, or it is not kept at all.
+wins) and raised by the measured noise of the points (a noisy target adds its noise variance to a perfect
+program's CD, so below it noise would buy parts and knots). On top of that a free-form candidate must beat
+the best closed-form one (a primitive or the box) by FREE_FORM_MARGIN in CD, or it is not kept at all.
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ FREE_FORM_LITERALS = 40  # more literals than a 6-knot sweep with per-knot radii
 FREE_FORM_FAMILIES = frozenset({"bridge_loop"})
 CLOSED_FORM_FAMILIES = frozenset(PRIMITIVE_PROPOSERS) | {"box"}
 _TINY_CD = 1e-12
+# A perfect program's CD against points with normal noise sigma: sigma^2 from the points to the surface, and up
+# to as much again from the surface samples to their nearest noisy points.
+NOISE_CD = 2.0
 
 Entry = TypeVar("Entry")
 
@@ -32,6 +36,12 @@ Entry = TypeVar("Entry")
 def literal_count(code: str) -> int:
     """Numeric literals of ``code`` (``shape_api.program.program_stats``: every number a person editing it sees)."""
     return program_stats(code).literals
+
+
+def cd_floor(sampling_floor: float, noise: float) -> float:
+    """The CD below which candidates are not told apart: the sampling floor plus NOISE_CD noise variances
+    (``noise``: the points' noise deviation in the CD's normalised units)."""
+    return sampling_floor + NOISE_CD * noise * noise
 
 
 def design_cost(cd: float, floor: float, literals: int) -> float:

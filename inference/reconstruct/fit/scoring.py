@@ -11,6 +11,7 @@ from scipy.spatial import cKDTree
 
 from inference.metrics import bbox_frame, matches, voxel_iou
 from inference.pointcloud import sample_surface
+from inference.reconstruct.fit.design_cost import cd_floor
 from shape_api.executor import ExecutorPool
 from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER
@@ -48,7 +49,9 @@ def run_mesh(parts: dict) -> Mesh | None:
 class Scorer:
     """Scores programs against ``points``, both mapped by the points' bounding box (centre, longest side 2)."""
 
-    def __init__(self, points: np.ndarray, pool: ExecutorPool, seed: int = 0, n: int = SCORE_POINTS) -> None:
+    def __init__(self, points: np.ndarray, pool: ExecutorPool, seed: int = 0, n: int = SCORE_POINTS,
+                 noise: float = 0.0) -> None:
+        self.noise = noise  # the points' measured noise deviation, in their units
         self.points = np.asarray(points, dtype=np.float64)
         self.centre, self.scale = bbox_frame(self.points)
         self.pool = pool
@@ -64,9 +67,12 @@ class Scorer:
     @cached_property
     def floor(self) -> float:
         """The sampling floor: the CD of ``n`` other points of the same cloud (what a perfect program's
-        samples score), 0 when the cloud has too few points to tell."""
+        samples score; 0 when the cloud has too few points to tell), raised by the points' noise
+        (``design_cost.cd_floor``)."""
         others = np.setdiff1d(np.arange(len(self.points)), self._pick)
-        return self.cd(self.points[self._rng.choice(others, self.n, replace=False)]) if len(others) >= self.n else 0.0
+        sampling = self.cd(self.points[self._rng.choice(others, self.n, replace=False)]) if len(others) >= self.n \
+            else 0.0
+        return cd_floor(sampling, self.noise * self.scale)
 
     def normalise(self, points: np.ndarray) -> np.ndarray:
         return (np.asarray(points, dtype=np.float64) - self.centre) * self.scale

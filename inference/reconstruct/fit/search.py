@@ -18,7 +18,7 @@ from inference.reconstruct.fit.model_source import model_codes
 from inference.reconstruct.fit.plausibility import Judge
 from inference.reconstruct.fit.refine import refine
 from inference.reconstruct.fit.scoring import Scored, Scorer
-from inference.reconstruct.geometry.normals import estimate_normals
+from inference.reconstruct.geometry.normals import estimate_normals, measure_noise
 from inference.reconstruct.inputs.cloud import check_points
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.result import Candidate, ReconstructionError
@@ -107,7 +107,7 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
-          open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Candidate, Scored]]:
+          open_ends: bool = False, deadline: Deadline = NEVER, noise: float = 0.0) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -121,11 +121,12 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
 
     Only plausible surfaces (``plausibility.Judge``: none crossing itself or folding) are refined or returned;
     past the deadline the free-form candidates are not judged, so not taken. They are ranked by
-    ``design_cost``: the error plus the price of their literals.
+    ``design_cost``: the error plus the price of their literals; ``noise`` (the points' measured noise
+    deviation, ``inference.reconstruct.geometry.normals.measure_noise``) raises the CD floor.
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
-    scorer = Scorer(points, pool, seed=seed)
+    scorer = Scorer(points, pool, seed=seed, noise=noise)
     judge = Judge(deadline)
     first, rest = stages(families_for(family))
     entries: list[tuple[str, str, Scored]] = []
@@ -209,10 +210,11 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     s = 1.0 / size
     T = -s * (low + high) / 2
     local = pts * s + T
-    nrm = estimate_normals(local) if nrm is None else nrm
+    noise = measure_noise(local)
+    nrm = estimate_normals(local, noise=noise) if nrm is None else nrm
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,
-                       cancel=cancel, refine_literals=refine_literals, open_ends=True)
+                       cancel=cancel, refine_literals=refine_literals, open_ends=True, noise=noise.noise)
     out = []
     for cand, _ in solved:
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)

@@ -1,4 +1,5 @@
-"""Input stage: check a cloud, drop outliers, estimate missing normals and map it into the Y-up working frame.
+"""Input stage: check a cloud, drop outliers, measure its noise, estimate missing normals (oriented toward the
+sensor when the viewpoints are known) and map it into the Y-up working frame.
 
 The working frame is the one the published scripts use: Y up, the bounding box centred on the origin and its
 longest side 1. ``WorkCloud.to_work`` is the similarity from the caller's coordinates into it.
@@ -11,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.geometry.normals import estimate_normals
+from inference.reconstruct.geometry.normals import CloudNoise, estimate_normals, measure_noise
 from inference.reconstruct.result import ReconstructionError
 from shape_api.transform import Similarity
 from shape_api.transform.rotations import UP_ROTATIONS
@@ -28,7 +29,8 @@ OUTLIER_MADS = 8.0
 @dataclass
 class WorkCloud:
     """The cloud in the working frame. ``source`` indexes the caller's points kept (after subsampling and
-    outlier removal); ``to_work`` maps caller coordinates to the working frame."""
+    outlier removal); ``to_work`` maps caller coordinates to the working frame; ``noise`` is the working
+    cloud's measured point spacing and noise (working units), which the fitting's tolerances scale with."""
 
     points: np.ndarray
     normals: np.ndarray
@@ -36,6 +38,7 @@ class WorkCloud:
     to_work: Similarity
     estimated_normals: bool
     dropped_outliers: int
+    noise: CloudNoise
 
 
 def up_rotation(up: str) -> np.ndarray:
@@ -89,11 +92,32 @@ def drop_outliers(points: np.ndarray) -> np.ndarray:
     return mean <= median + OUTLIER_MADS * max(mad, 0.25 * median)
 
 
+def check_viewpoints(viewpoints: object, count: int) -> np.ndarray | None:
+    """(count, 3) float64 sensor positions from (3,) or (count, 3) ``viewpoints`` (None stays None);
+    ReconstructionError naming what is wrong."""
+    if viewpoints is None:
+        return None
+    try:
+        views = np.asarray(viewpoints, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ReconstructionError("viewpoints must be a (3,) or (N, 3) array of numbers") from None
+    if views.shape == (3,):
+        views = np.broadcast_to(views, (count, 3))
+    if views.shape != (count, 3):
+        raise ReconstructionError(f"viewpoints have shape {views.shape}: give one (3,) sensor position or one "
+                                  f"per point, ({count}, 3)")
+    if not np.all(np.isfinite(views)):
+        raise ReconstructionError("viewpoints have NaN or infinite coordinates")
+    return views
+
+
 def prepare(points: object, normals: object = None, up: str = "y", seed: int = 0,
-            max_points: int = MAX_POINTS) -> WorkCloud:
-    """The caller's cloud as a WorkCloud (see the module docstring)."""
+            max_points: int = MAX_POINTS, viewpoints: object = None) -> WorkCloud:
+    """The caller's cloud as a WorkCloud (see the module docstring). ``viewpoints``: the sensor position
+    each point was seen from (or one for all), used to orient estimated normals."""
     rotation = up_rotation(up)
     pts, nrm = check_points(points, normals)
+    views = check_viewpoints(viewpoints, len(pts))
     source = np.arange(len(pts))
     if len(pts) > max_points:
         source = np.sort(np.random.default_rng(seed).choice(len(pts), max_points, replace=False))
@@ -107,11 +131,13 @@ def prepare(points: object, normals: object = None, up: str = "y", seed: int = 0
     rotated_centre = rotation @ ((low + high) / 2)
     to_work = Similarity(rotation, -s * rotated_centre, s)
     work = kept @ (s * rotation).T + to_work.T
+    noise = measure_noise(work)
     if nrm is None:
-        work_normals, estimated = estimate_normals(work), True
+        seen_from = None if views is None else views[source] @ (s * rotation).T + to_work.T
+        work_normals, estimated = estimate_normals(work, viewpoints=seen_from, noise=noise), True
     else:
         work_normals, estimated = nrm[source] @ rotation.T, False
-    return WorkCloud(work, work_normals, source, to_work, estimated, int(len(keep) - keep.sum()))
+    return WorkCloud(work, work_normals, source, to_work, estimated, int(len(keep) - keep.sum()), noise)
 
 
 def _check_extent(points: np.ndarray) -> None:
