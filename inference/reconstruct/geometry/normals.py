@@ -3,10 +3,13 @@
 Estimation is robust to a scan's noise and stray points: the neighbourhood grows with the measured noise
 (from NORMAL_NEIGHBOURS up to MAX_NEIGHBOURS points, the smallest whose radius is NOISE_RADII noise deviations),
 and each plane is a weighted PCA, reweighted twice so that points off the local plane (noise tails, the other
-side of an edge) count less. Orientation needs no closed surface: toward the sensor when the viewpoints are
-known; else the signs are propagated along a minimum spanning tree of surface neighbours (edges weighted by
-how much the normals turn) and each tree's overall sign is voted by a convexity prior: points on the convex
-hull face out of it, and a tree with none of those faces away from its wider neighbourhoods' centres.
+side of an edge) count less.
+
+Orientation needs no closed surface: the signs are propagated along a minimum spanning tree of surface
+neighbours (links weighted by how much the normals turn, none across a gap), and each tree's overall sign is
+voted by the viewpoints when they are known (points seen head-on also face their sensor on their own), else
+by a convexity prior: points on the convex hull face out of it, and a tree with none of those faces away from
+its wider neighbourhoods' centres.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ TREE_NEIGHBOURS = 10  # neighbours each point links to in the orientation graph
 TANGENT_SLOPE = 0.6  # a link leaving the tangent plane steeper than this (beyond the noise) crosses a gap
 HULL_POINTS = 2000  # the hull is taken of a seeded subset (its facets are compared with every point)
 HULL_NOISES = 3.0  # a point within this many noise deviations (or one spacing) of the convex hull is on it
+VIEW_DECISIVE = 0.3  # a normal within about 70 degrees of its view ray is turned toward the sensor
 MAD_TO_SIGMA = 1.4826
 
 
@@ -41,7 +45,7 @@ class CloudNoise:
 
 def measure_noise(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, tree: cKDTree | None = None) -> CloudNoise:
     """The cloud's point spacing and noise (the residual of local planes; curvature adds a little on a clean
-    curved surface: about a tenth of the spacing at ten spacings' radius of curvature)."""
+    curved surface, and the other face of a wall thinner than two spacings counts as noise)."""
     tree = cKDTree(points) if tree is None else tree
     k = min(k, len(points))
     distance, near = tree.query(points, k=k)
@@ -60,12 +64,7 @@ def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, viewpoints:
     noise = measure_noise(points, k, tree) if noise is None else noise
     near, radius = _neighbourhoods(points, tree, k, noise)
     normals = _robust_planes(points, near, radius, noise)
-    if viewpoints is not None:
-        toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
-        flip = np.einsum("ij,ij->i", normals, toward) < 0
-    else:
-        flip = _propagated_flips(points, normals, near, noise)
-    normals[flip] *= -1
+    normals[_propagated_flips(points, normals, near, noise, viewpoints)] *= -1
     return normals
 
 
@@ -102,9 +101,11 @@ def _robust_planes(points: np.ndarray, near: np.ndarray, radius: np.ndarray, noi
     return normals
 
 
-def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, noise: CloudNoise) -> np.ndarray:
+def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, noise: CloudNoise,
+                      viewpoints: np.ndarray | None) -> np.ndarray:
     """Which normals to flip: signs propagated along a minimum spanning tree of surface links, each tree's
-    overall sign voted by the convexity prior."""
+    overall sign voted by the viewpoints (each point's cosine toward its sensor) or else the convexity prior;
+    a point seen at a steep enough angle (VIEW_DECISIVE) faces its sensor whatever its tree says."""
     n = len(points)
     cols = near[:, 1:min(TREE_NEIGHBOURS + 1, near.shape[1])]
     rows = np.repeat(np.arange(n), cols.shape[1])
@@ -129,9 +130,17 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
         for node, step in zip(order[1:], turn_sign, strict=True):
             sign[node] = sign[parent[node]] * step
     oriented = normals * sign[:, None]
-    vote = _convexity_votes(points, oriented, noise)
+    if viewpoints is None:
+        vote = _convexity_votes(points, oriented, noise)
+    else:
+        toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
+        toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-300)
+        vote = np.einsum("ij,ij->i", oriented, toward)
     tree_vote = np.bincount(labels, weights=vote, minlength=count)
     outward_sign = np.where(tree_vote[labels] < 0, -sign, sign)
+    if viewpoints is not None:
+        decisive = np.abs(vote) >= VIEW_DECISIVE
+        outward_sign[decisive] = np.sign(vote[decisive]) * sign[decisive]
     return outward_sign < 0
 
 
