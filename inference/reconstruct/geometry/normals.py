@@ -23,12 +23,13 @@ from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 NORMAL_NEIGHBOURS = 16
 MAX_NEIGHBOURS = 48
+WIDE_NEIGHBOURS = 64  # the wider neighbourhood whose centre a point off the hull faces away from
 NOISE_RADII = 12.0  # the neighbourhood radius in noise deviations: a plane then tilts by about 1/12 rad of noise
 REWEIGHTS = 2
 RESIDUAL_SCALE = 2.0  # noise deviations at which a neighbour's weight has fallen to 1/e
 TREE_NEIGHBOURS = 10  # neighbours each point links to in the orientation graph
 TANGENT_SLOPE = 0.6  # a link leaving the tangent plane steeper than this (beyond the noise) crosses a gap
-HULL_POINTS = 2000  # the hull is taken of a seeded subset (its facets are compared with every point)
+HULL_POINTS = 1000  # the hull is taken of a seeded subset (its facets are compared with every point)
 HULL_NOISES = 3.0  # a point within this many noise deviations (or one spacing) of the convex hull is on it
 VIEW_DECISIVE = 0.3  # a normal within about 70 degrees of its view ray is turned toward the sensor
 MAD_TO_SIGMA = 1.4826
@@ -47,8 +48,11 @@ def measure_noise(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, tree: cKDTree 
     """The cloud's point spacing and noise (the residual of local planes; curvature adds a little on a clean
     curved surface, and the other face of a wall thinner than two spacings counts as noise)."""
     tree = cKDTree(points) if tree is None else tree
-    k = min(k, len(points))
-    distance, near = tree.query(points, k=k)
+    return _noise_of(points, *tree.query(points, k=min(k, len(points))))
+
+
+def _noise_of(points: np.ndarray, distance: np.ndarray, near: np.ndarray) -> CloudNoise:
+    """:func:`measure_noise` from each point's nearest neighbours (distances and indices, nearest first)."""
     normals, centres = _weighted_planes(points[near], np.ones(near.shape))
     residual = np.abs(np.einsum("ij,ij->i", points - centres, normals))
     return CloudNoise(float(np.median(distance[:, 1])), MAD_TO_SIGMA * float(np.median(residual)))
@@ -60,19 +64,20 @@ def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, viewpoints:
     ``viewpoints``: the sensor position each point was seen from ((N, 3), or (3,) for one sensor), when known;
     ``noise``: the cloud's measure, if already taken."""
     points = np.asarray(points, dtype=np.float64)
-    tree = cKDTree(points)
-    noise = measure_noise(points, k, tree) if noise is None else noise
-    near, radius = _neighbourhoods(points, tree, k, noise)
-    normals = _robust_planes(points, near, radius, noise)
-    normals[_propagated_flips(points, normals, near, noise, viewpoints)] *= -1
+    k = min(k, len(points))
+    distance, near = cKDTree(points).query(points, k=min(max(k, MAX_NEIGHBOURS, WIDE_NEIGHBOURS), len(points)))
+    noise = _noise_of(points, distance[:, :k], near[:, :k]) if noise is None else noise
+    chosen, radius = _neighbourhoods(distance, near, k, noise)
+    normals = _robust_planes(points, chosen, radius, noise)
+    normals[_propagated_flips(points, normals, chosen, near, noise, viewpoints)] *= -1
     return normals
 
 
-def _neighbourhoods(points: np.ndarray, tree: cKDTree, k: int, noise: CloudNoise) -> tuple[np.ndarray, np.ndarray]:
+def _neighbourhoods(distance: np.ndarray, near: np.ndarray, k: int, noise: CloudNoise
+                    ) -> tuple[np.ndarray, np.ndarray]:
     """Each point's neighbours (the smallest count from k to MAX_NEIGHBOURS whose median radius reaches
     NOISE_RADII noise deviations) and its own radius (its farthest neighbour's distance)."""
-    most = min(max(k, MAX_NEIGHBOURS), len(points))
-    distance, near = tree.query(points, k=most)
+    most = min(MAX_NEIGHBOURS, near.shape[1])
     counts = [c for c in range(min(k, most), most + 1, 4)] + [most]
     count = next((c for c in counts if np.median(distance[:, c - 1]) >= NOISE_RADII * noise.noise), most)
     return near[:, :count], np.maximum(distance[:, count - 1], 1e-12)
@@ -101,8 +106,8 @@ def _robust_planes(points: np.ndarray, near: np.ndarray, radius: np.ndarray, noi
     return normals
 
 
-def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, noise: CloudNoise,
-                      viewpoints: np.ndarray | None) -> np.ndarray:
+def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, wide: np.ndarray,
+                      noise: CloudNoise, viewpoints: np.ndarray | None) -> np.ndarray:
     """Which normals to flip: signs propagated along a minimum spanning tree of surface links, each tree's
     overall sign voted by the viewpoints (each point's cosine toward its sensor) or else the convexity prior;
     a point seen at a steep enough angle (VIEW_DECISIVE) faces its sensor whatever its tree says."""
@@ -131,7 +136,7 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
             sign[node] = sign[parent[node]] * step
     oriented = normals * sign[:, None]
     if viewpoints is None:
-        vote = _convexity_votes(points, oriented, noise)
+        vote = _convexity_votes(points, oriented, wide, noise)
     else:
         toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
         toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-300)
@@ -144,7 +149,7 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
     return outward_sign < 0
 
 
-def _convexity_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise) -> np.ndarray:
+def _convexity_votes(points: np.ndarray, normals: np.ndarray, wide: np.ndarray, noise: CloudNoise) -> np.ndarray:
     """Per point, how much its normal agrees with pointing outwards: out of the convex hull for points on it
     (weight 1 each), else (weight 0.01) away from its wider neighbourhood's centre or the cloud's centre."""
     vote = np.zeros(len(points))
@@ -161,7 +166,6 @@ def _convexity_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise)
         near = -height[np.arange(len(chunk)), facet] <= tolerance
         on_hull[chunk[near]] = True
         vote[chunk[near]] = np.einsum("ij,ij->i", normals[chunk[near]], equations[facet[near], :3])
-    wide = cKDTree(points).query(points, k=min(4 * NORMAL_NEIGHBOURS, len(points)))[1]
     away = points - points[wide].mean(axis=1)
     fallback = points - points.mean(axis=0)
     use_wide = np.linalg.norm(away, axis=1) > 1e-3 * np.ptp(points, axis=0).max()
