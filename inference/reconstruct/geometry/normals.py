@@ -31,6 +31,9 @@ TREE_NEIGHBOURS = 10  # neighbours each point links to in the orientation graph
 TANGENT_SLOPE = 0.6  # a link leaving the tangent plane steeper than this (beyond the noise) crosses a gap
 HULL_POINTS = 1000  # the hull is taken of a seeded subset (its facets are compared with every point)
 HULL_NOISES = 3.0  # a point within this many noise deviations (or one spacing) of the convex hull is on it
+SMOOTH_COS = 0.9  # links turning more than about 25 degrees carry no sign: propagation errs across them
+PRIOR_WEIGHT = 0.01  # a point off the hull votes its tree's sign this much (a hull point: 1)
+OFFSET_NOISES = 3.0  # a point this many noise deviations off its wide neighbourhood's centre faces away from it
 VIEW_DECISIVE = 0.3  # a normal within about 70 degrees of its view ray is turned toward the sensor
 MAD_TO_SIGMA = 1.4826
 
@@ -117,9 +120,10 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
     cols = cols.reshape(-1)
     link = points[cols] - points[rows]
     rise = np.abs(np.einsum("ij,ij->i", link, normals[rows]))
-    along = (rise <= TANGENT_SLOPE * np.linalg.norm(link, axis=1) + 2.0 * noise.noise) & (rows != cols)
+    alike = np.abs(np.einsum("ij,ij->i", normals[rows], normals[cols]))
+    along = (rise <= TANGENT_SLOPE * np.linalg.norm(link, axis=1)) & (rows != cols) & (alike >= SMOOTH_COS)
     rows, cols = rows[along], cols[along]
-    turn = 1.0 - np.abs(np.einsum("ij,ij->i", normals[rows], normals[cols])) + 1e-6
+    turn = 1.0 - alike[along] + 1e-6
     graph = coo_matrix((turn, (rows, cols)), shape=(n, n)).tocsr()
     tree = minimum_spanning_tree(graph.maximum(graph.T))
     tree = tree.maximum(tree.T)
@@ -136,7 +140,7 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
             sign[node] = sign[parent[node]] * step
     oriented = normals * sign[:, None]
     if viewpoints is None:
-        vote = _convexity_votes(points, oriented, wide, noise)
+        vote, offset = _convexity_votes(points, oriented, wide, noise)
     else:
         toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
         toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-300)
@@ -146,6 +150,9 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
     if viewpoints is not None:
         decisive = np.abs(vote) >= VIEW_DECISIVE
         outward_sign[decisive] = np.sign(vote[decisive]) * sign[decisive]
+    else:  # off a thin wall's mid-plane, or on a bulge, by more than the noise: away from the wide centre
+        clear = np.abs(offset) >= OFFSET_NOISES * noise.noise + 1e-3 * noise.spacing
+        outward_sign[clear] = np.sign(offset[clear]) * sign[clear]
     return outward_sign < 0
 
 
@@ -171,5 +178,6 @@ def _convexity_votes(points: np.ndarray, normals: np.ndarray, wide: np.ndarray, 
     use_wide = np.linalg.norm(away, axis=1) > 1e-3 * np.ptp(points, axis=0).max()
     direction = np.where(use_wide[:, None], away, fallback)
     direction /= np.maximum(np.linalg.norm(direction, axis=1, keepdims=True), 1e-300)
-    vote[~on_hull] = 0.01 * np.einsum("ij,ij->i", normals[~on_hull], direction[~on_hull])
-    return vote
+    vote[~on_hull] = PRIOR_WEIGHT * np.einsum("ij,ij->i", normals[~on_hull], direction[~on_hull])
+    offset = np.where(on_hull, 0.0, np.einsum("ij,ij->i", normals, away))
+    return vote, offset
