@@ -118,7 +118,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
     """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 
     ``points``: (N, 3) coordinates in any units and frame; ``normals``: (N, 3) normals or None (estimated:
-    k-neighbour PCA, turned outwards); bad input raises ReconstructionError naming the problem. ``up``: the
+    robust PCA, outwards or to ``viewpoints``); bad input raises ReconstructionError naming the problem. ``up``: the
     input's up axis (y, -y, z, -z, x, -x), turned onto +Y for the working frame. ``budget_s``: seconds per
     object the work is planned for (the part searches' literal refinement); the same input and seed give the
     same program, the clock only cutting refinement short when the machine runs far slower than planned (a
