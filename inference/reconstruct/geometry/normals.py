@@ -91,7 +91,7 @@ def _weighted_planes(nbrs: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray,
     w = weights / np.maximum(weights.sum(axis=1, keepdims=True), 1e-300)
     centres = np.einsum("nk,nki->ni", w, nbrs)
     centred = nbrs - centres[:, None, :]
-    cov = np.einsum("nk,nki,nkj->nij", w, centred, centred)
+    cov = np.matmul((centred * w[:, :, None]).transpose(0, 2, 1), centred)
     _, vecs = np.linalg.eigh(cov)
     return vecs[:, :, 0].copy(), centres
 
