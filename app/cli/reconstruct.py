@@ -188,6 +188,7 @@ def _summary(path: Path, target: Path | None, result) -> dict:
         "warnings": result.warnings,
         "parts": [{"name": p.name, "label": p.label, "family": p.family, "cd": p.cd, "iou": p.iou,
                    "seconds": round(p.seconds, 3), "points": int(len(p.point_indices)),
+                   "inferred_share": round(p.inferred_share, 4),
                    "candidates": len(p.candidates)} for p in result.parts],
         **({"code": result.code} if target is None else {}),
     }

@@ -17,6 +17,15 @@ from scipy.spatial import cKDTree
 from inference.assembly import PartCode, assemble, rename_part, write_in_frame
 from inference.pointcloud import sample_surface
 from inference.reconstruct.blas import single_blas_thread
+from inference.reconstruct.completion import (
+    INFERRED_REACH,
+    Coverage,
+    MirroredPart,
+    coverage,
+    inferred_share,
+    mirror_completions,
+    mirror_plane,
+)
 from inference.reconstruct.deadline import Deadline, within
 from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.decompose.label_groups import join_label_groups
@@ -94,6 +103,7 @@ class _Job:
     unsplit: set[int] = field(default_factory=set)  # part ids whose unexplained points are not split off
     # solve index -> how the deadline cut the part: "box" (reached after it) or "cut" (its search stopped)
     cut: dict[int, str] = field(default_factory=dict)
+    meshes: dict[int, object] = field(default_factory=dict)  # solve index -> its best program's mesh
 
     def cancelled(self) -> bool:
         return self.cancel is not None and self.cancel.is_set()
@@ -103,6 +113,16 @@ class _Job:
         """The budget as a wall-clock deadline (and the caller's cancel): what is reached after it keeps its
         best executed closed-form program."""
         return Deadline(self.start + self.limit, self.cancel)
+
+    @functools.cached_property
+    def coverage(self) -> Coverage:
+        """The surface directions the input saw (a scan leaves some unseen; a full cloud none)."""
+        return coverage(self.work.normals)
+
+    @property
+    def unseen(self):
+        """What the part search leaves out of a candidate's program→points distance (None for a full cloud)."""
+        return self.coverage.unseen if self.coverage.partial else None
 
     @functools.cached_property
     def spacing(self) -> float:
@@ -165,7 +185,13 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
         groups = [np.flatnonzero(ids == k) for k in np.unique(ids)]
         share = SINGLE_PART_BUDGET if single_part else max(budget - PLANNED_OVERHEAD, 0.0) / len(groups)
         solved, labels = _solve_parts(job, groups, ids, labels_of, min(share, budget), split=not single_part)
-        return _assemble(job, groups, ids, solved, labels)
+        part_points = [work.points[g] for g in groups]
+        if not single_part:
+            for mirrored in _mirrored(job, solved, part_points):
+                solved.append([replace(solved[mirrored.source][0], code=mirrored.code, source="mirrored")])
+                labels.append(labels[mirrored.source])
+                part_points.append(mirrored.points)
+        return _assemble(job, groups, ids, solved, labels, part_points)
 
 
 def _decompose(job: _Job, single_part: bool, part_ids: np.ndarray | None) -> tuple[np.ndarray, dict[int, str]]:
@@ -290,7 +316,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             done, runs = within(job.deadline, functools.partial(
                 solve, pts, nrm, pool=job.pool, family=family, budget_s=share, method=job.method,
                 seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                open_ends=not split, deadline=job.deadline))
+                open_ends=not split, deadline=job.deadline, unseen=job.unseen))
             pace.record(family, time.perf_counter() - began)
             if family is not None:
                 job.cut[k] = "primitives"
@@ -316,6 +342,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
                 pts = job.work.points[index]
         candidates = [c for c, _ in runs]
         best = candidates[0]
+        job.meshes[k] = runs[0][1].mesh
         label = part_label(labels_of.get(int(ids[index[0]])), best.family, runs[0][1].mesh.vertices)
         labels.append(label)
         solved.append(candidates)
@@ -331,17 +358,41 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     return solved, labels
 
 
+def _mirrored(job: _Job, solved: list[list[Candidate]], part_points: list[np.ndarray]) -> list[MirroredPart]:
+    """Mirrored copies of the parts whose other side a partial input did not see, across the object's mirror
+    plane through the up axis (none for a full cloud, an object without one, or past the deadline)."""
+    if not job.coverage.partial or job.deadline.is_set() or job.cancelled():
+        return []
+    work = job.work
+    plane = mirror_plane(work.points, np.array([0.0, 1.0, 0.0]), job.spacing, job.seed)
+    if plane is None:
+        return []
+    parts = []
+    for k, candidates in enumerate(solved):
+        mesh = job.meshes.get(k)
+        if mesh is None:
+            continue
+        samples, _ = sample_surface(mesh.vertices, mesh.faces, RESIDUAL_SAMPLES // 8, seed=job.seed, normals=False)
+        parts.append((candidates[0].code, part_points[k], samples.astype(np.float64)))
+    found = mirror_completions(plane, parts, cKDTree(work.points), job.spacing, job.seed)
+    if found:
+        job.warnings.append(f"{len(found)} parts completed by mirroring across the object's symmetry plane "
+                            f"({plane.match:.0%} of the points match their reflection)")
+    return found
+
+
 def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[list[Candidate]],
-              labels: list[str]) -> Reconstruction:
-    """The object program in the caller's frame, run once more, with per-part figures."""
+              labels: list[str], part_points: list[np.ndarray]) -> Reconstruction:
+    """The object program in the caller's frame, run once more, with per-part figures. Parts past
+    ``groups`` (mirrored copies) explain no input point."""
     work, to_caller = job.work, job.to_caller
     job.report("assembly", 0.0, "assembling the object program")
     if not job.cancelled():
-        shared = share_sizes([c[0].code for c in solved], [work.points[g] for g in groups], job.pool, job.seed)
+        shared = share_sizes([c[0].code for c in solved], part_points, job.pool, job.seed)
         solved = [c if code == c[0].code else [replace(c[0], code=code), *c[1:]]
                   for c, code in zip(solved, shared, strict=True)]
-    asm = assemble([PartCode(label, c[0].code, None, work.points[g])
-                    for label, g, c in zip(labels, groups, solved, strict=True)],
+    asm = assemble([PartCode(label, c[0].code, None, points)
+                    for label, points, c in zip(labels, part_points, solved, strict=True)],
                    job.category or "object", digits=DIGITS)
     kept = job.caller_points[work.source]
     reference = kept if to_caller is not None else work.points
@@ -355,13 +406,17 @@ def _assemble(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list
     blocks = _blocks(code)
     assigned = _assign(job.caller_points, kept, ids)
     part_ids = np.unique(ids)
+    seen = cKDTree(reference)
     parts = []
     for number, i in enumerate(asm.order, start=1):
         candidates = solved[i] if to_caller is None else [_in_caller(c, to_caller) for c in solved[i]]
         best = candidates[0]
+        explained = np.flatnonzero(assigned == int(part_ids[i])) if i < len(groups) else np.zeros(0, dtype=int)
+        made = final.parts.get(asm.names[number - 1]) if final.ok else None
+        inferred = 1.0 if made is None else inferred_share(made.vertices, made.faces, seen,
+                                                           INFERRED_REACH * job.spacing * to_units, job.seed)
         parts.append(ReconstructedPart(asm.names[number - 1], labels[i], best.family, best.cd, best.iou,
-                                       best.seconds, blocks.get(number, ""),
-                                       np.flatnonzero(assigned == int(part_ids[i])), candidates))
+                                       best.seconds, blocks.get(number, ""), explained, candidates, inferred))
     if job.cut and not job.cancelled():
         job.warnings.append(_deadline_warning(job, [asm.names[asm.order.index(i)] for i in range(len(labels))]))
     cd, iou = written.cd, written.iou

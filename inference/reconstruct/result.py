@@ -19,7 +19,8 @@ class Candidate:
 
     ``cd`` is the L2 Chamfer distance to the part's points with both mapped by the points' bounding box
     (centre, longest side 2); ``iou`` the voxel IoU at 32³; ``seconds`` the time spent producing and
-    scoring it; ``source`` one of 'fit', 'model', 'refined', 'box'.
+    scoring it; ``source`` one of 'fit', 'model', 'refined', 'box', 'mirrored' (a
+    part's mirror image, completing an unseen side).
     """
 
     family: str
@@ -32,7 +33,12 @@ class Candidate:
 
 @dataclass
 class ReconstructedPart:
-    """One part of the result: its block of ``Reconstruction.code`` and the input points it explains."""
+    """One part of the result: its block of ``Reconstruction.code`` and the input points it explains.
+
+    ``inferred_share``: the share of the part's executed surface with no input point near it (within
+    ``completion.INFERRED_REACH`` spacings): what the program infers rather than measures, such as a scan's
+    unseen side, a face hidden against another part, or a whole part mirrored from the seen side (1.0). NaN
+    until the object program has been run (the provisional parts of progress reports)."""
 
     name: str
     label: str
@@ -43,6 +49,7 @@ class ReconstructedPart:
     code: str
     point_indices: np.ndarray
     candidates: list[Candidate] = field(default_factory=list)
+    inferred_share: float = float("nan")
 
 
 @dataclass

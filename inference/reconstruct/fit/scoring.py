@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -17,6 +17,7 @@ from shape_api.program import HEADER
 
 SCORE_POINTS = 1024
 IOU_RESOLUTION = 32
+MIN_SEEN = 0.2  # share of a program's samples that must face seen directions for the unseen ones to be left out
 
 
 @dataclass
@@ -45,11 +46,23 @@ def run_mesh(parts: dict) -> Mesh | None:
     return Mesh(vertices.astype(np.float64), faces.astype(np.int64))
 
 
-class Scorer:
-    """Scores programs against ``points``, both mapped by the points' bounding box (centre, longest side 2)."""
+def signed_volume(mesh: Mesh) -> float:
+    """The volume a mesh's faces enclose, negative when they are wound inwards."""
+    tri = mesh.vertices[mesh.faces]
+    return float(np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])).sum() / 6.0)
 
-    def __init__(self, points: np.ndarray, pool: ExecutorPool, seed: int = 0, n: int = SCORE_POINTS) -> None:
+
+class Scorer:
+    """Scores programs against ``points``, both mapped by the points' bounding box (centre, longest side 2).
+
+    ``unseen`` (a partial cloud's ``completion.Coverage.unseen``) says which of a program's surface normals face
+    directions the input never saw: those samples have nothing to be compared with and are left out of the
+    program→points half of the distance (the points→program half keeps every sample)."""
+
+    def __init__(self, points: np.ndarray, pool: ExecutorPool, seed: int = 0, n: int = SCORE_POINTS,
+                 unseen: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
         self.points = np.asarray(points, dtype=np.float64)
+        self.unseen = unseen
         self.centre, self.scale = bbox_frame(self.points)
         self.pool = pool
         self.seed = seed
@@ -83,14 +96,25 @@ class Scorer:
         if mesh is None:
             return Scored(code, float("inf"), None, result.seconds, "the program makes no mesh")
         try:
-            samples, _ = sample_surface(mesh.vertices, mesh.faces, self.n, seed=self.seed, normals=False)
+            samples, normals = sample_surface(mesh.vertices, mesh.faces, self.n, seed=self.seed,
+                                              normals=self.unseen is not None)
         except ValueError as exc:
             return Scored(code, float("inf"), None, result.seconds, str(exc))
-        return Scored(code, self.cd(samples), mesh, result.seconds)
+        if normals is not None and signed_volume(mesh) < 0:
+            normals = -normals  # faces wound inwards: their normals turned outwards
+        return Scored(code, self.cd(samples, normals), mesh, result.seconds)
 
-    def cd(self, samples: np.ndarray) -> float:
-        """L2 Chamfer distance of surface samples (caller's coordinates) to the target (its KD-tree kept)."""
-        return matches(self.normalise(samples), self.target, b_tree=self.tree).chamfer()
+    def cd(self, samples: np.ndarray, normals: np.ndarray | None = None) -> float:
+        """L2 Chamfer distance of surface samples (caller's coordinates) to the target (its KD-tree kept);
+        with their outward ``normals`` and ``unseen``, samples facing unseen directions count only towards
+        the points→program half."""
+        seen = None if normals is None or self.unseen is None else ~self.unseen(normals)
+        if seen is None or seen.all() or seen.mean() < MIN_SEEN:
+            return matches(self.normalise(samples), self.target, b_tree=self.tree).chamfer()
+        a = self.normalise(samples)
+        to_target, _ = self.tree.query(a[seen])
+        to_program, _ = cKDTree(a).query(self.target)
+        return float(np.mean(to_target ** 2) + np.mean(to_program ** 2))
 
     def scored_iou(self, scored: Scored) -> float:
         """:meth:`iou` of an executed program's mesh, measured once and kept on ``scored``."""

@@ -5,10 +5,11 @@ from __future__ import annotations
 import threading
 import time
 import zlib
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
+from inference.reconstruct.completion import coverage
 from inference.reconstruct.deadline import NEVER, Deadline
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
@@ -107,7 +108,8 @@ def near_perfect(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> bool
 def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str | None = None,
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
-          open_ends: bool = False, deadline: Deadline = NEVER) -> list[tuple[Candidate, Scored]]:
+          open_ends: bool = False, deadline: Deadline = NEVER,
+          unseen: Callable[[np.ndarray], np.ndarray] | None = None) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -121,11 +123,12 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
 
     Only plausible surfaces (``plausibility.Judge``: none crossing itself or folding) are refined or returned;
     past the deadline the free-form candidates are not judged, so not taken. They are ranked by
-    ``design_cost``: the error plus the price of their literals.
+    ``design_cost``: the error plus the price of their literals. ``unseen``: which surface normals face
+    directions a partial input never saw (``Scorer``'s), so a candidate is not charged for its unseen side.
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
-    scorer = Scorer(points, pool, seed=seed)
+    scorer = Scorer(points, pool, seed=seed, unseen=unseen)
     judge = Judge(deadline)
     first, rest = stages(families_for(family))
     entries: list[tuple[str, str, Scored]] = []
@@ -210,9 +213,11 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     T = -s * (low + high) / 2
     local = pts * s + T
     nrm = estimate_normals(local) if nrm is None else nrm
+    seen = coverage(nrm)
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,
-                       cancel=cancel, refine_literals=refine_literals, open_ends=True)
+                       cancel=cancel, refine_literals=refine_literals, open_ends=True,
+                       unseen=seen.unseen if seen.partial else None)
     out = []
     for cand, _ in solved:
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)

@@ -1,0 +1,169 @@
+"""Completion of what a partial cloud (a scan) leaves unseen: which surface directions the input never saw
+(``Coverage``), how much of a program's surface no point supports (``inferred_share``), and the object's
+mirror plane through the up axis with the mirrored copies of parts whose other side went unseen
+(``mirror_plane``, ``mirror_completions``).
+
+A closed surface sampled uniformly by area faces every direction ``d`` with as much projected area as it
+faces ``-d`` (the divergence theorem: ``Σ max(n·d, 0) = Σ max(-n·d, 0)``). A scan breaks that balance where
+it saw one side only: the underside of an object seen from above, the back of a cylinder seen from the front.
+A direction whose facing area is under HIDDEN_RATIO of its opposite's was not seen; a candidate's surface that
+faces such a direction has no points to be compared with, so the part search does not count it against the
+candidate (``fit.scoring.Scorer``). A full cloud is balanced everywhere, and is scored as before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from inference.pointcloud import sample_surface
+from shape_api.transform import transform_code
+
+DIRECTIONS = 200  # Fibonacci directions the facing area is measured in
+HIDDEN_RATIO = 0.3  # facing area under this share of the opposite direction's: that direction went unseen
+MIN_HIDDEN_AREA = 0.05  # ... when the opposite direction faces at least this share of all the points
+INFERRED_REACH = 3.0  # spacings: a surface sample with no input point this near was seen nowhere
+INFERRED_SAMPLES = 1024
+MIRROR_POINTS = 1500  # points the mirror planes are tested on
+MIRROR_REACH = 3.0  # spacings: a reflected point this near an input point matches
+MIRROR_MATCH = 0.6  # share of the reflected points that must match for the plane to be the object's
+MIRROR_ANGLES = 36  # plane normals tried (half a turn about the up axis)
+MIRROR_OFFSETS = 11  # plane offsets tried per normal, across the middle fifth of the extent
+MIRROR_EMPTY = 0.1  # a mirrored part is added when at most this share of its samples has input points near
+MIRROR_FIT = 2.0  # sample spacings: a proper motion reproducing the reflection within this (RMS) writes the copy
+
+
+@dataclass(frozen=True)
+class Coverage:
+    """The surface directions an input's oriented normals saw (``hidden[k]``: direction ``k`` went unseen)."""
+
+    directions: np.ndarray
+    hidden: np.ndarray
+
+    @property
+    def partial(self) -> bool:
+        return bool(self.hidden.any())
+
+    def unseen(self, normals: np.ndarray) -> np.ndarray:
+        """Which of the unit ``normals`` (a candidate's surface) face a direction the input never saw."""
+        if not self.partial:
+            return np.zeros(len(normals), dtype=bool)
+        return self.hidden[np.argmax(np.asarray(normals, dtype=np.float64) @ self.directions.T, axis=1)]
+
+
+def fibonacci_directions(n: int) -> np.ndarray:
+    """``n`` unit vectors spread evenly over the sphere."""
+    k = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * k / n
+    phi = np.pi * (1.0 + 5 ** 0.5) * k
+    r = np.sqrt(1.0 - z * z)
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def coverage(normals: np.ndarray) -> Coverage:
+    """The directions the cloud's outward ``normals`` saw: a direction is hidden when the points facing it
+    project under HIDDEN_RATIO of the area those facing the opposite way do (and that is not a sliver)."""
+    directions = fibonacci_directions(DIRECTIONS)
+    cos = np.asarray(normals, dtype=np.float64) @ directions.T
+    facing = np.maximum(cos, 0.0).sum(axis=0)
+    away = np.maximum(-cos, 0.0).sum(axis=0)
+    hidden = (facing < HIDDEN_RATIO * away) & (away >= MIN_HIDDEN_AREA * len(cos))
+    return Coverage(directions, hidden)
+
+
+def inferred_share(vertices: np.ndarray, faces: np.ndarray, tree: cKDTree, reach: float, seed: int = 0) -> float:
+    """Share of a program's surface (area samples) with no input point of ``tree`` within ``reach``: the part of
+    it no point was seen on (an unseen side, a face hidden against another part), so inferred, not measured."""
+    if not len(faces):
+        return 0.0
+    samples, _ = sample_surface(vertices, faces, INFERRED_SAMPLES, seed=seed, normals=False)
+    distance, _ = tree.query(samples)
+    return float(np.mean(distance > reach))
+
+
+@dataclass(frozen=True)
+class MirrorPlane:
+    """The plane ``x·normal = offset`` and the share of the (reflected) points that matched across it."""
+
+    normal: np.ndarray
+    offset: float
+    match: float
+
+    def reflect(self, points: np.ndarray) -> np.ndarray:
+        return points - 2.0 * ((points @ self.normal) - self.offset)[:, None] * self.normal
+
+
+def mirror_plane(points: np.ndarray, up: np.ndarray, spacing: float, seed: int = 0) -> MirrorPlane | None:
+    """The plane through the up axis that maps most of the points onto points (``MIRROR_MATCH`` of them or
+    more), or None. Tried: normals every 5° about ``up``, offsets across the middle of the extent along each;
+    reflections that land where nothing was seen do not match, so a scan's share is below a full cloud's."""
+    rng = np.random.default_rng(seed)
+    few = points[rng.choice(len(points), min(len(points), MIRROR_POINTS), replace=False)]
+    tree = cKDTree(points)
+    up = up / np.linalg.norm(up)
+    side = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 0.0, 1.0])
+    side /= np.linalg.norm(side)
+    other = np.cross(up, side)
+    best: MirrorPlane | None = None
+    for angle in np.pi * np.arange(MIRROR_ANGLES) / MIRROR_ANGLES:
+        normal = np.cos(angle) * side + np.sin(angle) * other
+        along = few @ normal
+        low, high = np.percentile(along, [1.0, 99.0])
+        for offset in (low + high) / 2 + (high - low) * np.linspace(-0.1, 0.1, MIRROR_OFFSETS):
+            plane = MirrorPlane(normal, float(offset), 0.0)
+            distance, _ = tree.query(plane.reflect(few))
+            match = float(np.mean(distance <= MIRROR_REACH * spacing))
+            if best is None or match > best.match:
+                best = MirrorPlane(normal, float(offset), match)
+    return best if best is not None and best.match >= MIRROR_MATCH else None
+
+
+@dataclass(frozen=True)
+class MirroredPart:
+    """A part's mirror image across the object's plane, written as a proper motion of the part's code."""
+
+    source: int  # index of the mirrored part
+    code: str
+    points: np.ndarray  # the source part's points reflected (evidence borrowed from the seen side)
+
+
+def mirror_completions(plane: MirrorPlane, parts: list[tuple[str, np.ndarray, np.ndarray]],
+                       tree: cKDTree, spacing: float, seed: int = 0) -> list[MirroredPart]:
+    """Mirrored copies of the ``parts`` (code, part points, executed surface samples) whose image across
+    ``plane`` lands where almost no input point is (the unseen side) and that a proper motion of their code
+    reproduces (a box, cylinder or sphere turned half a turn about the plane normal, a shape symmetric
+    across a parallel plane moved along it)."""
+    out = []
+    reach = MIRROR_REACH * spacing
+    for k, (code, part_points, samples) in enumerate(parts):
+        image = plane.reflect(samples)
+        distance, _ = tree.query(image)
+        if np.mean(distance <= reach) > MIRROR_EMPTY:
+            continue  # the image is (partly) seen: a part of the object is there already or none should be
+        motion = _motion_for(plane, samples, image, spacing)
+        if motion is None:
+            continue
+        R, T = motion
+        out.append(MirroredPart(k, transform_code(code, R, T, 1.0), plane.reflect(part_points)))
+    return out
+
+
+def _motion_for(plane: MirrorPlane, samples: np.ndarray, image: np.ndarray,
+                spacing: float) -> tuple[np.ndarray, np.ndarray] | None:
+    """(R, T) of a proper motion taking ``samples``' surface onto its reflection ``image``, or None."""
+    n = plane.normal
+    centre = samples.mean(axis=0)
+    mirrored_centre = plane.reflect(centre[None])[0]
+    half_turn = 2.0 * np.outer(n, n) - np.eye(3)
+    image_tree = cKDTree(image)
+    own, _ = image_tree.query(image, k=2)  # two samplings of one surface lie about a sample spacing apart
+    tolerance = MIRROR_FIT * max(float(np.median(own[:, 1])), spacing)
+    for R in (half_turn, np.eye(3)):
+        T = mirrored_centre - R @ centre
+        moved = samples @ R.T + T
+        distance, _ = image_tree.query(moved)
+        if np.sqrt(np.mean(distance ** 2)) <= tolerance:
+            return R, T
+    return None
