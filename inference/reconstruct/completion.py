@@ -6,7 +6,8 @@ mirror plane through the up axis with the mirrored copies of parts whose other s
 A closed surface sampled uniformly by area faces every direction ``d`` with as much projected area as it
 faces ``-d`` (the divergence theorem: ``Σ max(n·d, 0) = Σ max(-n·d, 0)``). A scan breaks that balance where
 it saw one side only: the underside of an object seen from above, the back of a cylinder seen from the front.
-A direction whose facing area is under HIDDEN_RATIO of its opposite's was not seen; a candidate's surface that
+A direction whose facing area is under HIDDEN_RATIO of its opposite's was not seen, nor, once the balance is
+broken somewhere, one that almost no point's normal comes near (SEEN_CONE); a candidate's surface that
 faces such a direction has no points to be compared with, so the part search does not count it against the
 candidate (``fit.scoring.Scorer``). A full cloud is balanced everywhere, and is scored as before.
 """
@@ -24,6 +25,8 @@ from shape_api.transform import transform_code
 DIRECTIONS = 200  # Fibonacci directions the facing area is measured in
 HIDDEN_RATIO = 0.3  # facing area under this share of the opposite direction's: that direction went unseen
 MIN_HIDDEN_AREA = 0.05  # ... when the opposite direction faces at least this share of all the points
+SEEN_CONE = 10.0  # degrees: in a partial cloud, a direction no point's normal comes this close to went unseen,
+SPARSE = 0.07  # ... counting fewer than this share of the normals a sphere sampled evenly would have there
 INFERRED_REACH = 3.0  # spacings: a surface sample with no input point this near was seen nowhere
 INFERRED_SAMPLES = 1024
 MIRROR_POINTS = 1500  # points the mirror planes are tested on
@@ -69,8 +72,14 @@ def coverage(normals: np.ndarray) -> Coverage:
     cos = np.asarray(normals, dtype=np.float64) @ directions.T
     facing = np.maximum(cos, 0.0).sum(axis=0)
     away = np.maximum(-cos, 0.0).sum(axis=0)
-    hidden = (facing < HIDDEN_RATIO * away) & (away >= MIN_HIDDEN_AREA * len(cos))
-    return Coverage(directions, hidden)
+    substantial = away >= MIN_HIDDEN_AREA * len(cos)
+    unbalanced = (facing < HIDDEN_RATIO * away) & substantial
+    if not unbalanced.any():
+        return Coverage(directions, unbalanced)  # a closed surface: everything it faces was seen
+    # the balance is a wide (cosine) lobe; where the points saw one side, what none of them faces went unseen
+    near = np.count_nonzero(cos >= np.cos(np.radians(SEEN_CONE)), axis=0)
+    sparse = near < SPARSE * len(cos) * (1.0 - np.cos(np.radians(SEEN_CONE))) / 2.0
+    return Coverage(directions, unbalanced | sparse)
 
 
 def inferred_share(vertices: np.ndarray, faces: np.ndarray, tree: cKDTree, reach: float, seed: int = 0) -> float:

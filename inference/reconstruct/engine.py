@@ -259,7 +259,7 @@ def _whole_or_geometric(job: _Job, hint: np.ndarray | None) -> np.ndarray:
     stop = threading.Event()
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
         geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, hint=hint,
-                                  cancel=_Either(stop, job.deadline))
+                                  cancel=_Either(stop, job.deadline), unseen=job.unseen)
         try:
             ids = _around_whole(job, stop)
         except BaseException:
@@ -316,7 +316,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             done, runs = within(job.deadline, functools.partial(
                 solve, pts, nrm, pool=job.pool, family=family, budget_s=share, method=job.method,
                 seed=job.seed + k, cancel=job.cancel, refine_literals=job.refine_literals, warnings=job.warnings,
-                open_ends=not split, deadline=job.deadline, unseen=job.unseen))
+                open_ends=not split and job.unseen is None, deadline=job.deadline, unseen=job.unseen))
             pace.record(family, time.perf_counter() - began)
             if family is not None:
                 job.cut[k] = "primitives"

@@ -19,7 +19,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.decompose.boxes import box_labels, fold_normals
-from inference.reconstruct.geometry.closed_form import best_fit
+from inference.reconstruct.geometry.closed_form import Unseen, best_fit
 
 SEGMENT_POINTS = 2000
 CHUNK_POINTS = 45  # target size of an over-segmentation chunk
@@ -50,8 +50,9 @@ class Piece:
 
 class Decomposer:
     def __init__(self, points: np.ndarray, normals: np.ndarray, seed: int,
-                 cancel: Stop | None = None) -> None:
+                 cancel: Stop | None = None, unseen: Unseen | None = None) -> None:
         self.points, self.normals = points, normals
+        self.unseen = unseen
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.cancel = cancel
@@ -74,7 +75,7 @@ class Decomposer:
             return 0.0, 0
         pick = index if len(index) <= FIT_POINTS else index[np.linspace(0, len(index) - 1, FIT_POINTS).astype(int)]
         value, shape = best_fit(self.points[pick], self.normals[pick], self.rng, FIT_SAMPLES, FIT_AXES,
-                                self.points[index], ellipsoid=False)
+                                self.points[index], ellipsoid=False, unseen=self.unseen)
         far = int(np.count_nonzero(np.abs(shape.distance(self.points[index])) > FAR * self.spacing))
         return value * len(index), far
 
@@ -215,14 +216,14 @@ class Decomposer:
 
 
 def decompose(points: np.ndarray, normals: np.ndarray, seed: int = 0, hint: np.ndarray | None = None,
-              cancel: Stop | None = None) -> np.ndarray:
+              cancel: Stop | None = None, unseen: Unseen | None = None) -> np.ndarray:
     """A part id (0..K-1) for each point. ``hint`` (proposed part ids, e.g. a mesh's pieces) cuts the
     over-segmentation's pieces along its borders: a proposal like any other split, merged across where one
     primitive explains a pair, and split within where its pieces are not one primitive (a leg frame's legs)."""
     rng = np.random.default_rng(seed)
     pick = np.sort(rng.choice(len(points), SEGMENT_POINTS, replace=False)) if len(points) > SEGMENT_POINTS \
         else np.arange(len(points))
-    dec = Decomposer(points[pick], normals[pick], seed, cancel)
+    dec = Decomposer(points[pick], normals[pick], seed, cancel, unseen)
     start = dec.boxes_then_chunks(box_labels(points, normals, seed)[pick])
     if hint is not None:
         hint_ids = np.asarray(hint)[pick]

@@ -6,6 +6,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.oriented_box import oriented_box_code
+from inference.reconstruct.completion import coverage
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.geometry.closed_form import (
     Box,
@@ -89,11 +90,14 @@ CYLINDER_KEEP = 2  # circle-fit axis candidates kept, by their closed-form two-s
 
 
 def propose_cylinder(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    """Round cylinders by circle fits about the likeliest axes, and elliptic ones inscribed in the oriented box
+    """Round cylinders by circle fits about the likeliest axes (ranked by their distance to the points, the side
+    the points never face left out, so an arc seen from one side gives its whole cylinder), and elliptic ones inscribed in the oriented box
     along each of its axes (a primitive's scale need not be uniform across the section)."""
     tree = cKDTree(points)
     fits = [fit_cylinder(points, normals, axis) for axis in cylinder_axes(points, normals)]
-    ranked = sorted(fits, key=lambda c: two_sided(c, points, tree, rng))[:CYLINDER_KEEP]
+    seen = coverage(normals) if normals is not None else None
+    unseen = seen.unseen if seen is not None and seen.partial else None  # a cylinder's unseen back is not charged
+    ranked = sorted(fits, key=lambda c: two_sided(c, points, tree, rng, unseen=unseen))[:CYLINDER_KEEP]
     out = [Proposal("cylinder", cylinder_code(c), "circle fit") for c in ranked]
     box = _frames(points)
     for k in range(3):

@@ -3,6 +3,7 @@ distance and area-uniform surface samples: the stand-ins that decomposition and 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,13 +33,18 @@ class Box:
         return np.where(np.any(q > 0, axis=1), outside, -q.max(axis=1))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        return self.sample_with_normals(n, rng)[0]
+
+    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         h = np.maximum(self.half, 1e-9)
         areas = np.array([h[1] * h[2], h[0] * h[2], h[0] * h[1]])
         face = pick_weighted(areas, n, rng)
         local = rng.uniform(-1, 1, size=(n, 3)) * h
         side = np.where(rng.random(n) < 0.5, -1.0, 1.0)
         local[np.arange(n), face] = side * h[face]
-        return local @ self.axes + self.centre
+        normal = np.zeros((n, 3))
+        normal[np.arange(n), face] = side
+        return local @ self.axes + self.centre, normal @ self.axes
 
 
 @dataclass
@@ -61,6 +67,9 @@ class Cylinder:
         return np.where((dr > 0) | (dz > 0), outside, np.minimum(-dr, -dz))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        return self.sample_with_normals(n, rng)[0]
+
+    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         r, hh = max(self.radius, 1e-9), max(self.half_height, 1e-9)
         side, cap = 2 * np.pi * r * 2 * hh, np.pi * r * r
         kind = pick_weighted(np.array([side, cap, cap]), n, rng)
@@ -69,7 +78,9 @@ class Cylinder:
         height = np.where(kind == 0, rng.uniform(-hh, hh, n), np.where(kind == 1, hh, -hh))
         frame = axes_with_z(self.axis)
         local = np.stack([radial * np.cos(angle), radial * np.sin(angle), height], axis=1)
-        return local @ frame + self.centre
+        normal = np.where((kind == 0)[:, None], np.stack([np.cos(angle), np.sin(angle), np.zeros(n)], axis=1),
+                          np.stack([np.zeros(n), np.zeros(n), np.where(kind == 1, 1.0, -1.0)], axis=1))
+        return local @ frame + self.centre, normal @ frame
 
 
 @dataclass
@@ -86,9 +97,14 @@ class Ellipsoid:
         return np.abs(1 - k) * np.linalg.norm(q, axis=1) / np.maximum(k, 1e-9)
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        return self.sample_with_normals(n, rng)[0]
+
+    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         u = rng.normal(size=(n, 3))
         u /= np.linalg.norm(u, axis=1, keepdims=True)
-        return (u * self.half) @ self.axes + self.centre
+        normal = u / np.maximum(self.half, 1e-9)  # the gradient of |q / half|
+        normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+        return (u * self.half) @ self.axes + self.centre, normal @ self.axes
 
 
 Shape = Box | Cylinder | Ellipsoid
@@ -222,23 +238,33 @@ def candidate_shapes(points: np.ndarray, normals: np.ndarray | None, max_axes: i
     return shapes
 
 
+Unseen = Callable[[np.ndarray], np.ndarray]  # which unit normals face directions a partial input never saw
+MIN_SEEN = 0.2  # share of a stand-in's samples that must face seen directions for the rest to be left out
+
+
 def two_sided(shape: Shape, points: np.ndarray, tree: cKDTree, rng: np.random.Generator,
-              n_samples: int = 400) -> float:
+              n_samples: int = 400, unseen: Unseen | None = None) -> float:
     """Mean squared distance points→surface plus surface samples→``tree``'s points (a Chamfer distance to
-    the stand-in)."""
+    the stand-in); with ``unseen`` (``completion.Coverage.unseen`` of a scan), the samples facing directions
+    the input never saw have nothing to match and are left out of the second half."""
     there = np.mean(shape.distance(points) ** 2)
-    back, _ = tree.query(shape.sample(n_samples, rng))
+    samples, normals = shape.sample_with_normals(n_samples, rng)
+    if unseen is not None:
+        seen = ~unseen(normals)
+        if seen.mean() >= MIN_SEEN:
+            samples = samples[seen]
+    back, _ = tree.query(samples)
     return float(there + np.mean(back ** 2))
 
 
 def best_fit(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
              n_samples: int = 400, max_axes: int = 4, whole: np.ndarray | None = None,
-             ellipsoid: bool = True) -> tuple[float, Shape]:
+             ellipsoid: bool = True, unseen: Unseen | None = None) -> tuple[float, Shape]:
     """(cost, shape) of the closed-form primitive with the lowest two-sided distance: fitted to ``points``,
     measured against ``whole`` (the piece ``points`` were drawn from; default ``points`` themselves)."""
     whole = points if whole is None else whole
     tree = cKDTree(whole)
-    scored = [(two_sided(s, whole, tree, rng, n_samples), i, s)
+    scored = [(two_sided(s, whole, tree, rng, n_samples, unseen), i, s)
               for i, s in enumerate(candidate_shapes(points, normals, max_axes, ellipsoid))]
     cost, _, shape = min(scored, key=lambda item: (item[0], item[1]))
     return cost, shape
