@@ -91,8 +91,9 @@ CYLINDER_KEEP = 2  # circle-fit axis candidates kept, by their closed-form two-s
 
 def propose_cylinder(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     """Round cylinders by circle fits about the likeliest axes (ranked by their distance to the points, the side
-    the points never face left out, so an arc seen from one side gives its whole cylinder), and elliptic ones inscribed in the oriented box
-    along each of its axes (a primitive's scale need not be uniform across the section)."""
+    the points never face left out, so an arc seen from one side gives its whole cylinder), and elliptic ones
+    inscribed in the oriented box along each of its axes (a primitive's scale need not be uniform across the
+    section)."""
     tree = cKDTree(points)
     fits = [fit_cylinder(points, normals, axis) for axis in cylinder_axes(points, normals)]
     seen = coverage(normals) if normals is not None else None
