@@ -11,7 +11,7 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from inference.pointcloud import sample_surface
-from inference.reconstruct.completion import coverage, mirror_plane
+from inference.reconstruct.completion import coverage, mirror_planes
 from inference.reconstruct.engine import reconstruct
 from inference.reconstruct.fit.scoring import run_mesh, signed_volume
 from inference.reconstruct.pools import make_pool
@@ -45,9 +45,10 @@ def _table() -> trimesh.Trimesh:
     return trimesh.util.concatenate(parts)
 
 
-def _reconstructed(pool, mesh: trimesh.Trimesh, settings: ScanSettings, seed: int = 0, single_part: bool = False):
+def _reconstructed(pool, mesh: trimesh.Trimesh, settings: ScanSettings, seed: int = 0, single_part: bool = False,
+                   n: int = 4000):
     """The scan of ``mesh`` and its reconstruction (no deadline: the machine's load must not cut the search)."""
-    cloud = scan_mesh(mesh.vertices, mesh.faces, 4000, settings, seed=seed)
+    cloud = scan_mesh(mesh.vertices, mesh.faces, n, settings, seed=seed)
     result = reconstruct(cloud.points, cloud.normals, up="y", budget_s=BUDGET, pool=pool, seed=0,
                          single_part=single_part, deadline_s=math.inf)
     assert result.run is not None and result.run.ok
@@ -80,8 +81,6 @@ def test_a_cylinder_seen_from_one_side_comes_back_whole(pool):
     assert max(p.inferred_share for p in result.parts) > 0.2  # the back is said to be inferred
 
 
-@pytest.mark.xfail(reason="not done: no floor extension yet; the box comes back 3-4 % oversize, its bottom "
-                          "1.6 % of the size above the support plane", strict=False)
 def test_a_box_seen_from_above_comes_back_whole_on_its_support_plane(pool):
     box = trimesh.creation.box((1.0, 0.4, 0.6))
     box.apply_translation([0.0, 0.2, 0.0])
@@ -102,11 +101,12 @@ def test_a_mirror_symmetric_object_seen_from_one_side_comes_back_symmetric(pool)
     azimuth = np.arctan2(-camera[2], camera[0]) + np.radians(25.0)
     table.apply_transform(trimesh.transformations.rotation_matrix(azimuth, [0, 1, 0]))
     normal = trimesh.transformations.rotation_matrix(azimuth, [0, 1, 0])[:3, :3] @ [1.0, 0.0, 0.0]
-    cloud, result, mesh = _reconstructed(pool, table, settings, seed=3)
-    plane = mirror_plane(cloud.points.astype(np.float64), np.array([0.0, 1.0, 0.0]), 0.01)
-    assert plane is not None and abs(plane.normal @ normal) > 0.98
+    cloud, result, mesh = _reconstructed(pool, table, settings, seed=3, n=2500)
+    planes = mirror_planes(cloud.points.astype(np.float64), np.array([0.0, 1.0, 0.0]), 0.01)
+    assert any(abs(plane.normal @ normal) > 0.98 for plane in planes)  # the plane across the legs' row
     samples, _ = sample_surface(mesh.vertices, mesh.faces, 4000, seed=0)
     reflected = samples - 2.0 * (samples @ normal)[:, None] * normal
     distance, _ = cKDTree(samples).query(reflected)
     assert np.mean(distance < 0.05) > 0.9  # the program's solid is its own mirror image
-    assert any(p.inferred_share > 0.9 for p in result.parts) or len(result.parts) >= 3
+    assert any(c.source == "mirrored" for p in result.parts for c in p.candidates[:1])
+    assert any(p.inferred_share > 0.9 and len(p.point_indices) == 0 for p in result.parts)

@@ -1,7 +1,7 @@
 """Completion of what a partial cloud (a scan) leaves unseen: which surface directions the input never saw
 (``Coverage``), how much of a program's surface no point supports (``inferred_share``), and the object's
 mirror plane through the up axis with the mirrored copies of parts whose other side went unseen
-(``mirror_plane``, ``mirror_completions``).
+(``mirror_planes``, ``mirror_completions``).
 
 A closed surface sampled uniformly by area faces every direction ``d`` with as much projected area as it
 faces ``-d`` (the divergence theorem: ``Σ max(n·d, 0) = Σ max(-n·d, 0)``). A scan breaks that balance where
@@ -31,9 +31,11 @@ INFERRED_REACH = 3.0  # spacings: a surface sample with no input point this near
 INFERRED_SAMPLES = 1024
 MIRROR_POINTS = 1500  # points the mirror planes are tested on
 MIRROR_REACH = 3.0  # spacings: a reflected point this near an input point matches
-MIRROR_MATCH = 0.6  # share of the reflected points that must match for the plane to be the object's
+MIRROR_MATCH = 0.45  # share of the reflected points that must match for the plane to be the object's
 MIRROR_ANGLES = 36  # plane normals tried (half a turn about the up axis)
-MIRROR_OFFSETS = 11  # plane offsets tried per normal, across the middle fifth of the extent
+MIRROR_OFFSETS = 5  # plane offsets tried per normal, up to MIRROR_SHIFT of the extent from its middle
+MIRROR_SHIFT = 0.02  # (a large flat face matches its reflection at any offset: the extent places the plane)
+MIRROR_APART = 20.0  # degrees between the normals of two mirror planes
 MIRROR_EMPTY = 0.1  # a mirrored part is added when at most this share of its samples has input points near
 MIRROR_FIT = 2.0  # sample spacings: a proper motion reproducing the reflection within this (RMS) writes the copy
 
@@ -104,10 +106,11 @@ class MirrorPlane:
         return points - 2.0 * ((points @ self.normal) - self.offset)[:, None] * self.normal
 
 
-def mirror_plane(points: np.ndarray, up: np.ndarray, spacing: float, seed: int = 0) -> MirrorPlane | None:
-    """The plane through the up axis that maps most of the points onto points (``MIRROR_MATCH`` of them or
-    more), or None. Tried: normals every 5° about ``up``, offsets across the middle of the extent along each;
-    reflections that land where nothing was seen do not match, so a scan's share is below a full cloud's."""
+def mirror_planes(points: np.ndarray, up: np.ndarray, spacing: float, seed: int = 0) -> list[MirrorPlane]:
+    """The planes through the up axis that map ``MIRROR_MATCH`` of the points or more onto points, best first,
+    each the best of its normals within MIRROR_APART degrees (a table has two: across its length and width).
+    Tried: normals every 5° about ``up``, offsets across the middle of the extent along each; reflections that
+    land where nothing was seen do not match, so a scan's share is below a full cloud's."""
     rng = np.random.default_rng(seed)
     few = points[rng.choice(len(points), min(len(points), MIRROR_POINTS), replace=False)]
     tree = cKDTree(points)
@@ -115,18 +118,23 @@ def mirror_plane(points: np.ndarray, up: np.ndarray, spacing: float, seed: int =
     side = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 0.0, 1.0])
     side /= np.linalg.norm(side)
     other = np.cross(up, side)
-    best: MirrorPlane | None = None
+    best: list[MirrorPlane] = []  # per normal
     for angle in np.pi * np.arange(MIRROR_ANGLES) / MIRROR_ANGLES:
         normal = np.cos(angle) * side + np.sin(angle) * other
         along = few @ normal
         low, high = np.percentile(along, [1.0, 99.0])
-        for offset in (low + high) / 2 + (high - low) * np.linspace(-0.1, 0.1, MIRROR_OFFSETS):
+        tried = []
+        for offset in (low + high) / 2 + (high - low) * np.linspace(-MIRROR_SHIFT, MIRROR_SHIFT, MIRROR_OFFSETS):
             plane = MirrorPlane(normal, float(offset), 0.0)
             distance, _ = tree.query(plane.reflect(few))
-            match = float(np.mean(distance <= MIRROR_REACH * spacing))
-            if best is None or match > best.match:
-                best = MirrorPlane(normal, float(offset), match)
-    return best if best is not None and best.match >= MIRROR_MATCH else None
+            tried.append(MirrorPlane(normal, float(offset), float(np.mean(distance <= MIRROR_REACH * spacing))))
+        best.append(max(tried, key=lambda p: p.match))
+    kept: list[MirrorPlane] = []
+    for plane in sorted(best, key=lambda p: -p.match):
+        apart = all(abs(plane.normal @ k.normal) < np.cos(np.radians(MIRROR_APART)) for k in kept)
+        if plane.match >= MIRROR_MATCH and apart:
+            kept.append(plane)
+    return kept
 
 
 @dataclass(frozen=True)
@@ -147,6 +155,8 @@ def mirror_completions(plane: MirrorPlane, parts: list[tuple[str, np.ndarray, np
     out = []
     reach = MIRROR_REACH * spacing
     for k, (code, part_points, samples) in enumerate(parts):
+        if not len(samples):
+            continue
         image = plane.reflect(samples)
         distance, _ = tree.query(image)
         if np.mean(distance <= reach) > MIRROR_EMPTY:

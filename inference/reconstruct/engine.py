@@ -24,7 +24,7 @@ from inference.reconstruct.completion import (
     coverage,
     inferred_share,
     mirror_completions,
-    mirror_plane,
+    mirror_planes,
 )
 from inference.reconstruct.deadline import Deadline, within
 from inference.reconstruct.decompose.chunks import decompose
@@ -364,8 +364,8 @@ def _mirrored(job: _Job, solved: list[list[Candidate]], part_points: list[np.nda
     if not job.coverage.partial or job.deadline.is_set() or job.cancelled():
         return []
     work = job.work
-    plane = mirror_plane(work.points, np.array([0.0, 1.0, 0.0]), job.spacing, job.seed)
-    if plane is None:
+    planes = mirror_planes(work.points, np.array([0.0, 1.0, 0.0]), job.spacing, job.seed)
+    if not planes:
         return []
     parts = []
     for k, candidates in enumerate(solved):
@@ -374,10 +374,16 @@ def _mirrored(job: _Job, solved: list[list[Candidate]], part_points: list[np.nda
             continue
         samples, _ = sample_surface(mesh.vertices, mesh.faces, RESIDUAL_SAMPLES // 8, seed=job.seed, normals=False)
         parts.append((candidates[0].code, part_points[k], samples.astype(np.float64)))
-    found = mirror_completions(plane, parts, cKDTree(work.points), job.spacing, job.seed)
-    if found:
-        job.warnings.append(f"{len(found)} parts completed by mirroring across the object's symmetry plane "
-                            f"({plane.match:.0%} of the points match their reflection)")
+    found: list[MirroredPart] = []
+    for plane in planes:  # a part mirrored across one plane is not mirrored again, nor into a copy's place
+        done = {m.source for m in found}
+        tree = cKDTree(np.concatenate([work.points, *[m.points for m in found]]))
+        new = mirror_completions(plane, [p if k not in done else (p[0], p[1], p[2][:0]) for k, p in enumerate(parts)],
+                                 tree, job.spacing, job.seed)
+        if new:
+            job.warnings.append(f"{len(new)} parts completed by mirroring across a symmetry plane of the object "
+                                f"({plane.match:.0%} of the points match their reflection)")
+        found += new
     return found
 
 

@@ -12,6 +12,7 @@ from inference.reconstruct.geometry.closed_form import (
     Box,
     Cylinder,
     cylinder_axes,
+    faces_on_points,
     fit_box,
     fit_circle,
     fit_cylinder,
@@ -77,9 +78,12 @@ def propose_box(points: np.ndarray, normals: np.ndarray | None, rng: np.random.G
     proposals = []
     for note, axes in (("min-volume box", obb_axes(points)), ("principal axes", principal_axes(points)[1]),
                        ("world axes", np.eye(3))):
-        code = box_code(fit_box(points, axes))
-        if all(p.code != code for p in proposals):
-            proposals.append(Proposal("box", code, note))
+        box = fit_box(points, axes)
+        snapped = box if normals is None else faces_on_points(box, points, normals)
+        boxes = [(box, note)] + ([(snapped, f"{note}, faces on points")] if snapped is not box else [])
+        for code, how in ((box_code(b), how) for b, how in boxes):
+            if all(p.code != code for p in proposals):
+                proposals.append(Proposal("box", code, how))
     slab = slab_box(points, normals)
     if slab is not None:
         proposals.append(Proposal("box", box_code(slab), "plate between its dense faces"))

@@ -124,6 +124,33 @@ def fit_box(points: np.ndarray, axes: np.ndarray | None = None) -> Box:
     return best[1]
 
 
+FACE_BAND = 0.05  # of the box's extent: points this near a face (and over it) are that face's points
+FACE_NORMAL = 0.8  # cosine between a face's points' normals and the face's
+FACE_MOVE = 0.002  # of the box's size: a face moved less than this stays where it is
+FACE_MIN = 0.02  # share of the points a face must hold to be placed on them
+
+
+def faces_on_points(box: Box, points: np.ndarray, normals: np.ndarray) -> Box:
+    """``box`` with each face moved onto the median of the points on it, facing its way (noise spreads a
+    scanned face about its plane, and a percentile extent sits outside by the noise), a face with too few such
+    points (an unseen bottom) left where the extents put it; ``box`` itself when no face moves by FACE_MOVE."""
+    local = (points - box.centre) @ box.axes.T
+    facing = normals @ box.axes.T
+    low, high = -box.half.copy(), box.half.copy()
+    band = FACE_BAND * 2 * box.half.max()
+    for k in range(3):
+        others = [j for j in range(3) if j != k]
+        over = np.all(np.abs(local[:, others]) <= box.half[others], axis=1)
+        for side, bound in ((-1, low), (1, high)):
+            on = over & (np.abs(local[:, k] - side * box.half[k]) <= band) & (side * facing[:, k] > FACE_NORMAL)
+            if on.sum() >= max(10, FACE_MIN * len(points)):
+                bound[k] = float(np.median(local[on, k]))
+    if np.any(high - low <= 0) or np.abs(np.concatenate([low + box.half, high - box.half])).max() \
+            < FACE_MOVE * 2 * box.half.max():
+        return box  # a clean face already lies on its extent
+    return Box(box.centre + ((low + high) / 2) @ box.axes, box.axes, (high - low) / 2)
+
+
 def min_area_direction(xy: np.ndarray) -> np.ndarray:
     """Unit 2D direction of the minimum-area bounding rectangle's first side (coarse-to-fine angle search)."""
     def area(theta: np.ndarray) -> np.ndarray:
