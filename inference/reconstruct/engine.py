@@ -327,7 +327,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             else:
                 whole = job.verified.get(int(ids[index[0]]))
                 if whole is not None:
-                    runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k)
+                    runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k, job.unseen)
                 if job.deadline.is_set():
                     job.cut[k] = "cut"
         if split and not job.deadline.is_set() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
@@ -459,11 +459,11 @@ def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np
 
 
 def _with_whole(runs: list[tuple[Candidate, Scored]], family: str, code: str, points: np.ndarray, pool,
-                seed: int) -> list[tuple[Candidate, Scored]]:
+                seed: int, unseen=None) -> list[tuple[Candidate, Scored]]:
     """The part's candidates with the program (of ``family``) that explained its points before it was solved
     (the whole object's, a label group's), first when its CD on them is the lowest (the per-part proposers see
     only this part and may miss what that stage found)."""
-    scorer = Scorer(points, pool, seed=seed)
+    scorer = Scorer(points, pool, seed=seed, unseen=unseen)  # scored as the part's own candidates were
     scored = scorer.run([code])[0]
     if scored.mesh is None or not scored.cd < runs[0][0].cd:
         return runs
