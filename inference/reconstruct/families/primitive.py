@@ -76,10 +76,13 @@ def _along(box: Box, k: int) -> tuple[np.ndarray, np.ndarray]:
 
 def propose_box(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     proposals = []
+    # a box seen on some faces only (a scan's part) also with its seen faces on their points: a percentile
+    # extent sits outside a noisy face by the noise
+    seen_some = normals is not None and coverage(normals).partial
     for note, axes in (("min-volume box", obb_axes(points)), ("principal axes", principal_axes(points)[1]),
                        ("world axes", np.eye(3))):
         box = fit_box(points, axes)
-        snapped = box if normals is None else faces_on_points(box, points, normals)
+        snapped = faces_on_points(box, points, normals) if seen_some else box
         boxes = [(box, note)] + ([(snapped, f"{note}, faces on points")] if snapped is not box else [])
         for code, how in ((box_code(b), how) for b, how in boxes):
             if all(p.code != code for p in proposals):
