@@ -33,18 +33,21 @@ class Box:
         return np.where(np.any(q > 0, axis=1), outside, -q.max(axis=1))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
-        return self.sample_with_normals(n, rng)[0]
-
-    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         h = np.maximum(self.half, 1e-9)
         areas = np.array([h[1] * h[2], h[0] * h[2], h[0] * h[1]])
         face = pick_weighted(areas, n, rng)
         local = rng.uniform(-1, 1, size=(n, 3)) * h
         side = np.where(rng.random(n) < 0.5, -1.0, 1.0)
         local[np.arange(n), face] = side * h[face]
-        normal = np.zeros((n, 3))
-        normal[np.arange(n), face] = side
-        return local @ self.axes + self.centre, normal @ self.axes
+        return local @ self.axes + self.centre
+
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (the face each lies on)."""
+        q = (x - self.centre) @ self.axes.T
+        k = np.argmax(np.abs(q) / np.maximum(self.half, 1e-9), axis=1)
+        local = np.zeros_like(q)
+        local[np.arange(len(q)), k] = np.sign(q[np.arange(len(q)), k])
+        return local @ self.axes
 
 
 @dataclass
@@ -67,9 +70,6 @@ class Cylinder:
         return np.where((dr > 0) | (dz > 0), outside, np.minimum(-dr, -dz))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
-        return self.sample_with_normals(n, rng)[0]
-
-    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         r, hh = max(self.radius, 1e-9), max(self.half_height, 1e-9)
         side, cap = 2 * np.pi * r * 2 * hh, np.pi * r * r
         kind = pick_weighted(np.array([side, cap, cap]), n, rng)
@@ -78,9 +78,15 @@ class Cylinder:
         height = np.where(kind == 0, rng.uniform(-hh, hh, n), np.where(kind == 1, hh, -hh))
         frame = axes_with_z(self.axis)
         local = np.stack([radial * np.cos(angle), radial * np.sin(angle), height], axis=1)
-        normal = np.where((kind == 0)[:, None], np.stack([np.cos(angle), np.sin(angle), np.zeros(n)], axis=1),
-                          np.stack([np.zeros(n), np.zeros(n), np.where(kind == 1, 1.0, -1.0)], axis=1))
-        return local @ frame + self.centre, normal @ frame
+        return local @ frame + self.centre
+
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (a cap's axis or the side's radial direction)."""
+        t, rho = self._local(x)
+        radial = x - self.centre - t[:, None] * self.axis
+        radial /= np.maximum(np.linalg.norm(radial, axis=1, keepdims=True), 1e-12)
+        on_cap = (np.abs(t) - self.half_height) > (rho - self.radius)
+        return np.where(on_cap[:, None], np.sign(t)[:, None] * self.axis, radial)
 
 
 @dataclass
@@ -97,14 +103,15 @@ class Ellipsoid:
         return np.abs(1 - k) * np.linalg.norm(q, axis=1) / np.maximum(k, 1e-9)
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
-        return self.sample_with_normals(n, rng)[0]
-
-    def sample_with_normals(self, n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         u = rng.normal(size=(n, 3))
         u /= np.linalg.norm(u, axis=1, keepdims=True)
-        normal = u / np.maximum(self.half, 1e-9)  # the gradient of |q / half|
-        normal /= np.linalg.norm(normal, axis=1, keepdims=True)
-        return (u * self.half) @ self.axes + self.centre, normal @ self.axes
+        return (u * self.half) @ self.axes + self.centre
+
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (the gradient of |q / half|)."""
+        g = ((x - self.centre) @ self.axes.T) / np.maximum(self.half, 1e-9) ** 2
+        g /= np.maximum(np.linalg.norm(g, axis=1, keepdims=True), 1e-12)
+        return g @ self.axes
 
 
 Shape = Box | Cylinder | Ellipsoid
@@ -275,9 +282,9 @@ def two_sided(shape: Shape, points: np.ndarray, tree: cKDTree, rng: np.random.Ge
     the stand-in); with ``unseen`` (``completion.Coverage.unseen`` of a scan), the samples facing directions
     the input never saw have nothing to match and are left out of the second half."""
     there = np.mean(shape.distance(points) ** 2)
-    samples, normals = shape.sample_with_normals(n_samples, rng)
+    samples = shape.sample(n_samples, rng)
     if unseen is not None:
-        seen = ~unseen(normals)
+        seen = ~unseen(shape.normals_at(samples))
         if seen.mean() >= MIN_SEEN:
             samples = samples[seen]
     back, _ = tree.query(samples)
