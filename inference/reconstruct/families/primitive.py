@@ -6,11 +6,13 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from inference.oriented_box import oriented_box_code
+from inference.reconstruct.completion import coverage
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.geometry.closed_form import (
     Box,
     Cylinder,
     cylinder_axes,
+    faces_on_points,
     fit_box,
     fit_circle,
     fit_cylinder,
@@ -75,11 +77,17 @@ def _along(box: Box, k: int) -> tuple[np.ndarray, np.ndarray]:
 
 def propose_box(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
     proposals = []
+    # a box seen on some faces only (a scan's part) also with its seen faces on their points: a percentile
+    # extent sits outside a noisy face by the noise
+    seen_some = normals is not None and coverage(normals).partial
     for note, axes in (("min-volume box", obb_axes(points)), ("principal axes", principal_axes(points)[1]),
                        ("world axes", np.eye(3))):
-        code = box_code(fit_box(points, axes))
-        if all(p.code != code for p in proposals):
-            proposals.append(Proposal("box", code, note))
+        box = fit_box(points, axes)
+        snapped = faces_on_points(box, points, normals) if seen_some else box
+        boxes = [(box, note)] + ([(snapped, f"{note}, faces on points")] if snapped is not box else [])
+        for code, how in ((box_code(b), how) for b, how in boxes):
+            if all(p.code != code for p in proposals):
+                proposals.append(Proposal("box", code, how))
     slab = slab_box(points, normals)
     if slab is not None:
         proposals.append(Proposal("box", box_code(slab), "plate between its dense faces"))
@@ -104,11 +112,15 @@ CYLINDER_KEEP = 2  # circle-fit axis candidates kept, by their closed-form two-s
 
 
 def propose_cylinder(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator) -> list[Proposal]:
-    """Round cylinders by circle fits about the likeliest axes, and elliptic ones inscribed in the oriented box
-    along each of its axes (a primitive's scale need not be uniform across the section)."""
+    """Round cylinders by circle fits about the likeliest axes (ranked by their distance to the points, the side
+    the points never face left out, so an arc seen from one side gives its whole cylinder), and elliptic ones
+    inscribed in the oriented box along each of its axes (a primitive's scale need not be uniform across the
+    section)."""
     tree = cKDTree(points)
     fits = [fit_cylinder(points, normals, axis) for axis in cylinder_axes(points, normals)]
-    ranked = sorted(fits, key=lambda c: two_sided(c, points, tree, rng))[:CYLINDER_KEEP]
+    seen = coverage(normals) if normals is not None else None
+    unseen = seen.unseen if seen is not None and seen.partial else None  # a cylinder's unseen back is not charged
+    ranked = sorted(fits, key=lambda c: two_sided(c, points, tree, rng, unseen=unseen))[:CYLINDER_KEEP]
     out = [Proposal("cylinder", cylinder_code(c), "circle fit") for c in ranked]
     box = _frames(points)
     for k in range(3):

@@ -5,10 +5,11 @@ from __future__ import annotations
 import threading
 import time
 import zlib
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
+from inference.reconstruct.completion import coverage
 from inference.reconstruct.deadline import NEVER, Deadline
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
@@ -109,7 +110,8 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
           budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, cancel: threading.Event | None = None,
           refine_literals: bool = True, warnings: list[str] | None = None,
           open_ends: bool = False, deadline: Deadline = NEVER, family_prior: bool = False,
-          noise: float = 0.0) -> list[tuple[Candidate, Scored]]:
+          noise: float = 0.0, unseen: Callable[[np.ndarray], np.ndarray] | None = None
+          ) -> list[tuple[Candidate, Scored]]:
     """Candidates for one part in the coordinates of ``points`` (best first, each executed), with their runs.
 
     ``open_ends``: the points are the whole shape (a single part), so a sweep's end they leave without a cap
@@ -124,14 +126,16 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     Only plausible surfaces (``plausibility.Judge``: none crossing itself or folding) are refined or returned;
     past the deadline the free-form candidates are not judged, so not taken. They are ranked by
     ``design_cost``: the error plus the price of their literals; ``noise`` (the points' measured noise
-    deviation, ``inference.reconstruct.geometry.normals.measure_noise``) raises the CD floor.
+    deviation, ``inference.reconstruct.geometry.normals.measure_noise``) raises the CD floor. ``unseen``: which
+    surface normals face directions a partial input never saw (``Scorer``'s), so a candidate is not charged for
+    its unseen side.
 
     ``family_prior``: the learned family prior orders the proposers and the search stops once the execution
     confirms the likely families (``fit.prior_stages``); without it (or with ``family``) every family is asked.
     """
     start = time.perf_counter()
     warnings = [] if warnings is None else warnings
-    scorer = Scorer(points, pool, seed=seed, noise=noise)
+    scorer = Scorer(points, pool, seed=seed, noise=noise, unseen=unseen)
     judge = Judge(deadline)
     first, rest = stages(families_for(family))
     plan = plan_for(points, seed) if family_prior and family is None else None  # None: every family
@@ -223,10 +227,11 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     local = pts * s + T
     noise = measure_noise(local)
     nrm = estimate_normals(local, noise=noise) if nrm is None else nrm
+    seen = coverage(nrm)
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,
                        cancel=cancel, refine_literals=refine_literals, open_ends=True, family_prior=family_prior,
-                       noise=noise.noise)
+                       noise=noise.noise, unseen=seen.unseen if seen.partial else None)
     out = []
     for cand, _ in solved:
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)

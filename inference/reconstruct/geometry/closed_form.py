@@ -3,6 +3,7 @@ distance and area-uniform surface samples: the stand-ins that decomposition and 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,6 +41,14 @@ class Box:
         local[np.arange(n), face] = side * h[face]
         return local @ self.axes + self.centre
 
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (the face each lies on)."""
+        q = (x - self.centre) @ self.axes.T
+        k = np.argmax(np.abs(q) / np.maximum(self.half, 1e-9), axis=1)
+        local = np.zeros_like(q)
+        local[np.arange(len(q)), k] = np.sign(q[np.arange(len(q)), k])
+        return local @ self.axes
+
 
 @dataclass
 class Cylinder:
@@ -71,6 +80,14 @@ class Cylinder:
         local = np.stack([radial * np.cos(angle), radial * np.sin(angle), height], axis=1)
         return local @ frame + self.centre
 
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (a cap's axis or the side's radial direction)."""
+        t, rho = self._local(x)
+        radial = x - self.centre - t[:, None] * self.axis
+        radial /= np.maximum(np.linalg.norm(radial, axis=1, keepdims=True), 1e-12)
+        on_cap = (np.abs(t) - self.half_height) > (rho - self.radius)
+        return np.where(on_cap[:, None], np.sign(t)[:, None] * self.axis, radial)
+
 
 @dataclass
 class Ellipsoid:
@@ -90,6 +107,12 @@ class Ellipsoid:
         u /= np.linalg.norm(u, axis=1, keepdims=True)
         return (u * self.half) @ self.axes + self.centre
 
+    def normals_at(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals at surface points ``x`` (the gradient of |q / half|)."""
+        g = ((x - self.centre) @ self.axes.T) / np.maximum(self.half, 1e-9) ** 2
+        g /= np.maximum(np.linalg.norm(g, axis=1, keepdims=True), 1e-12)
+        return g @ self.axes
+
 
 Shape = Box | Cylinder | Ellipsoid
 
@@ -106,6 +129,33 @@ def fit_box(points: np.ndarray, axes: np.ndarray | None = None) -> Box:
         if best is None or volume < best[0] - 1e-12:
             best = (volume, Box(((lo + hi) / 2) @ a, a, half))
     return best[1]
+
+
+FACE_BAND = 0.05  # of the box's extent: points this near a face (and over it) are that face's points
+FACE_NORMAL = 0.8  # cosine between a face's points' normals and the face's
+FACE_MOVE = 0.002  # of the box's size: a face moved less than this stays where it is
+FACE_MIN = 0.02  # share of the points a face must hold to be placed on them
+
+
+def faces_on_points(box: Box, points: np.ndarray, normals: np.ndarray) -> Box:
+    """``box`` with each face moved onto the median of the points on it, facing its way (noise spreads a
+    scanned face about its plane, and a percentile extent sits outside by the noise), a face with too few such
+    points (an unseen bottom) left where the extents put it; ``box`` itself when no face moves by FACE_MOVE."""
+    local = (points - box.centre) @ box.axes.T
+    facing = normals @ box.axes.T
+    low, high = -box.half.copy(), box.half.copy()
+    band = FACE_BAND * 2 * box.half.max()
+    for k in range(3):
+        others = [j for j in range(3) if j != k]
+        over = np.all(np.abs(local[:, others]) <= box.half[others], axis=1)
+        for side, bound in ((-1, low), (1, high)):
+            on = over & (np.abs(local[:, k] - side * box.half[k]) <= band) & (side * facing[:, k] > FACE_NORMAL)
+            if on.sum() >= max(10, FACE_MIN * len(points)):
+                bound[k] = float(np.median(local[on, k]))
+    if np.any(high - low <= 0) or np.abs(np.concatenate([low + box.half, high - box.half])).max() \
+            < FACE_MOVE * 2 * box.half.max():
+        return box  # a clean face already lies on its extent
+    return Box(box.centre + ((low + high) / 2) @ box.axes, box.axes, (high - low) / 2)
 
 
 def min_area_direction(xy: np.ndarray) -> np.ndarray:
@@ -222,23 +272,33 @@ def candidate_shapes(points: np.ndarray, normals: np.ndarray | None, max_axes: i
     return shapes
 
 
+Unseen = Callable[[np.ndarray], np.ndarray]  # which unit normals face directions a partial input never saw
+MIN_SEEN = 0.2  # share of a stand-in's samples that must face seen directions for the rest to be left out
+
+
 def two_sided(shape: Shape, points: np.ndarray, tree: cKDTree, rng: np.random.Generator,
-              n_samples: int = 400) -> float:
+              n_samples: int = 400, unseen: Unseen | None = None) -> float:
     """Mean squared distance points→surface plus surface samples→``tree``'s points (a Chamfer distance to
-    the stand-in)."""
+    the stand-in); with ``unseen`` (``completion.Coverage.unseen`` of a scan), the samples facing directions
+    the input never saw have nothing to match and are left out of the second half."""
     there = np.mean(shape.distance(points) ** 2)
-    back, _ = tree.query(shape.sample(n_samples, rng))
+    samples = shape.sample(n_samples, rng)
+    if unseen is not None:
+        seen = ~unseen(shape.normals_at(samples))
+        if seen.mean() >= MIN_SEEN:
+            samples = samples[seen]
+    back, _ = tree.query(samples)
     return float(there + np.mean(back ** 2))
 
 
 def best_fit(points: np.ndarray, normals: np.ndarray | None, rng: np.random.Generator,
              n_samples: int = 400, max_axes: int = 4, whole: np.ndarray | None = None,
-             ellipsoid: bool = True) -> tuple[float, Shape]:
+             ellipsoid: bool = True, unseen: Unseen | None = None) -> tuple[float, Shape]:
     """(cost, shape) of the closed-form primitive with the lowest two-sided distance: fitted to ``points``,
     measured against ``whole`` (the piece ``points`` were drawn from; default ``points`` themselves)."""
     whole = points if whole is None else whole
     tree = cKDTree(whole)
-    scored = [(two_sided(s, whole, tree, rng, n_samples), i, s)
+    scored = [(two_sided(s, whole, tree, rng, n_samples, unseen), i, s)
               for i, s in enumerate(candidate_shapes(points, normals, max_axes, ellipsoid))]
     cost, _, shape = min(scored, key=lambda item: (item[0], item[1]))
     return cost, shape
