@@ -127,9 +127,17 @@ class JobThread(QObject):
             job.cancel()
 
     def close(self, wait_ms: int = 30000, last: Callable[[], Any] | None = None) -> None:
-        """Cancel what is queued, run ``last()`` in the thread (e.g. closing what the jobs opened), and stop."""
+        """Cancel what is queued, run ``last()`` in the thread (e.g. closing what the jobs opened), and stop.
+
+        The thread stops itself after its queue: every cancelled job still reports its end, and ``last`` runs
+        even when a job was going (a thread told to quit from outside drops the requests still queued)."""
         self.cancel_all()
-        if last is not None:
-            self._request.emit(Job("close", lambda _job: last()))
-        self._thread.quit()
+        self._request.emit(Job("close", lambda _job: self._stop(last)))
         self._thread.wait(wait_ms)
+
+    def _stop(self, last: Callable[[], Any] | None) -> None:
+        try:
+            if last is not None:
+                last()
+        finally:
+            self._thread.quit()

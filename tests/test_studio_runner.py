@@ -78,12 +78,27 @@ def test_a_run_still_queued_when_the_runner_closes_reports_nothing(runner, qapp)
     runner.run_now(BOX.format(s=0.2))
     queued = runner.jobs.pending[-1]
     threading.Thread(target=lambda: (queued.cancelled.wait(60), release.set()), daemon=True).start()
-    runner.close()  # cancels the queued run (which lets the gate go), then waits for the thread
-    # close() has waited for the worker thread, so whatever it emitted is posted by now: deliver all of it.
-    # (Cancelled before the thread took it, the run never starts; cancelled after, its end is delivered.)
+    runner.close()  # cancels the queued run (which lets the gate go), then waits for the thread to stop
+    # The thread stops after its queue, so the cancelled run has ended there (without Blender), and its end is
+    # posted to this thread but not delivered yet: the runner is closed when it arrives.
     QCoreApplication.sendPostedEvents()
-    qapp.processEvents()
-    assert queued.cancelled.is_set() and results == [] and failures == []  # no result, no failure
+    assert queued.finished and queued.started is None  # its end reached the runner; it never ran
+    assert results == [] and failures == []  # no result, no failure
+
+
+def test_closing_while_the_worker_is_busy_still_closes_the_executor(runner, qtbot):
+    results = []
+    runner.result_ready.connect(lambda res, script: results.append(res))
+    runner.run_now(BOX.format(s=0.2))
+    qtbot.waitUntil(lambda: bool(results) and runner.idle, timeout=60000)
+    blender = runner.executor
+    release = threading.Event()
+    gate = runner.jobs.submit(lambda _job: release.wait(60), name="gate")
+    threading.Thread(target=lambda: (gate.cancelled.wait(60), release.set()), daemon=True).start()
+    runner.close()
+    assert runner.executor is None  # the runner's last job ran after the one that was going: Blender is stopped
+    with pytest.raises(RuntimeError, match="closed"):
+        blender.run(BOX.format(s=0.3))
 
 
 def test_jobs_run_on_the_worker_thread_with_the_executor(runner, qtbot, tmp_path):
