@@ -5,11 +5,14 @@ from __future__ import annotations
 import math
 
 from inference.reconstruct.fit.design_cost import (
+    CD_TIE,
     FREE_FORM_MARGIN,
     LITERAL_PRICE,
+    TIE_LITERALS,
     design_cost,
     is_free_form,
     literal_count,
+    prefer_overlap_in_ties,
     rank_by_design,
 )
 
@@ -46,3 +49,20 @@ def test_a_free_form_program_must_beat_the_closed_form_by_the_margin():
 
 def test_failed_runs_are_left_out():
     assert _rank([("box", BOX, math.inf), ("cylinder", BOX, 2e-3)]) == [("cylinder", BOX, 2e-3)]
+
+
+def test_near_ties_in_cd_among_programs_of_about_the_cheapest_size_go_to_the_better_overlap():
+    def box(i):
+        return BOX.replace("'p'", f"'p{i}'")
+
+    longer = box(4) + "create_primitive(name='q', location=[0.0, 0.0, 0.0])\n"  # 3 literals more
+    assert literal_count(longer) - literal_count(BOX) <= TIE_LITERALS
+    best = (box(1), 1e-3, 0.60)
+    tied_better_overlap = (box(2), 1e-3 * (CD_TIE - 0.01), 0.90)
+    not_tied = (box(3), 1e-3 * (CD_TIE + 0.1), 0.99)
+    tied_longer = (longer, 1e-3 * 1.1, 0.80)
+    too_long = (LOOPS, 1e-3 * 1.05, 0.95)  # a tie in CD, but far more literals
+    ranked = [best, too_long, tied_longer, tied_better_overlap, not_tied]
+    out = prefer_overlap_in_ties(ranked, lambda e: e[0], lambda e: e[1], lambda e: e[2])
+    assert out == [tied_better_overlap, tied_longer, best, too_long, not_tied]
+    assert prefer_overlap_in_ties([], lambda e: e[0], lambda e: e[1], lambda e: e[2]) == []

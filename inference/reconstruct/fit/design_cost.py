@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from functools import lru_cache
 from typing import TypeVar
 
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS
@@ -23,14 +24,18 @@ LITERAL_PRICE = 0.01
 FREE_FORM_MARGIN = 2.0  # a free-form program is kept only when its CD is under half the best closed form's
 FREE_FORM_LITERALS = 40  # more literals than a 6-knot sweep with per-knot radii (the published paths have 2-6 knots)
 FREE_FORM_FAMILIES = frozenset({"bridge_loop"})
+CD_TIE = 1.3  # within this factor of the best CD, the higher voxel IoU wins...
+TIE_LITERALS = 10  # ...among programs at most this many literals longer than the best
 CLOSED_FORM_FAMILIES = frozenset(PRIMITIVE_PROPOSERS) | {"box"}
 _TINY_CD = 1e-12
 
 Entry = TypeVar("Entry")
 
 
+@lru_cache(maxsize=4096)
 def literal_count(code: str) -> int:
-    """Numeric literals of ``code`` (``shape_api.program.program_stats``: every number a person editing it sees)."""
+    """Numeric literals of ``code`` (``shape_api.program.program_stats``: every number a person editing it sees);
+    counted once per program, however often the ranking and the tie rule ask."""
     return program_stats(code).literals
 
 
@@ -54,3 +59,17 @@ def rank_by_design(entries: Sequence[Entry], family_of, code_of, cd_of, floor: f
     bar = min(closed) / FREE_FORM_MARGIN if closed else math.inf
     kept = [e for e in finite if not is_free_form(family_of(e), literals[id(e)]) or cd_of(e) < bar]
     return sorted(kept, key=lambda e: design_cost(cd_of(e), floor, literals[id(e)]))
+
+
+def prefer_overlap_in_ties(ranked: Sequence[Entry], code_of, cd_of, iou_of) -> list[Entry]:
+    """``ranked`` (best first) with the entries within CD_TIE of the best's CD and at most TIE_LITERALS literals
+    longer put first, by voxel IoU: on thin parts CD barely sees the thickness, the overlap does."""
+    if not ranked:
+        return []
+    best = ranked[0]
+    size = literal_count(code_of(best))
+    close = [e for e in ranked
+             if cd_of(e) <= CD_TIE * cd_of(best) and literal_count(code_of(e)) <= size + TIE_LITERALS]
+    tied = {id(e) for e in close}
+    close.sort(key=lambda e: -iou_of(e))
+    return close + [e for e in ranked if id(e) not in tied]

@@ -13,7 +13,7 @@ from inference.reconstruct.deadline import NEVER, Deadline
 from inference.reconstruct.families import GROUPS, PROPOSERS, READS_ENDS
 from inference.reconstruct.families.base import Proposal
 from inference.reconstruct.families.primitive import PRIMITIVE_PROPOSERS, fallback_box
-from inference.reconstruct.fit.design_cost import literal_count, rank_by_design
+from inference.reconstruct.fit.design_cost import prefer_overlap_in_ties, rank_by_design
 from inference.reconstruct.fit.model_source import model_codes
 from inference.reconstruct.fit.plausibility import Judge
 from inference.reconstruct.fit.refine import refine
@@ -29,8 +29,6 @@ MODEL_SAMPLES = 4
 REFINE_TOP = 2  # how many distinct families get refined
 KEEP = 3  # candidates reported per part
 IOU_CHECKED = 5  # best candidates by CD whose voxel IoU is measured
-CD_TIE = 1.3  # within this factor of the best CD, the higher IoU wins...
-TIE_LITERALS = 10  # ...among programs at most this many literals longer than the best
 EVAL_SECONDS = 0.08  # planning figure for one execution + scoring, per worker
 # A closed-form primitive whose CD is within NEAR_PERFECT of the sampling floor (the CD of a perfect program,
 # Scorer.floor) and whose voxel IoU reaches NEAR_PERFECT_IOU explains the part: the costlier families are
@@ -176,15 +174,7 @@ def solve(points: np.ndarray, normals: np.ndarray | None, *, pool, family: str |
     elapsed = time.perf_counter() - start
     scored_top = [(Candidate(fam, s.code, s.cd, scorer.scored_iou(s), elapsed, source), s)
                   for fam, source, s in unique[:IOU_CHECKED]]
-    # near-ties in CD among programs of the cheapest size (thin parts, where CD barely sees the thickness) go
-    # to the better voxel overlap
-    best = scored_top[0][0]
-    best_size = literal_count(best.code)
-    close = [c for c in scored_top
-             if c[0].cd <= CD_TIE * best.cd and literal_count(c[0].code) <= best_size + TIE_LITERALS]
-    rest = [c for c in scored_top if c not in close]
-    close.sort(key=lambda c: -c[0].iou)
-    return (close + rest)[:KEEP]
+    return prefer_overlap_in_ties(scored_top, lambda c: c[0].code, lambda c: c[0].cd, lambda c: c[0].iou)[:KEEP]
 
 
 def _by_design(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> list[tuple[str, str, Scored]]:
