@@ -6,12 +6,11 @@ cluster's machines need not share this file system."""
 from __future__ import annotations
 
 import tempfile
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
 from inference.evaluate.methods import WarmPools, resolve_method
-from inference.evaluate.results import append_result
-from inference.evaluate.runner import run_sample, sample_executor
+from inference.evaluate.runner import record_all, run_sample, sample_executor
 from inference.evaluate.samples import Sample
 from inference.ray_cluster import ActorPool
 from inference.scoring import CD_POINTS, VOXELS
@@ -51,16 +50,16 @@ def evaluate_on_ray(samples: Iterable[Sample], address: str, workers: int, out_d
     pool = ActorPool(address, workers, EvaluationWorker, {
         "method": method, "level": level, "budget_s": budget_s, "seed": seed, "up": up, "timeout": timeout,
         "cd_points": cd_points, "voxels": voxels})
-    done = 0
     try:
-        for _, (row, files) in pool.run_unordered(samples):
-            for relative, data in files.items():
-                (out / relative).parent.mkdir(parents=True, exist_ok=True)
-                write_bytes(out / relative, data)
-            append_result(out, row)
-            done += 1
-            if on_result is not None:
-                on_result(row)
+        return record_all(_written(pool.run_unordered(samples), out), out, on_result)
     finally:
         pool.close()
-    return done
+
+
+def _written(replies: Iterable[tuple[int, tuple[dict, dict[str, bytes]]]], out: Path) -> Iterator[dict]:
+    """Each actor's record, once the files it sent are written under ``out``."""
+    for _, (row, files) in replies:
+        for relative, data in files.items():
+            (out / relative).parent.mkdir(parents=True, exist_ok=True)
+            write_bytes(out / relative, data)
+        yield row

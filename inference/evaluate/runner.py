@@ -43,17 +43,24 @@ def evaluate(samples: Iterable[Sample], method: Method, out_dir: str | Path, wor
     completion order); ``on_result(record)`` after each. Returns the number of samples evaluated."""
     out = Path(out_dir)
     executors = PerThread(lambda: sample_executor(timeout))  # one executor per worker thread
-    done = 0
     try:
         with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="evaluate") as threads:
-            for row in _completed(threads, samples, 2 * workers,
-                                  lambda s: run_sample(s, method, executors.get(), out, cd_points, voxels)):
-                append_result(out, row)
-                done += 1
-                if on_result is not None:
-                    on_result(row)
+            return record_all(_completed(threads, samples, 2 * workers,
+                                         lambda s: run_sample(s, method, executors.get(), out, cd_points, voxels)),
+                              out, on_result)
     finally:
         executors.close()
+
+
+def record_all(rows: Iterable[dict], out: Path, on_result: Callable[[dict], None] | None = None) -> int:
+    """Append each record of ``rows`` to ``out``'s results as it arrives, then ``on_result(record)``; the count.
+    The one record loop of an evaluation, local or on Ray."""
+    done = 0
+    for row in rows:
+        append_result(out, row)
+        done += 1
+        if on_result is not None:
+            on_result(row)
     return done
 
 
