@@ -301,6 +301,11 @@ class NumericLiteral:
     def label(self) -> str:
         return self.arg + "".join(f"[{i}]" for i in self.index)
 
+    @property
+    def written_as_float(self) -> bool:
+        """Written as a float (``2.0``, ``-1e-3``), not as an integer (``2``)."""
+        return isinstance(ast.literal_eval(self.text), float)
+
 
 @dataclass(frozen=True)
 class CallSite:
@@ -415,12 +420,23 @@ def call_at(source: str | bytes, offset: int,
 
 def replace_literal(source: str, literal: NumericLiteral, text: str) -> str:
     """``source`` with only ``literal`` replaced by ``text``; ValueError when the script no longer holds it there."""
+    return replace_literals(source, [(literal, text)])
+
+
+def replace_literals(source: str, edits: Sequence[tuple[NumericLiteral, str]]) -> str:
+    """``source`` with each (literal, text) of ``edits`` (literals of this source, none overlapping) replaced;
+    ValueError when the script no longer holds one of them there."""
     data = _to_bytes(source)
-    current = data[literal.start:literal.end].decode("utf-8", errors="replace")
-    if current != literal.text:
-        raise ValueError(f"the script changed: expected {literal.text!r} for {literal.label} at byte "
-                         f"{literal.start}, found {current!r}")
-    return (data[:literal.start] + text.encode("utf-8") + data[literal.end:]).decode("utf-8")
+    out, cursor = [], 0
+    for literal, text in sorted(edits, key=lambda edit: edit[0].start):
+        current = data[literal.start:literal.end].decode("utf-8", errors="replace")
+        if current != literal.text:
+            raise ValueError(f"the script changed: expected {literal.text!r} for {literal.label} at byte "
+                             f"{literal.start}, found {current!r}")
+        out += [data[cursor:literal.start], text.encode("utf-8")]
+        cursor = literal.end
+    out.append(data[cursor:])
+    return b"".join(out).decode("utf-8")
 
 
 # --- program size ----------------------------------------------------------------------------------------

@@ -71,6 +71,18 @@ def test_call_at_binds_positional_literals_with_the_api_table():
         program.replace_literal(new, sites[1].literals[1], "5")
 
 
+def test_several_literals_are_replaced_at_once_and_floats_told_from_integers():
+    src = "# pièce\ncreate_primitive(name='é', location=[1, -0.5, 2e-3], scale=[+0.25, 3.0, 4])\n"
+    literals = [lit for site in program.call_sites(src) for lit in site.literals]
+    assert [lit.written_as_float for lit in literals] == [False, True, True, True, True, False]
+    floats = [lit for lit in literals if lit.written_as_float]
+    new = program.replace_literals(src, [(lit, f"{i}.5") for i, lit in reversed(list(enumerate(floats)))])
+    assert new == "# pièce\ncreate_primitive(name='é', location=[1, 0.5, 1.5], scale=[2.5, 3.5, 4])\n"
+    assert program.replace_literals(src, []) == src
+    with pytest.raises(ValueError, match="script changed"):
+        program.replace_literals(new, [(floats[0], "7.0")])
+
+
 def test_header_records_the_frame_and_reads_it_back():
     assert render_header() == HEADER and parse_frame(HEADER + "create_primitive(name='a')\n") == ProgramFrame()
     assert "# up" not in HEADER and "# units" not in HEADER  # the published convention is left unsaid

@@ -19,23 +19,18 @@ from inference.reconstruct.geometry.closed_form import (
     two_sided,
 )
 from inference.reconstruct.geometry.frames import axes_with_z, principal_axes, proper
+from inference.reconstruct.literals import decimals
 from shape_api.transform import canonical_frame
 from shape_api.transform.rotations import matrix_to_quat
 
-DIGITS = 4
 TORUS_MINOR = 0.25  # Blender's default torus: major radius 1, minor 0.25
-
-
-def fmt(values) -> str:
-    """A list literal with DIGITS decimals (no '-0.0')."""
-    return "[" + ", ".join(repr(round(float(v), DIGITS) + 0.0) for v in np.ravel(values)) + "]"
 
 
 def primitive_call(kind: str, centre: np.ndarray, scale: np.ndarray, axes: np.ndarray) -> str:
     """``create_primitive`` of the part: ``axes`` rows are the primitive's local X, Y, Z in the part's frame."""
     quat = matrix_to_quat(proper(axes).T)
-    return (f"create_primitive(name='part', primitive_type='{kind}', location={fmt(centre)}, "
-            f"scale={fmt(scale)}, rotation={fmt(quat)})")
+    return (f"create_primitive(name='part', primitive_type='{kind}', location={decimals(centre)}, "
+            f"scale={decimals(scale)}, rotation={decimals(quat)})")
 
 
 def box_code(box: Box) -> str:

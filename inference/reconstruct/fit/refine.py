@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import ast
 import threading
 import time
-from dataclasses import dataclass
 
 import cma
 import numpy as np
 
 from inference.reconstruct.fit.scoring import Scored, Scorer
+from shape_api.program import NumericLiteral, call_sites, format_number, replace_literals
 
 # How far CMA-ES may move each literal, by the argument it belongs to: a fraction of the literal itself plus a
 # fraction of the part's size. Sizes stay near their sign (a thin side must not flip through zero); positions
@@ -19,63 +18,25 @@ SPANS = {"scale": (0.3, 0.005), "location": (0.0, 0.05), "control_points": (0.0,
 DEFAULT_SPAN = (0.3, 0.01)
 ROTATION_RANGE = 0.12
 POPULATION = 8
+DECIMALS = 5  # of a refined literal
 
 
-@dataclass(frozen=True)
-class Literal:
-    start: int  # character offsets into the code (the minus sign included)
-    end: int
-    value: float
-    arg: str
-
-
-def float_literals(code: str) -> list[Literal]:
+def float_literals(code: str) -> list[NumericLiteral]:
     """Float constants of the program's call arguments (integers, names and strings are left alone)."""
-    tree = ast.parse(code)
-    starts = np.cumsum([0] + [len(line) + 1 for line in code.split("\n")])
-    found: list[Literal] = []
-
-    def offset(line: int, col: int) -> int:
-        return int(starts[line - 1] + col)
-
-    def visit(node: ast.AST, arg: str) -> None:
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub) and isinstance(node.operand, ast.Constant):
-            value = node.operand.value
-            if isinstance(value, float):
-                found.append(Literal(offset(node.lineno, node.col_offset),
-                                     offset(node.end_lineno, node.end_col_offset), -value, arg))
-            return
-        if isinstance(node, ast.Constant):
-            if isinstance(node.value, float):
-                found.append(Literal(offset(node.lineno, node.col_offset),
-                                     offset(node.end_lineno, node.end_col_offset), node.value, arg))
-            return
-        for child in ast.iter_child_nodes(node):
-            visit(child, arg)
-
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Call):
-            for kw in node.keywords:
-                visit(kw.value, kw.arg or "")
-            for a in node.args:
-                visit(a, "")
-    return sorted(set(found), key=lambda lit: lit.start)
+    return sorted((lit for site in call_sites(code) for lit in site.literals if lit.written_as_float),
+                  key=lambda lit: lit.start)
 
 
-def literal_span(lit: Literal, size: float) -> float:
+def literal_span(lit: NumericLiteral, size: float) -> float:
     if lit.arg in SPANS and SPANS[lit.arg] is None:
         return ROTATION_RANGE
     relative, absolute = SPANS.get(lit.arg, DEFAULT_SPAN)
     return relative * abs(lit.value) + absolute * size
 
 
-def substitute(code: str, literals: list[Literal], values: np.ndarray) -> str:
-    out, cursor = [], 0
-    for lit, value in zip(literals, values, strict=True):
-        out += [code[cursor:lit.start], repr(round(float(value), 5) + 0.0)]
-        cursor = lit.end
-    out.append(code[cursor:])
-    return "".join(out)
+def substitute(code: str, literals: list[NumericLiteral], values: np.ndarray) -> str:
+    return replace_literals(code, [(lit, format_number(value, DECIMALS, "decimals"))
+                                   for lit, value in zip(literals, values, strict=True)])
 
 
 def refine(best: Scored, scorer: Scorer, evaluations: int, seed: int, size: float,
