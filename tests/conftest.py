@@ -1,16 +1,19 @@
-"""Shared fixtures (a fresh in-process Blender scene, one shared executor, the optional reference data folder) and
-the test tiers: ``bpy`` (imports Blender into the test process), ``worker`` (needs Blender: starts executor worker
-processes, and every ``bpy`` test), ``gui`` (Qt widgets). Tests using the tier fixtures are marked here; tests that
-start an Executor themselves carry the marker. ``-m "not gui and not worker"`` runs the Qt-free, Blender-free rest.
+"""Shared fixtures (a fresh in-process Blender scene, one shared executor, the optional reference data folder, the
+studio's dialog answers and its window on the demo) and the test tiers: ``bpy`` (imports Blender into the test
+process), ``worker`` (needs Blender: starts executor worker processes, and every ``bpy`` test), ``gui`` (Qt
+widgets). Tests using the tier fixtures are marked here; tests that start an Executor themselves carry the marker.
+``-m "not gui and not worker"`` runs the Qt-free, Blender-free rest.
 
-Nothing here imports Blender at import time: GUI test processes must never load it.
+Nothing here imports Blender at import time: GUI test processes must never load it; nor Qt, for the Qt-free tier.
 """
 
 from __future__ import annotations
 
 import os
 import sys
+import time
 from pathlib import Path
+from typing import NamedTuple
 
 import psutil
 import pytest
@@ -63,6 +66,93 @@ def pytest_generate_tests(metafunc: pytest.Metafunc) -> None:
     else:
         metafunc.parametrize("reference_script", [pytest.param(None, marks=pytest.mark.skip(
             reason="reference scripts (../shared/reference/meshcoder_examples) not available"))])
+
+
+class Question(NamedTuple):
+    kind: str  # "info", "warning", "error" or "question"
+    title: str
+    text: str
+
+
+class Answers:
+    """Stands in for every modal dialog of the studio (``app.dialogs.handler``): records each question and answers
+    with the next of ``replies``, else ``reply`` when the dialog offers it, else the dialog's last button."""
+
+    def __init__(self) -> None:
+        self.asked: list[Question] = []
+        self.replies: list[str] = []
+        self.reply: str | None = None
+
+    def __call__(self, kind: str, title: str, text: str, buttons: tuple[str, ...]) -> str:
+        self.asked.append(Question(kind, title, text))
+        if self.replies:
+            return self.replies.pop(0)
+        return self.reply if self.reply in buttons else buttons[-1]
+
+    def reset(self) -> None:
+        self.asked.clear()
+        self.replies.clear()
+        self.reply = None
+
+
+@pytest.fixture(scope="module")
+def dialog_answers():
+    """One Answers for a whole module (a module-wide window asks through it too)."""
+    from app import dialogs
+
+    recorder = Answers()
+    dialogs.handler = recorder
+    yield recorder
+    dialogs.handler = None
+
+
+@pytest.fixture
+def answers(dialog_answers):
+    """The module's Answers, with no questions recorded and no replies scripted yet."""
+    dialog_answers.reset()
+    return dialog_answers
+
+
+@pytest.fixture(scope="module")
+def studio_home(tmp_path_factory):
+    """A studio settings and recovery folder of the module's own (``MESHCODER_STUDIO_HOME``)."""
+    from app.recovery import HOME_ENV
+
+    home = tmp_path_factory.mktemp("studio_home")
+    old = os.environ.get(HOME_ENV)
+    os.environ[HOME_ENV] = str(home)
+    yield home
+    if old is None:
+        os.environ.pop(HOME_ENV, None)
+    else:
+        os.environ[HOME_ENV] = old
+
+
+DEMO_WAIT_S = 120  # at most, for the demo's first meshes on a busy machine
+
+
+@pytest.fixture(scope="module")
+def window(request, qapp, studio_home, dialog_answers):
+    """One studio window per module, shown on the bundled demo once its meshes are in. A module's
+    ``EXECUTOR_TIMEOUT`` (seconds) sets the executor's time limit."""
+    from app.runner import default_executor_factory
+    from app.window import StudioWindow
+
+    timeout = getattr(request.module, "EXECUTOR_TIMEOUT", None)
+    win = StudioWindow(executor_factory=None if timeout is None else default_executor_factory(timeout=timeout))
+    win.resize(1500, 850)
+    win.show()
+    done = []
+    win.scene_updated.connect(lambda: done.append(1))
+    win.start(demo=True)
+    deadline = time.monotonic() + DEMO_WAIT_S
+    while not done and time.monotonic() < deadline:
+        qapp.processEvents()
+        time.sleep(0.01)
+    assert done, "the demo never produced meshes"
+    yield win
+    dialog_answers.replies[:] = ["discard"]
+    win.close()
 
 
 # Fixtures that put a test (and every test using a fixture built on them) in a tier.

@@ -12,7 +12,6 @@ from pathlib import Path
 
 import pytest
 
-from app import dialogs
 from app.recovery import HOME_ENV
 
 pytestmark = pytest.mark.gui
@@ -61,24 +60,6 @@ def crashed_session(home, tmp_path):
     return script
 
 
-class Answers:
-    def __init__(self) -> None:
-        self.asked: list[tuple[str, str]] = []
-        self.reply = "no"
-
-    def __call__(self, kind, title, text, buttons):
-        self.asked.append((title, text))
-        return self.reply
-
-
-@pytest.fixture
-def answers():
-    recorder = Answers()
-    dialogs.handler = recorder
-    yield recorder
-    dialogs.handler = None
-
-
 @pytest.fixture
 def studio(answers):
     from app.window import StudioWindow
@@ -101,8 +82,8 @@ def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbo
     answers.reply = "yes"
     win = studio()
     win.start()
-    assert answers.asked and answers.asked[0][0] == "Recover unsaved script"
-    assert str(crashed_session) in answers.asked[0][1]
+    assert answers.asked and answers.asked[0].title == "Recover unsaved script"
+    assert str(crashed_session) in answers.asked[0].text
     assert win.editor.text() == "# unsaved edit\n" + SCRIPT
     assert win.script_path == crashed_session and win.is_modified()
     qapp.processEvents()
@@ -117,7 +98,7 @@ def test_recovery_after_crash_is_offered_and_not_run(crashed_session, home, qtbo
     answers.asked.clear()
     answers.reply = "discard"
     assert win.close()
-    assert answers.asked and answers.asked[0][0] == "Unsaved changes"
+    assert answers.asked and answers.asked[0].title == "Unsaved changes"
     # A clean shutdown leaves nothing to recover.
     assert RecoveryStore(home).pending_recovery() is None and not RecoveryStore(home).lock_path.exists()
 

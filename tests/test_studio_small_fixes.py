@@ -5,62 +5,14 @@ remembers its folder and asks about existing files in plain words; the utensil f
 
 from __future__ import annotations
 
-import time
 import warnings
 
 import numpy as np
 import pytest
 
-from app import dialogs
 from app.demo import DEMO_POINTS, DEMO_SCRIPT
 
 RUN_TIMEOUT_MS = 120000
-
-
-class Answers:
-    def __init__(self) -> None:
-        self.asked: list[tuple[str, str]] = []
-        self.reply = "no"
-
-    def __call__(self, kind, title, text, buttons):
-        self.asked.append((title, text))
-        return self.reply if self.reply in buttons else buttons[-1]
-
-
-@pytest.fixture(scope="module")
-def answers():
-    recorder = Answers()
-    dialogs.handler = recorder
-    yield recorder
-    dialogs.handler = None
-
-
-@pytest.fixture(scope="module")
-def window(qapp, tmp_path_factory, answers):
-    import os
-
-    from app.window import StudioWindow
-
-    old = os.environ.get("MESHCODER_STUDIO_HOME")
-    os.environ["MESHCODER_STUDIO_HOME"] = str(tmp_path_factory.mktemp("home"))
-    win = StudioWindow()
-    win.resize(1500, 850)
-    win.show()
-    done = []
-    win.scene_updated.connect(lambda: done.append(1))
-    win.start(demo=True)
-    deadline = time.monotonic() + 120
-    while not done and time.monotonic() < deadline:
-        qapp.processEvents()
-        time.sleep(0.01)
-    assert done, "the demo never produced meshes"
-    yield win
-    answers.reply = "discard"
-    win.close()
-    if old is None:
-        os.environ.pop("MESHCODER_STUDIO_HOME", None)
-    else:
-        os.environ["MESHCODER_STUDIO_HOME"] = old
 
 
 def _caret_in(window, qtbot, needle: bytes, func: str) -> None:
@@ -139,12 +91,12 @@ def test_export_remembers_its_folder_and_asks_in_plain_words(window, answers, tm
     answers.asked.clear()
     answers.reply = "no"
     assert not window.files._may_write(ExportOptions(out / "one.stl", merged=True))
-    assert answers.asked[-1][1] == f"{out / 'one.stl'} already exists. Replace it?"
+    assert answers.asked[-1].text == f"{out / 'one.stl'} already exists. Replace it?"
     for k in range(3):
         (out / f"parts_{k}.stl").write_text("x")
     assert not window.files._may_write(ExportOptions(out / "parts.stl", merged=False))
-    assert answers.asked[-1][1].startswith(f"3 files already exist in {out}: parts_0.stl, parts_1.stl, …")
-    assert answers.asked[-1][1].endswith("Replace them?")
+    assert answers.asked[-1].text.startswith(f"3 files already exist in {out}: parts_0.stl, parts_1.stl, …")
+    assert answers.asked[-1].text.endswith("Replace them?")
 
 
 def _box_program(name: str, half: float) -> str:
@@ -168,7 +120,7 @@ def test_fit_as_asks_before_a_worse_fit_and_relabels_refit_reports(window, answe
     answers.asked.clear()
     answers.reply = "no"
     window.reconstructor.use_candidates("ball_1", [worse], "fit_as")
-    assert answers.asked and "worse" in answers.asked[-1][1] and "0.01 now, 0.05 as box" in answers.asked[-1][1]
+    assert answers.asked and "worse" in answers.asked[-1].text and "0.01 now, 0.05 as box" in answers.asked[-1].text
     assert window.editor.text() == code  # kept
     answers.reply = "yes"
     with qtbot.waitSignal(window.scene_updated, timeout=RUN_TIMEOUT_MS):

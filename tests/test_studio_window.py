@@ -6,7 +6,6 @@ import ast
 import os
 import signal
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -24,57 +23,7 @@ pytestmark = pytest.mark.gui
 RUN_TIMEOUT_MS = 60000
 
 
-class Answers:
-    """Stands in for every modal dialog: records the questions, answers from a script of replies."""
-
-    def __init__(self) -> None:
-        self.asked: list[tuple[str, str, str]] = []
-        self.replies: list[str] = []
-
-    def __call__(self, kind: str, title: str, text: str, buttons: tuple[str, ...]) -> str:
-        self.asked.append((kind, title, text))
-        return self.replies.pop(0) if self.replies else buttons[-1]
-
-
-@pytest.fixture(scope="module")
-def studio_home(tmp_path_factory):
-    home = tmp_path_factory.mktemp("studio_home")
-    old = os.environ.get("MESHCODER_STUDIO_HOME")
-    os.environ["MESHCODER_STUDIO_HOME"] = str(home)
-    yield home
-    if old is None:
-        os.environ.pop("MESHCODER_STUDIO_HOME", None)
-    else:
-        os.environ["MESHCODER_STUDIO_HOME"] = old
-
-
-@pytest.fixture(scope="module")
-def answers():
-    recorder = Answers()
-    dialogs.handler = recorder
-    yield recorder
-    dialogs.handler = None
-
-
-@pytest.fixture(scope="module")
-def window(qapp, studio_home, answers):
-    from app.runner import default_executor_factory
-    from app.window import StudioWindow
-
-    win = StudioWindow(executor_factory=default_executor_factory(timeout=3.0))
-    win.resize(1500, 850)
-    win.show()
-    done = []
-    win.scene_updated.connect(lambda: done.append(1))
-    win.start(demo=True)
-    deadline = time.monotonic() + 60
-    while not done and time.monotonic() < deadline:
-        qapp.processEvents()
-        time.sleep(0.01)
-    assert done, "the demo never produced meshes"
-    yield win
-    answers.replies[:] = ["discard"]
-    win.close()
+EXECUTOR_TIMEOUT = 3.0  # the window fixture's executor (conftest.py)
 
 
 def _restore_demo(win, qtbot) -> None:
@@ -686,7 +635,7 @@ def test_export_never_overwrites_silently_and_defaults_to_an_edited_name(window,
     answers.replies[:] = []  # the default answer is the last button: "no"
     window.files.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
     assert got == [(None, "cancelled")] and target.read_bytes() == b"precious"
-    assert answers.asked[-1][1] == "Replace files?" and str(target) in answers.asked[-1][2]
+    assert answers.asked[-1].title == "Replace files?" and str(target) in answers.asked[-1].text
     answers.replies[:] = ["yes"]
     window.files.export(ExportOptions(target), lambda paths, error: got.append((paths, error)))
     qtbot.waitUntil(lambda: len(got) == 2, timeout=RUN_TIMEOUT_MS)
@@ -715,7 +664,7 @@ def test_code_pane_wrap_outline_and_help(window, answers, qtbot):
     bpy_loaded = "bpy" in sys.modules  # other tests of the suite may have imported it into this process
     window.about()
     qtbot.waitUntil(lambda: bool(answers.asked), timeout=RUN_TIMEOUT_MS)
-    about = answers.asked[-1][2]
+    about = answers.asked[-1].text
     assert "Blender" in about and "unknown" not in about.split("Blender")[1][:60]
     assert "VTK" in about and "Qt" in about and "torch" in about
     assert ("bpy" in sys.modules) == bpy_loaded  # asked from the worker, not imported here
