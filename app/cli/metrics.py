@@ -45,7 +45,7 @@ MAX_POINTS = 10_000_000  # 10 M surface points per shape: ~0.5 GB with the k-d t
 
 
 def handle(args: argparse.Namespace) -> int:
-    from inference.metrics import bbox_frame, chamfer_distance, voxel_iou
+    from inference.metrics import chamfer_distance, voxel_iou
 
     if args.voxels > MAX_VOXELS:
         raise InputError(f"--voxels {args.voxels}: at most {MAX_VOXELS} (the grid has R^3 cells)")
@@ -62,10 +62,8 @@ def handle(args: argparse.Namespace) -> int:
         paths = (args.a, args.b)
         shapes = [Geometry(np.asarray(g.vertices, np.float64), g.faces) for g in shapes]  # extents near float32 max
         if args.normalize != "none":
-            frames = [_frame(bbox_frame, *((path, g) if args.normalize == "each" else (args.a, shapes[0])))
-                      for path, g in zip(paths, shapes, strict=True)]
-            shapes = [Geometry((g.vertices - centre) * scale, g.faces)
-                      for g, (centre, scale) in zip(shapes, frames, strict=True)]
+            shapes = [Geometry(_normalised(g, *((path, g) if args.normalize == "each" else (args.a, shapes[0]))),
+                               g.faces) for path, g in zip(paths, shapes, strict=True)]
         _warn_far(args, shapes)
         stages.next(f"sampling {args.points} points")
         clouds = []
@@ -87,10 +85,13 @@ def handle(args: argparse.Namespace) -> int:
     return 0
 
 
-def _frame(bbox_frame, path: Path, geometry: Geometry) -> tuple[np.ndarray, float]:
-    """The --normalize frame of ``geometry``; InputError naming ``path`` when its box has zero size."""
+def _normalised(geometry: Geometry, path: Path, reference: Geometry) -> np.ndarray:
+    """``geometry``'s vertices in the --normalize frame of ``reference`` (read from ``path``): InputError naming
+    ``path`` when that box has zero size."""
+    from inference.metrics import normalize_by_bbox
+
     try:
-        return bbox_frame(geometry.vertices)
+        return normalize_by_bbox(geometry.vertices, reference.vertices)
     except ValueError:
         raise InputError(f"{path}: its bounding box has zero size (all points in one place), so it cannot be "
                          "normalised; use --normalize none") from None
