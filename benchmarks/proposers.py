@@ -2,14 +2,16 @@
 the best proposal (chosen by CD, no refinement) on synthesized parts in the working frame (longest side 1).
 
 Each part is drawn with the synthesis generators, executed, centred and scaled to longest side 1, executed
-again and sampled (4,000 points with normals); every proposal is executed and the best by CD is reported.
+again and sampled (4,000 points with normals, the proposers' input); every proposal is executed and scored against
+the ground-truth mesh by ``inference.scoring.score`` (4,000 samples of each surface), and the best by CD is reported.
 "ms/propose" is the proposer's CPU time (process time, so a busy machine inflates it less than wall time).
 Tests use the same helpers (``ground_truth``, ``best_proposal``).
 
 Usage: nice -n 15 python benchmarks/proposers.py [-n 20] [--family revolution ...]
 
 Measured 2026-12-16 (2-core machine shared by 8 jobs, load ~10-20; seeds 0-19; a family without a proposal
-counts IoU 0):
+counts IoU 0), before the CD was taken against samples of the ground-truth mesh (it was against the proposers'
+input points then, so the best by CD may now be another proposal): to re-measure.
 
     family       parts  IoU mean  IoU med   CD mean    CD med no prop ms/propose
     revolution      20     69.74    79.51  4.05e-04  4.09e-04       0       25.2
@@ -29,10 +31,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from inference.metrics import chamfer_distance, voxel_iou
 from inference.pointcloud import sample_surface
 from inference.reconstruct.families import PROPOSERS
 from inference.reconstruct.families.base import Proposal
+from inference.scoring import score as score_shape
 from inference.synthesis.codegen import PartCalls, Placement, render_script
 from inference.synthesis.parts import FAMILIES, translation
 from inference.synthesis.parts.sections import OUTLINES, SECTIONS
@@ -88,7 +90,8 @@ def ground_truth(executor, part: PartCalls, seed: int = 0, normalise: bool = Tru
 
 
 def score(executor, gt: GroundTruth, proposal: Proposal) -> Scored | None:
-    """The proposal executed and compared with the ground truth (CD on samples, voxel IoU 32³)."""
+    """The proposal executed and scored against the ground-truth mesh by ``inference.scoring.score`` in the
+    working frame (CD on N_POINTS samples of each surface, voxel IoU 32³)."""
     res = executor.run(HEADER + "\n" + proposal.code)
     if not res.ok or "part" not in res.parts:
         return None
@@ -96,11 +99,11 @@ def score(executor, gt: GroundTruth, proposal: Proposal) -> Scored | None:
     if len(f) == 0:
         return None
     try:
-        pts, _ = sample_surface(v, f, N_POINTS, seed=1, normals=False)
-        iou, _ = voxel_iou((v, f), (gt.vertices, gt.faces), 32)
+        figures = score_shape((v, f), (gt.vertices, gt.faces), normalize="none", n_points=N_POINTS, resolution=32,
+                              seed=1)
     except ValueError:
         return None
-    return Scored(proposal, chamfer_distance(pts, gt.points), iou, v, f)
+    return Scored(proposal, figures.cd, figures.iou, v, f)
 
 
 def best_proposal(executor, gt: GroundTruth, proposals: list[Proposal]) -> Scored | None:
