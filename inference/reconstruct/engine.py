@@ -137,7 +137,7 @@ def reconstruct(points: np.ndarray, normals: np.ndarray | None = None, *, up: st
                 method: str = "hybrid", single_part: bool = False, normalized: bool = False, seed: int = 0,
                 progress: Progress | None = None, cancel: threading.Event | None = None, pool=None,
                 part_ids: np.ndarray | None = None, refine_literals: bool = True,
-                deadline_s: float | None = None, family_prior: bool = False,
+                deadline_s: float | None = None, family_prior: bool = True,
                 viewpoints: np.ndarray | None = None) -> Reconstruction:
     """An executed, part-by-part MeshCoder program for a point cloud, every returned program run in Blender.
 

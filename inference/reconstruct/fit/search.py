@@ -199,7 +199,7 @@ def _by_design(entries: list[tuple[str, str, Scored]], scorer: Scorer) -> list[t
 def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: str | None = None,
              budget_s: float = 1.0, method: str = "hybrid", seed: int = 0, pool=None,
              cancel: threading.Event | None = None, refine_literals: bool = True,
-             family_prior: bool = False) -> list[Candidate]:
+             family_prior: bool = True) -> list[Candidate]:
     """Executed candidate programs for one part, best first, in the coordinates of ``points``.
 
     ``family`` forces one family (or 'primitive' for all primitives); ``pool`` an ExecutorPool to run on
