@@ -32,20 +32,20 @@ from inference.reconstruct.decompose.joins import join_parts
 from inference.reconstruct.decompose.label_groups import join_label_groups
 from inference.reconstruct.decompose.learned import learned_hint
 from inference.reconstruct.decompose.whole import whole_revolution
-from inference.reconstruct.families.primitive import box_code
+from inference.reconstruct.fit.boxes import executed_boxes
 from inference.reconstruct.fit.model_source import model_available
-from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
-from inference.reconstruct.fit.search import check_method, solve
-from inference.reconstruct.geometry.closed_form import fit_box
-from inference.reconstruct.geometry.neighbourhoods import linked_sets, median_spacing
+from inference.reconstruct.fit.scoring import Scored, run_mesh
+from inference.reconstruct.fit.search import check_method, solve, with_earlier
+from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
 from inference.reconstruct.naming import part_label
 from inference.reconstruct.pace import Pace
 from inference.reconstruct.pools import pool_or_own
 from inference.reconstruct.relations import share_sizes
+from inference.reconstruct.residuals import RESIDUAL_MIN, RESIDUAL_SAMPLES, connected_sets, unexplained
 from inference.reconstruct.result import Candidate, ReconstructedPart, Reconstruction, ReconstructionError
 from inference.scoring import score
-from shape_api.program import HEADER, block_code, parse_blocks
+from shape_api.program import block_code, parse_blocks
 from shape_api.transform import Similarity, transform_code
 
 Progress = Callable[..., None]
@@ -53,13 +53,6 @@ PLANNED_OVERHEAD = 6.0  # seconds of the budget kept for input, decomposition an
 SINGLE_PART_BUDGET = 2.0
 OBJECT_POINTS = 8192
 DIGITS = 6
-# A part's points farther than RESIDUAL_FAR spacings from its program's surface, in connected sets of at least
-# RESIDUAL_MIN points (and RESIDUAL_SHARE of the part), become parts of their own (at most MAX_EXTRA_PARTS).
-RESIDUAL_FAR = 4.0
-RESIDUAL_MIN = 60
-RESIDUAL_SHARE = 0.03
-RESIDUAL_LINK = 4.0
-RESIDUAL_SAMPLES = 8192
 MAX_EXTRA_PARTS = 6
 DECOMPOSITION_GRACE = 0.1  # of the budget: how long past the deadline a stopped decomposition is waited for
 JOIN_GRACE = 0.1  # of the budget: how long past the deadline the joins of solved parts may still start a round
@@ -291,7 +284,7 @@ def _around_whole(job: _Job, stop: threading.Event) -> np.ndarray | None:
     job.verified[0] = ("revolution", whole.code)
     job.unsplit.add(0)
     rest = np.setdiff1d(np.arange(len(work.points)), whole.index)
-    pieces = _connected(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
+    pieces = connected_sets(work.points, rest, spacing) if len(rest) >= RESIDUAL_MIN else []
     # each connected leftover (a handle) is one part: the part solver's sweeps follow a bent rod, which the
     # primitive-driven merge would cut into pieces, and it splits off whatever that part's program leaves
     for k, piece in enumerate(pieces, start=1):  # scattered stragglers stay with the revolution
@@ -317,7 +310,7 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
         pts, nrm = job.work.points[index], job.work.normals[index]
         if job.deadline.is_set():
             if boxed is None:  # every part from here on: their oriented boxes, executed side by side
-                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+                boxed = dict(enumerate(_boxes(job, groups[k:]), start=k))
             runs = boxed[k]
             job.cut[k] = "box"
         else:
@@ -332,17 +325,17 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
             if family is not None:
                 job.cut[k] = "primitives"
             if not done:  # a proposer or a run overran the deadline: the part gets its box with the rest
-                boxed = dict(enumerate(_boxes_only(groups[k:], job), start=k))
+                boxed = dict(enumerate(_boxes(job, groups[k:]), start=k))
                 runs = boxed[k]
                 job.cut[k] = "box"
             else:
                 whole = job.verified.get(int(ids[index[0]]))
                 if whole is not None:
-                    runs = _with_whole(runs, *whole, pts, job.pool, job.seed + k, job.unseen)
+                    runs = with_earlier(runs, *whole, pts, job.pool, job.seed + k, job.unseen)
                 if job.deadline.is_set():
                     job.cut[k] = "cut"
         if split and not job.deadline.is_set() and extra < MAX_EXTRA_PARTS and int(ids[index[0]]) not in job.unsplit:
-            residual = _unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
+            residual = unexplained(job.work.points, index, runs[0][1].mesh, spacing, job.seed)
             if residual:
                 extra += len(residual)
                 index = np.setdiff1d(index, np.concatenate(residual))
@@ -481,53 +474,8 @@ def _deadline_warning(job: _Job, names: list[str]) -> str:
     return f"to keep the deadline of {job.limit:g} s: " + "; ".join(said)
 
 
-def _unexplained(points: np.ndarray, index: np.ndarray, mesh, spacing: float, seed: int) -> list[np.ndarray]:
-    """Connected sets of a part's points that its program leaves far from its surface, each big enough to
-    pay for a part of its own (a stub of a neighbouring part that came along in the decomposition)."""
-    samples, _ = sample_surface(mesh.vertices, mesh.faces, RESIDUAL_SAMPLES, seed=seed, normals=False)
-    dist, _ = cKDTree(samples).query(points[index])
-    far = index[dist > RESIDUAL_FAR * spacing]
-    if len(far) < max(RESIDUAL_MIN, RESIDUAL_SHARE * len(index)) or len(index) - len(far) < RESIDUAL_MIN:
-        return []
-    return _connected(points, far, spacing)
-
-
-def _connected(points: np.ndarray, index: np.ndarray, spacing: float) -> list[np.ndarray]:
-    """The connected sets (points within RESIDUAL_LINK spacings) of ``index`` with RESIDUAL_MIN points or more."""
-    return [index[s] for s in linked_sets(points[index], RESIDUAL_LINK * spacing) if len(s) >= RESIDUAL_MIN]
-
-
-def _with_whole(runs: list[tuple[Candidate, Scored]], family: str, code: str, points: np.ndarray, pool,
-                seed: int, unseen=None) -> list[tuple[Candidate, Scored]]:
-    """The part's candidates with the program (of ``family``) that explained its points before it was solved
-    (the whole object's, a label group's), first when its CD on them is the lowest (the per-part proposers see
-    only this part and may miss what that stage found)."""
-    scorer = Scorer(points, pool, seed=seed, unseen=unseen)  # scored as the part's own candidates were
-    scored = scorer.run([code])[0]
-    if scored.mesh is None or not scored.cd < runs[0][0].cd:
-        return runs
-    whole = Candidate(family, code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "fit")
-    return [(whole, scored), *runs]
-
-
-def _boxes_only(groups: list[np.ndarray], job: _Job) -> list[list[tuple[Candidate, Scored]]]:
-    """The box of each group of working points (what the parts reached after the deadline keep: the smaller
-    of its principal and world-axis boxes, which needs no hull search), executed as one script per worker."""
-    scorers = [Scorer(job.work.points[g], job.pool, seed=job.seed) for g in groups]
-    named = [rename_part(box_code(fit_box(scorer.points)), "box", k) for k, scorer in enumerate(scorers)]
-    workers = len(job.pool.executors)
-    results = job.pool.map([HEADER + "\n".join(code for code, _ in named[w::workers]) for w in range(workers)])
-    out = []
-    for k, ((code, name), scorer) in enumerate(zip(named, scorers, strict=True)):
-        result = results[k % workers]
-        if not result.ok:
-            raise ReconstructionError(f"the boxes of the parts do not execute: {result.error}")
-        mesh = run_mesh({name: result.parts[name]})
-        samples, _ = sample_surface(mesh.vertices, mesh.faces, scorer.n, seed=job.seed, normals=False)
-        scored = Scored(code, scorer.cd(samples), mesh, result.seconds * workers / len(named))
-        # the voxel IoU is not measured (NaN): past the deadline it costs more than the box's run
-        out.append([(Candidate("box", code, scored.cd, float("nan"), scored.seconds, "box"), scored)])
-    return out
+def _boxes(job: _Job, groups: list[np.ndarray]) -> list[list[tuple[Candidate, Scored]]]:
+    return executed_boxes([job.work.points[g] for g in groups], job.pool, job.seed)
 
 
 def _in_caller(candidate: Candidate, to_caller) -> Candidate:

@@ -227,3 +227,16 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
         cand.code = transform_code(cand.code, np.eye(3), -T / s, 1.0 / s, digits=7)
         out.append(cand)
     return out
+
+
+def with_earlier(runs: list[tuple[Candidate, Scored]], family: str, code: str, points: np.ndarray, pool,
+               seed: int, unseen=None) -> list[tuple[Candidate, Scored]]:
+    """The part's candidates with the program (of ``family``) that explained its points before it was solved
+    (the whole object's, a label group's), first when its CD on them is the lowest (the per-part proposers see
+    only this part and may miss what that stage found)."""
+    scorer = Scorer(points, pool, seed=seed, unseen=unseen)  # scored as the part's own candidates were
+    scored = scorer.run([code])[0]
+    if scored.mesh is None or not scored.cd < runs[0][0].cd:
+        return runs
+    whole = Candidate(family, code, scored.cd, scorer.iou(scored.mesh), scored.seconds, "fit")
+    return [(whole, scored), *runs]
