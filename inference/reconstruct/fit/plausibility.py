@@ -51,8 +51,13 @@ class Welded:
     def of(cls, mesh: Mesh) -> Welded:
         v = np.asarray(mesh.vertices, dtype=np.float64)
         size = float(np.ptp(v, axis=0).max()) if len(v) else 0.0
-        _, first, inverse = np.unique(np.round(v / max(size * WELD, 1e-300)), axis=0, return_index=True,
-                                      return_inverse=True)
+        # within WELD of each other, not on one rounding cell: two copies of a seam vertex that differ in the
+        # last bits can straddle a cell's edge, and their faces would then share no vertex and seem to pierce
+        pairs = (cKDTree(v).query_pairs(max(size * WELD, 1e-300), output_type="ndarray") if len(v)
+                 else np.zeros((0, 2), dtype=np.int64))
+        links = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(v), len(v)))
+        _, labels = connected_components(links, directed=False)
+        _, first, inverse = np.unique(labels, return_index=True, return_inverse=True)
         faces = inverse.reshape(-1)[np.asarray(mesh.faces, dtype=np.int64)]
         faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])]
         return cls(v[first], faces, size)

@@ -36,7 +36,6 @@ PRIOR_WEIGHT = 0.01  # a point off the hull votes its tree's sign this much (a h
 OFFSET_NOISES = 3.0  # a point this many noise deviations off its wide neighbourhood's centre faces away from it
 VIEW_DECISIVE = 0.3  # a normal within about 70 degrees of its view ray is turned toward the sensor
 MAD_TO_SIGMA = 1.4826
-NOISY = 0.25  # noise (deviations) over point spacing past which a cloud without viewpoints is a scan's
 
 
 @dataclass(frozen=True)
@@ -71,28 +70,9 @@ def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, viewpoints:
     k = min(k, len(points))
     distance, near = cKDTree(points).query(points, k=min(max(k, MAX_NEIGHBOURS, WIDE_NEIGHBOURS), len(points)))
     noise = _noise_of(points, distance[:, :k], near[:, :k]) if noise is None else noise
-    if viewpoints is None and noise.noise < NOISY * noise.spacing:
-        return _centre_facing(points, k)
     chosen, radius = _neighbourhoods(distance, near, k, noise)
     normals = _robust_planes(points, chosen, radius, noise)
     normals[_propagated_flips(points, normals, chosen, near, noise, viewpoints)] *= -1
-    return normals
-
-
-def _centre_facing(points: np.ndarray, k: int) -> np.ndarray:
-    """A clean cloud without viewpoints: the PCA of each point's k neighbours, turned away from a wider neighbourhood's
-    centre (so both faces of a thin plate point outwards) or else from the cloud's centre. The spanning-tree
-    orientation orients noisy scans better (docs/scan.md) but joins the two faces of walls thinner than two
-    point spacings, and on whole clean clouds it changed reconstructions for the worse (a Z-up millimetre
-    table came back 34 mm too deep, tests/test_reconstruct.py)."""
-    tree = cKDTree(points)
-    _, near = tree.query(points, k=k)
-    normals, _ = _weighted_planes(points[near], np.ones(near.shape))
-    _, wide = tree.query(points, k=min(4 * k, len(points)))
-    away = points - points[wide].mean(axis=1)
-    use_wide = np.linalg.norm(away, axis=1) > 1e-3 * np.ptp(points, axis=0).max()
-    direction = np.where(use_wide[:, None], away, points - points.mean(axis=0))
-    normals[np.einsum("ij,ij->i", normals, direction) < 0] *= -1
     return normals
 
 
