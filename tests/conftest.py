@@ -96,6 +96,16 @@ class Answers:
 
 
 @pytest.fixture(scope="module")
+def pool():
+    """One two-worker executor pool per module, for the reconstruction engine's tests."""
+    from inference.reconstruct.pools import make_pool
+
+    pool = make_pool(2)
+    yield pool
+    pool.close()
+
+
+@pytest.fixture(scope="module")
 def dialog_answers():
     """One Answers for a whole module (a module-wide window asks through it too)."""
     from app import dialogs

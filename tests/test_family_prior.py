@@ -15,7 +15,6 @@ from inference.reconstruct.family_prior.classifier import WEIGHTS, PriorError, b
 from inference.reconstruct.family_prior.features import descriptor
 from inference.reconstruct.family_prior.train import family_label
 from inference.reconstruct.fit.prior_stages import ASK_P, CONFIRM_FLOOR, PriorPlan, plan_for
-from inference.reconstruct.pools import make_pool
 from inference.registry import BY_NAME
 from inference.synthesis.parts import FAMILIES as GENERATORS
 from inference.synthesis.pipeline import synthesize
@@ -25,13 +24,6 @@ ROOT = Path(__file__).resolve().parents[1]
 HELD_OUT_SEEDS = (910001, 910002, 910003)  # the bundled prior was trained on seeds 100000-100999
 TOP1_RATE = 0.70  # stated on 24 held-out parts; the card's figures on 1,200 are higher
 TOP2_RATE = 0.85
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 @pytest.fixture(scope="module")

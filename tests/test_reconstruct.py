@@ -24,7 +24,6 @@ from inference.reconstruct.fit.scoring import Scorer, run_mesh
 from inference.reconstruct.fit.search import NEAR_PERFECT, near_perfect, propose, solve, stages
 from inference.reconstruct.geometry.normals import estimate_normals
 from inference.reconstruct.inputs.cloud import prepare
-from inference.reconstruct.pools import make_pool
 
 TWO_BOXES = """\
 create_primitive(name='base', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.15, 0.25, 0.15])
@@ -36,13 +35,6 @@ TABLE = "\n".join(["create_primitive(name='top', primitive_type='cube', location
                    "scale=[0.5, 0.03, 0.3])"]
                   + [LEG.format(i=i, x=x, z=z) for i, (x, z) in enumerate(
                       [(0.42, 0.22), (-0.42, 0.22), (0.42, -0.22), (-0.42, -0.22)], 1)]) + "\n"
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 def _cloud(pool, code: str, n: int = 8192, seed: int = 0):

@@ -11,7 +11,6 @@ from inference.pointcloud import sample_surface
 from inference.reconstruct.decompose.boxes import box_labels, manhattan_frame
 from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.inputs.cloud import prepare
-from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
 
 pytestmark = pytest.mark.worker
@@ -39,13 +38,6 @@ ARMCHAIR = "".join([
     _cube("arm_r", [0.426, -0.049, 0.0], [0.0735, 0.15, 0.429], 0.124),
     _cube("back", [0.0, 0.0847, -0.357], [0.353, 0.283, 0.0716], 0.186),
 ])
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 def _labelled_cloud(pool, code: str, n: int = 16384, seed: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

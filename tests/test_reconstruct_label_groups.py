@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
 from inference.reconstruct.decompose.label_groups import join_label_groups, label_groups
 from inference.reconstruct.fit.scoring import run_mesh
 from inference.reconstruct.inputs.cloud import prepare
-from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
 
 POLE = """\
@@ -27,13 +25,6 @@ BOXES = """\
 create_primitive(name='a', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.3, 0.05, 0.2])
 create_primitive(name='b', primitive_type='cube', location=[0.0, 0.2, -0.18], scale=[0.3, 0.15, 0.02])
 """
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 def _closed(mesh) -> bool:

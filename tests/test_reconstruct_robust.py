@@ -17,17 +17,9 @@ from inference.reconstruct.fit.scoring import Scorer
 from inference.reconstruct.fit.search import propose, solve
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.inputs.cloud import prepare
-from inference.reconstruct.pools import make_pool
 
 POINTS = 3000
 BUDGET = 2.0
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 # ------------------------------------------------------------------------------------ degenerate shapes

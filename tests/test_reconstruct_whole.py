@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
@@ -13,7 +12,6 @@ from inference.reconstruct import reconstruct
 from inference.reconstruct.decompose.whole import revolved_core, whole_revolution
 from inference.reconstruct.fit.scoring import run_mesh
 from inference.reconstruct.inputs.cloud import prepare
-from inference.reconstruct.pools import make_pool
 from shape_api.program import HEADER
 
 VASE = """\
@@ -43,13 +41,6 @@ BOXES = """\
 create_primitive(name='base', primitive_type='cube', location=[0.0, 0.0, 0.0], scale=[0.15, 0.25, 0.15])
 create_primitive(name='top', primitive_type='cube', location=[0.0, 0.27, 0.0], scale=[0.5, 0.02, 0.35])
 """
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 def _spacing(points: np.ndarray) -> float:

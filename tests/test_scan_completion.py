@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
@@ -14,17 +13,9 @@ from inference.pointcloud import sample_surface
 from inference.reconstruct.completion import coverage, mirror_planes
 from inference.reconstruct.engine import reconstruct
 from inference.reconstruct.fit.scoring import run_mesh, signed_volume
-from inference.reconstruct.pools import make_pool
 from inference.scan import ScanSettings, camera_positions, scan_mesh
 
 BUDGET = 10.0
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 def _cylinder() -> trimesh.Trimesh:

@@ -15,7 +15,6 @@ from inference.evaluate.results import RUN, read_results
 from inference.evaluate.samples import mesh_samples
 from inference.pointcloud import PointCloud, sample_surface, save_points
 from inference.reconstruct import reconstruct
-from inference.reconstruct.pools import make_pool
 from inference.scan import ScanSettings
 
 
@@ -65,13 +64,6 @@ def test_eval_scan_refuses_a_bad_setting(tmp_path, capsys):
     assert main(["eval", "meshes", str(tmp_path / "box.stl"), "--method", "box", "--scan", "2", "--elevation", "95",
                  "-o", str(tmp_path / "r")]) == 2
     assert "elevation" in capsys.readouterr().err
-
-
-@pytest.fixture(scope="module")
-def pool():
-    pool = make_pool(2)
-    yield pool
-    pool.close()
 
 
 @pytest.mark.worker
