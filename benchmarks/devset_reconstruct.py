@@ -19,8 +19,8 @@ import statistics
 import sys
 from pathlib import Path
 
-from benchmarks._shared import reference_examples
-from inference.devset import DevsetError, Entry, mesh_path, read_manifest, select
+from benchmarks._shared import devset_and_shared
+from inference.devset import Entry, mesh_path, select
 from inference.evaluate import Sample, WarmPools, evaluate, resolve_method, write_report
 from inference.evaluate.results import read_results, start_run
 from inference.pointcloud import load_mesh, sample_surface
@@ -117,12 +117,7 @@ def main() -> int:
     parser.add_argument("--workers", type=int, default=1, help="objects at once (default 1)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="report folder")
     args = parser.parse_args()
-    examples = reference_examples()
-    shared = examples.parents[1] if examples is not None else None
-    try:
-        entries = read_manifest(args.data)
-    except DevsetError as exc:
-        sys.exit(str(exc))
+    entries, shared = devset_and_shared(args.data)
     by_name = {e.name: e for e in entries}
     chosen = chosen_entries(entries, args.split, not args.no_copies, not args.no_reference and shared is not None)
     if shared is None:

@@ -21,8 +21,8 @@ import statistics
 import sys
 from pathlib import Path
 
-from benchmarks._shared import reference_examples
-from inference.devset import DevsetError, Entry, mesh_path, read_manifest, select
+from benchmarks._shared import devset_and_shared
+from inference.devset import Entry, mesh_path, select
 from inference.evaluate import Sample, WarmPools, evaluate, resolve_method, write_report
 from inference.evaluate.results import read_results, start_run
 from inference.pointcloud import load_mesh
@@ -63,12 +63,7 @@ def main() -> int:
     parser.add_argument("--no-copies", action="store_true", help="leave out the rotated/scaled copies")
     parser.add_argument("-o", "--output", type=Path, required=True, help="report folder (a views-V folder per count)")
     args = parser.parse_args()
-    examples = reference_examples()
-    shared = examples.parents[1] if examples is not None else None
-    try:
-        entries = read_manifest(args.data)
-    except DevsetError as exc:
-        sys.exit(str(exc))
+    entries, shared = devset_and_shared(args.data)
     chosen = [e for e in select(entries, args.split, not args.no_copies)
               if shared is not None or e.source != "reference"]
     chosen = sorted(chosen, key=lambda e: e.name)[::args.every][:args.limit]
