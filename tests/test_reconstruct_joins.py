@@ -10,7 +10,6 @@ from executed_clouds import executed_cloud
 from inference.reconstruct import reconstruct
 from inference.reconstruct.decompose.joins import congruent_sets, join_parts
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
-from inference.reconstruct.pools import make_pool
 from inference.reconstruct.result import Candidate
 from shape_api.program import call_sites
 
@@ -27,12 +26,6 @@ def _peg(x: float, radius: float = 0.03, half_height: float = 0.08) -> str:
 def _plank(x0: float, x1: float) -> str:
     return (f"create_primitive(name='plank', primitive_type='cube', location=[{(x0 + x1) / 2}, 0.0, 0.0], "
             f"scale=[{(x1 - x0) / 2}, 0.02, 0.1])\n")
-
-
-@pytest.fixture(scope="module")
-def pool():
-    with make_pool(2) as p:
-        yield p
 
 
 def _solved(pool, truth: list[str], fitted: list[str], family: str, n: int = 700):

@@ -11,7 +11,6 @@ from inference.reconstruct.families.primitive import obb_axes
 from inference.reconstruct.fit.design_cost import literal_count
 from inference.reconstruct.geometry.closed_form import fit_box
 from inference.reconstruct.geometry.rounded_edges import rounded_edges
-from inference.reconstruct.pools import make_pool
 from shape_api.program import call_sites
 
 pytestmark = pytest.mark.worker
@@ -19,12 +18,6 @@ pytestmark = pytest.mark.worker
 TURNED = "rotation=[0.9238795, 0.0, 0.3826834, 0.0]"  # 45 degrees about Y: no edge along a world axis
 BOX = (f"create_primitive(name='b', primitive_type='cube', location=[0.1, 0.0, -0.05], scale=[0.4, 0.15, 0.25], "
        f"{TURNED}, apply=True)\n")
-
-
-@pytest.fixture(scope="module")
-def pool():
-    with make_pool(2) as p:
-        yield p
 
 
 def test_rounded_edges_read_the_bevel_width_and_a_sharp_box_has_none(pool):
