@@ -209,3 +209,18 @@ def test_a_traced_hook_is_cut_off():
     hooked = np.vstack([curve, curve[-1] + [[-0.005, -0.01], [-0.01, -0.02], [-0.015, -0.03]]])
     assert np.array_equal(revolution._unhooked(hooked), curve)
     assert np.array_equal(revolution._unhooked(curve), curve)
+
+
+def test_a_drum_under_an_overhanging_top_keeps_its_step(executor):
+    """A drum table (a wide thin disc on a narrower cylinder, two primitives whose touching faces are sampled
+    too): the outer envelope gives the profile its step, which the traced mid-line of the points cuts across."""
+    flat = [0.707, -0.707, 0.0, 0.0]
+    part = PartCalls("drum", [
+        call("create_primitive", name=N(), primitive_type="cylinder", location=[0.0, -0.0125, 0.0],
+             scale=[0.4, 0.4, 0.287], rotation=flat),
+        call("create_primitive", name=N("top"), primitive_type="cylinder", location=[0.0, 0.287, 0.0],
+             scale=[0.5, 0.5, 0.0125], rotation=flat)])
+    gt = ground_truth(executor, part)
+    best = best_proposal(executor, gt, revolution.propose(gt.points, gt.normals, np.random.default_rng(0)))
+    # Measured: IoU 0.981 (the envelope, fitted); without the envelope the best is a traced profile at 0.90.
+    assert best is not None and best.iou > 0.95

@@ -11,6 +11,7 @@ from safetensors.torch import load_file, save_file
 
 from inference.reconstruct.decompose.segmenter import SegmenterError, load_segmenter, segmenter
 from inference.reconstruct.decompose.segmenter.data import label_of, load_objects
+from inference.reconstruct.decompose.segmenter.evaluate import evaluate
 from inference.reconstruct.decompose.segmenter.instances import ClusterParams, cluster
 from inference.reconstruct.decompose.segmenter.network import NetConfig, SegNet
 from inference.reconstruct.decompose.segmenter.scores import instance_match
@@ -157,3 +158,14 @@ def test_shipped_segmenter_splits_fresh_objects_into_their_parts(executor):
         assert without.part_ids.shape == (4096,)
     assert np.mean(scores) >= FRESH_MIN_PART_IOU, scores
     assert right >= len(FRESH) - 1
+
+
+def test_held_out_figures_come_per_category_as_well(tiny_data):
+    data, labels, categories = tiny_data
+    seg = tiny_segmenter(tuple(labels), tuple(categories))
+    figures = evaluate(seg, data.objects, per_category=True)
+    per = figures["per_category"]
+    assert set(per) == set(data.objects.categories)
+    assert sum(row["objects"] for row in per.values()) == figures["objects"] == len(data.objects)
+    assert all(0.0 <= row["mean_part_iou"] <= 1.0 and 0.0 <= row["category_accuracy"] <= 1.0 for row in per.values())
+    assert "per_category" not in evaluate(seg, data.objects)

@@ -42,6 +42,12 @@ MERIDIAN = 0.8  # a revolved surface's normal lies in its meridian plane: points
 MIN_PROFILE = 20  # points a profile is fitted on
 FIT_SCALE = 0.003  # residual scale of the profile's least-squares fit (soft L1), relative to the size
 SOLID_WALL = 0.15  # a median distance across the wall above this (relative to the size): a solid, not a shell
+ENVELOPE_SLICES = 160  # height slices of a solid's outer envelope, at most ...
+ENVELOPE_PER_SLICE = 8  # ... and at least this many points a slice on average
+ENVELOPE_STRAYS = 2  # a slice's radius ignores its this many largest (a stray point does not widen it; a
+# quantile would, on a slice of cap alone, fall short of the rim)
+ENVELOPE_TOLERANCE = 1.5  # slice heights the simplified envelope may leave the staircase by
+ENVELOPE_KNOTS = 12  # an envelope needing more knots is a curved solid, which the traced profile serves
 
 
 def _line_geometry_axis(p: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
@@ -249,23 +255,81 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
     curve = _unhooked(curve)
     # The profile starts at its bottom: base the heights there.
     bottom = np.array([0.0, curve[:, 1].min()])
-    base = origin + axis * bottom[1]
     curve = curve - bottom
+    scale = FIT_SCALE * size
     out = []
     for count in KNOTS:
         knots = curve[greedy_knots(curve, count)]
-        codes = _knot_codes(knots, corners=True)
         # the wall grows to the right of the profile: the profile runs along the mid-line's left face
-        prof = _offset(knots, thickness / 2)
-        scale = FIT_SCALE * size
-        fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
-                                         scale)
-        if bezier_profile.folds(fitted.knots, fitted.codes) and not bezier_profile.folds(prof, codes):
-            fitted = bezier_profile.Fitted(prof, codes, thickness, np.inf, np.inf)  # the profile as traced stands
-        out.append((bezier_profile.folds(fitted.knots, fitted.codes),
-                    Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
-                             f"{count} knots, wall {fitted.thickness:.3g} "
-                             + ("as traced" if np.isinf(fitted.miss) else f"fitted, median miss {fitted.miss:.2g}"))))
+        out.append(_fitted(hr, _offset(knots, thickness / 2), thickness, bottom, origin, axis, scale,
+                           f"{count} knots"))
+    envelope = _envelope(hr) if solid else None
+    if envelope is not None:  # as traced too: its corners are where the radius steps, which a fit may round off
+        low = np.array([0.0, envelope[0, 1]])
+        out.append(_fitted(hr, envelope - low, 0.0, low, origin, axis, scale, f"envelope of {len(envelope)} knots"))
+        code = _code(envelope - low, _knot_codes(envelope, corners=True), origin + axis * low[1], axis, 0.0)
+        out.append((False, Proposal(FAMILY, code, f"envelope of {len(envelope)} knots, wall 0 as traced")))
     # A profile folding back on itself (a rim's loosely held end hooked back along the wall, as traced or as
     # fitted) is proposed only when every knot count's does.
     return [p for folded, p in out if not folded] or [p for _, p in out]
+
+
+def _fitted(hr: np.ndarray, prof: np.ndarray, thickness: float, bottom: np.ndarray, origin: np.ndarray,
+            axis: np.ndarray, scale: float, what: str) -> tuple[bool, Proposal]:
+    """Whether it folds, and the proposal of profile ``prof`` (heights from ``bottom``) with its knots and the
+    wall thickness least-squares fitted to ``hr`` (the profile as given where the fit folds and it does not)."""
+    codes = _knot_codes(prof, corners=True)
+    fitted = bezier_profile.smoothed(hr - bottom, bezier_profile.fit(hr - bottom, prof, codes, thickness, scale),
+                                     scale)
+    if bezier_profile.folds(fitted.knots, fitted.codes) and not bezier_profile.folds(prof, codes):
+        fitted = bezier_profile.Fitted(prof, codes, thickness, np.inf, np.inf)  # the profile as traced stands
+    base = origin + axis * bottom[1]
+    return (bezier_profile.folds(fitted.knots, fitted.codes),
+            Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
+                     f"{what}, wall {fitted.thickness:.3g} "
+                     + ("as traced" if np.isinf(fitted.miss) else f"fitted, median miss {fitted.miss:.2g}")))
+
+
+def _envelope(hr: np.ndarray) -> np.ndarray | None:
+    """A solid's (radius, height) profile as its outer envelope: per height slice the radius its surface
+    reaches, as a staircase from the axis at the bottom to the axis at the top, simplified to its corners (a
+    drum table's overhanging top, a stool's seat on its post, a knob's steps: where the traced mid-line of
+    the points cuts across a thin flange), or None where that takes more than ENVELOPE_KNOTS knots."""
+    h = hr[:, 1]
+    low, high = float(h.min()), float(h.max())
+    slices = int(np.clip(len(hr) // ENVELOPE_PER_SLICE, 4, ENVELOPE_SLICES))
+    if high - low <= 0:
+        return None
+    edges = np.linspace(low, high, slices + 1)
+    which = np.clip(np.searchsorted(edges, h, side="right") - 1, 0, slices - 1)
+    radius = np.zeros(slices)
+    filled = np.zeros(slices, dtype=bool)
+    for k in np.unique(which):
+        radii = np.sort(hr[which == k, 0])
+        radius[k], filled[k] = radii[max(len(radii) - 1 - ENVELOPE_STRAYS, 0)], True
+    seen = np.flatnonzero(filled)  # an empty slice takes its nearest filled neighbour's radius
+    radius = radius[seen[np.abs(np.arange(slices)[:, None] - seen[None]).argmin(axis=1)]]
+    steps = np.stack([np.repeat(radius, 2), np.stack([edges[:-1], edges[1:]], axis=1).ravel()], axis=1)
+    stairs = np.concatenate([[[0.0, low]], steps, [[0.0, high]]])
+    keep = _simplified(stairs, ENVELOPE_TOLERANCE * (high - low) / slices)
+    return stairs[keep] if len(keep) <= ENVELOPE_KNOTS else None
+
+
+def _simplified(line: np.ndarray, tolerance: float) -> np.ndarray:
+    """Sorted indices of the vertices of polyline ``line`` kept so that no dropped vertex lies farther than
+    ``tolerance`` from the simplified line (Ramer-Douglas-Peucker; the ends always kept)."""
+    keep = {0, len(line) - 1}
+    spans = [(0, len(line) - 1)]
+    while spans:
+        a, b = spans.pop()
+        if b - a < 2:
+            continue
+        seg, rel = line[b] - line[a], line[a + 1:b] - line[a]
+        length = float(np.dot(seg, seg))
+        t = np.clip(rel @ seg / length, 0.0, 1.0) if length > 0 else np.zeros(len(rel))
+        dev = np.linalg.norm(rel - t[:, None] * seg, axis=1)
+        i = int(np.argmax(dev))
+        if dev[i] > tolerance:
+            keep.add(a + 1 + i)
+            spans += [(a, a + 1 + i), (a + 1 + i, b)]
+    return np.array(sorted(keep))

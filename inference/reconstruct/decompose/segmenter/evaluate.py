@@ -37,20 +37,29 @@ def _inferred(seg: Segmenter, objects: Objects) -> list[Inference]:
     return [seg.infer(p, n) for p, n in zip(objects.points, objects.normals, strict=True)]
 
 
-def _score(seg: Segmenter, objects: Objects, raws: Sequence[Inference], params: ClusterParams) -> dict:
+def _score(seg: Segmenter, objects: Objects, raws: Sequence[Inference], params: ClusterParams,
+           per_category: bool = False) -> dict:
     index = {label: i for i, label in enumerate(seg.labels)}
     scores = Scores(len(seg.labels))
+    by_category: dict[str, Scores] = {}
     for k, raw in enumerate(raws):
         out = seg.parts(raw, params)
         pred_sem = np.asarray([index[label] for label in out.labels])[out.part_ids]
         true_sem = np.asarray([index.get(label, -1) for label in objects.part_labels[k]])[objects.part_ids[k]]
-        scores.add(pred_sem, true_sem, out.part_ids, objects.part_ids[k], out.category == objects.categories[k])
-    return scores.summary()
+        figures = (pred_sem, true_sem, out.part_ids, objects.part_ids[k], out.category == objects.categories[k])
+        scores.add(*figures)
+        if per_category:
+            by_category.setdefault(objects.categories[k], Scores(len(seg.labels))).add(*figures)
+    summary = scores.summary()
+    if per_category:
+        summary["per_category"] = {c: by_category[c].summary() for c in sorted(by_category)}
+    return summary
 
 
-def evaluate(seg: Segmenter, objects: Objects) -> dict:
-    """Semantic mIoU, part-count accuracy, mean matched part IoU and category accuracy over ``objects``."""
-    return _score(seg, objects, _inferred(seg, objects), seg.params)
+def evaluate(seg: Segmenter, objects: Objects, per_category: bool = False) -> dict:
+    """Semantic mIoU, part-count accuracy, mean matched part IoU and category accuracy over ``objects`` (and,
+    with ``per_category``, the same figures for each category under ``per_category``)."""
+    return _score(seg, objects, _inferred(seg, objects), seg.params, per_category)
 
 
 def tune_clustering(seg: Segmenter, objects: Objects,
@@ -129,7 +138,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(json.dumps(evaluate_devset(seg, args.devset, args.split, args.shared), indent=1))
         return 0
     objects = load_objects(args.data, [args.split]).sample(args.limit, 2)
-    print(json.dumps(evaluate(seg, objects), indent=1))
+    print(json.dumps(evaluate(seg, objects, per_category=True), indent=1))
     return 0
 
 

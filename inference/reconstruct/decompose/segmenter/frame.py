@@ -27,11 +27,11 @@ def random_rotation(rng: np.random.Generator) -> np.ndarray:
 
 
 def augment(points: np.ndarray, normals: np.ndarray, centres: np.ndarray, rng: np.random.Generator,
-            noise: float = 0.005, stretch: float = 0.15,
+            noise: float = 0.01, stretch: float = 0.15,
             any_rotation: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A random turn about Y (or, with ``any_rotation``, a uniform rotation of SO(3)), a per-axis stretch in
-    [1-stretch, 1+stretch], Gaussian jitter up to ``noise`` (object side 1), then back into the working frame.
-    ``centres`` (one point per part) move with the points."""
+    [1-stretch, 1+stretch], Gaussian jitter up to ``noise`` (object side 1; 0.01 covers a scan's 0.5 % of the
+    diagonal), then back into the working frame. ``centres`` (one point per part) move with the points."""
     turn = random_rotation(rng) if any_rotation else rotation_y(rng.uniform(0, 2 * np.pi))
     linear = turn @ np.diag(rng.uniform(1 - stretch, 1 + stretch, 3))
     pts = points @ linear.T

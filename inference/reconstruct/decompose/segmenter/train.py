@@ -208,7 +208,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     seg = Segmenter(net, labels, categories, ClusterParams())
     seg.params, tried = tune_clustering(seg, load_objects(args.data, ["val"]).sample(args.eval_objects, 1))
     log(f"clustering {json.dumps(seg.params.to_dict())} chosen on val: {json.dumps(tried)}")
-    test = evaluate(seg, load_objects(args.data, ["test"]).sample(args.eval_objects, 2))
+    test = evaluate(seg, load_objects(args.data, ["test"]).sample(args.eval_objects, 2), per_category=True)
     log(f"test: {json.dumps(test)}")
     seg.info = {"run": vars(args), "train_objects": len(objects), **record, "val_clusterings": tried,
                 "test": test, "wall_minutes": round((time.monotonic() - wall) / 60, 2)}
