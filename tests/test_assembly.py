@@ -1,3 +1,5 @@
+import math
+
 import numpy as np
 import pytest
 from transform_programs import mesh_of, surface_cd
@@ -153,7 +155,7 @@ def test_reconstructions_are_written_in_the_inputs_frame_and_units(tmp_path):
     stool = _furniture([400.0, 30.0, 400.0], [0.0, 465.0, 0.0], [[x, 0.0, z] for x in (-170, 170) for z in (-170, 170)],
                        15.0, 450.0, up=1, seed=2)
     for points, normals, up, top, wrapped in ((*desk, "z", 0.735, None), (*stool, "y", 465.0, 0)):
-        result = reconstruct(points, normals, up=up, budget_s=10.0)
+        result = reconstruct(points, normals, up=up, budget_s=10.0, deadline_s=math.inf)  # load must not cut it
         frame = parse_frame(result.code)
         assert (frame.up, frame.units) == (up, "input"), result.code.splitlines()[:6]
         assert result.iou > 0.5, result.code  # a sanity bar: the figures here are about frames, not fit

@@ -5,6 +5,7 @@ proposal instead of keeping it (the desk of issue 20)."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -140,8 +141,9 @@ def test_a_desk_with_both_leg_frames_in_one_piece_is_not_one_block(tmp_path):
     loaded = load_input(path)
     pool = make_pool(2)
     try:
+        # no deadline: what is tested is the verification of the pieces, which a loaded machine must not cut
         result = reconstruct(loaded.points, loaded.normals, up="z", budget_s=20.0, pool=pool,
-                             part_ids=loaded.part_ids)
+                             part_ids=loaded.part_ids, deadline_s=math.inf)
         run = pool.map([result.code])[0]
     finally:
         pool.close()

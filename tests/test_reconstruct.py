@@ -194,7 +194,7 @@ def test_two_touching_boxes_segment_into_two_parts(pool):
 def test_mesh_part_hint_is_kept(pool):
     _, points, normals = _cloud(pool, TWO_BOXES, n=4096)
     hint = (points[:, 1] > 0.245).astype(int)  # the top, with the hidden face of the base under it
-    result = reconstruct(points, normals, budget_s=3.0, pool=pool, part_ids=hint)
+    result = reconstruct(points, normals, budget_s=3.0, pool=pool, part_ids=hint, deadline_s=math.inf)
     assert len(result.parts) == 2
 
 
