@@ -104,7 +104,7 @@ def surface_scan(points: np.ndarray, normals: np.ndarray | None, n: int, setting
     spacing = _mean_spacing(points, seed)
     first_view = np.full(len(points), -1)
     for view, camera in enumerate(cameras):
-        seen = _visible(points, normals, camera, centre, PIXEL_SPACINGS * spacing) & (first_view < 0)
+        seen = visible(points, normals, camera, centre, PIXEL_SPACINGS * spacing) & (first_view < 0)
         first_view[seen] = view
     index = np.flatnonzero(first_view >= 0)
     rng = np.random.default_rng(seed + 1)
@@ -119,9 +119,10 @@ def surface_scan(points: np.ndarray, normals: np.ndarray | None, n: int, setting
     return Scan(cloud, cameras[first_view[index]])
 
 
-def _visible(points: np.ndarray, normals: np.ndarray | None, camera: np.ndarray, target: np.ndarray,
-             pixel: float) -> np.ndarray:
-    """Which points a pinhole camera at ``camera`` looking at ``target`` sees (depth buffer of the points)."""
+def visible(points: np.ndarray, normals: np.ndarray | None, camera: np.ndarray, target: np.ndarray,
+            pixel: float, tolerance: float = DEPTH_TOLERANCE) -> np.ndarray:
+    """Which points a pinhole camera at ``camera`` looking at ``target`` sees (depth buffer of the points; a
+    point up to ``tolerance`` pixels behind its pixel's nearest is seen too)."""
     forward = target - camera
     forward /= np.linalg.norm(forward)
     right = np.cross(forward, [0.0, 1.0, 0.0] if abs(forward[1]) < 0.9 else [1.0, 0.0, 0.0])
@@ -136,8 +137,8 @@ def _visible(points: np.ndarray, normals: np.ndarray | None, camera: np.ndarray,
     cell = (u - u.min()) * (v.max() - v.min() + 1) + (v - v.min())
     nearest = np.full(int(cell.max()) + 1, np.inf)
     np.minimum.at(nearest, cell[facing], depth[facing])
-    tolerance = DEPTH_TOLERANCE * pixel * depth / focal
-    return facing & (depth > 0) & (depth <= nearest[cell] + tolerance)
+    behind = tolerance * pixel * depth / focal
+    return facing & (depth > 0) & (depth <= nearest[cell] + behind)
 
 
 

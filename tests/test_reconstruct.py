@@ -228,9 +228,10 @@ def test_end_to_end_table_iou_at_least_0_8(pool, table):
     assert sum(len(p.point_indices) for p in result.parts) == len(points)
 
 
-@pytest.mark.xfail(strict=True, reason="the spanning-tree normals (issue 23) put one part of this table, given "
-                   "without normals, 34 mm past the input's extent (the test allows 30); the earlier centre-facing "
-                   "rule kept it inside but turned a clean box without normals into 13 parts")
+@pytest.mark.xfail(strict=True, reason="with normals estimated (issue 23: spanning tree, then virtual cameras) "
+                   "the top comes back as one box (it was three pieces before the cameras), but a leg's sweep "
+                   "takes in a corner of the top, 36 mm past the input's extent (the test allows 30); the earlier "
+                   "centre-facing rule kept it inside but turned a clean box without normals into 13 parts")
 def test_units_and_frame_round_trip_millimetres_z_up(pool, table):
     mesh, points, _ = table
     to_z_up = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # Y-up -> Z-up

@@ -76,3 +76,28 @@ def test_bad_viewpoints_name_the_problem(viewpoints, match):
     points = np.random.default_rng(0).normal(size=(100, 3))
     with pytest.raises(ReconstructionError, match=match):
         prepare(points, viewpoints=viewpoints)
+
+
+def _table() -> trimesh.Trimesh:
+    """A table: a 1 x 0.04 x 0.6 top on four round legs (separate meshes, as a model's parts are)."""
+    top = trimesh.creation.box((1.0, 0.04, 0.6))
+    top.apply_translation((0.0, 0.5, 0.0))
+    parts = [top]
+    for x, z in [(0.42, 0.24), (-0.42, 0.24), (0.42, -0.24), (-0.42, -0.24)]:
+        leg = trimesh.creation.cylinder(0.03, 0.48, sections=32)
+        leg.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, (1, 0, 0)))
+        leg.apply_translation((x, 0.24, z))
+        parts.append(leg)
+    return trimesh.util.concatenate(parts)
+
+
+def test_a_whole_table_without_normals_has_its_top_facing_down_underneath():
+    """Inside the convex hull (under the top, between the legs) only the virtual cameras below tell which way
+    a face looks: before them 5.9 % of the underside (2.1 % of all points) faced up; now 0.1 % (0.7 %)."""
+    mesh = _table()
+    points, faces = trimesh.sample.sample_surface(mesh, 16000, seed=0)
+    true = mesh.face_normals[faces]
+    dot = np.einsum("ij,ij->i", estimate_normals(np.asarray(points, dtype=np.float64)), true)
+    underside = (true[:, 1] < -0.9) & (points[:, 1] > 0.4)
+    assert np.mean(dot[underside] < 0) < 0.01
+    assert np.mean(dot < 0) < 0.015

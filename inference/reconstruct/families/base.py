@@ -46,7 +46,7 @@ def part_cloud(points: np.ndarray, normals: np.ndarray | None, max_points: int,
     if len(p) > max_points:
         idx = rng.choice(len(p), max_points, replace=False)
         p, n = p[idx], (n[idx] if n is not None else None)
-    return p, (n if n is not None else estimate_normals(p, NORMAL_NEIGHBOURS))
+    return p, (n if n is not None else estimate_normals(p, NORMAL_NEIGHBOURS, whole=False))
 
 
 Fit = Callable[[np.ndarray, np.ndarray, np.random.Generator], list]

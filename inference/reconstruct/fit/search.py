@@ -216,7 +216,7 @@ def fit_part(points: np.ndarray, normals: np.ndarray | None = None, *, family: s
     T = -s * (low + high) / 2
     local = pts * s + T
     noise = measure_noise(local)
-    nrm = estimate_normals(local, noise=noise) if nrm is None else nrm
+    nrm = estimate_normals(local, noise=noise, whole=False) if nrm is None else nrm
     seen = coverage(nrm)
     with pool_or_own(pool) as run_pool:
         solved = solve(local, nrm, pool=run_pool, family=family, budget_s=budget_s, method=method, seed=seed,

@@ -7,9 +7,12 @@ side of an edge) count less.
 
 Orientation needs no closed surface: the signs are propagated along a minimum spanning tree of surface
 neighbours (links weighted by how much the normals turn, none across a gap), and each tree's overall sign is
-voted by the viewpoints when they are known (points seen head-on also face their sensor on their own), else
-by a convexity prior: points on the convex hull face out of it, and a tree with none of those faces away from
-its wider neighbourhoods' centres.
+voted by the viewpoints when they are known (points seen head-on also face their sensor on their own). Else
+virtual cameras all round the cloud vote (a point a camera sees faces it), for each tree whose votes agree
+(a whole surface: the underside of a table top faces the cameras below it, wherever the hull runs); a tree
+they split (a sheet seen from both sides, or a scan's inside seen through its missing back) falls back on a
+convexity prior: points on the convex hull face out of it, and a tree with none of those faces away from its
+wider neighbourhoods' centres.
 """
 
 from __future__ import annotations
@@ -20,6 +23,9 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import breadth_first_order, connected_components, minimum_spanning_tree
 from scipy.spatial import ConvexHull, QhullError, cKDTree
+
+from inference.reconstruct.completion import coverage
+from inference.scan import visible
 
 NORMAL_NEIGHBOURS = 16
 MAX_NEIGHBOURS = 48
@@ -35,6 +41,12 @@ SMOOTH_COS = 0.9  # links turning more than about 25 degrees carry no sign: prop
 PRIOR_WEIGHT = 0.01  # a point off the hull votes its tree's sign this much (a hull point: 1)
 OFFSET_NOISES = 3.0  # a point this many noise deviations off its wide neighbourhood's centre faces away from it
 VIEW_DECISIVE = 0.3  # a normal within about 70 degrees of its view ray is turned toward the sensor
+VIRTUAL_DISTANCE = 3.0  # the virtual cameras' distance from the cloud's centre, in half diagonals
+VIRTUAL_PIXEL = 3.0  # their depth pixels' side in median spacings (about 9 points a pixel: few empty ones)
+VIRTUAL_DEPTH = 0.5  # pixels behind a pixel's nearest point still seen: the far side of a thin wall is not
+VIEW_AGREEMENT = 0.8  # a point's virtual votes decide when their sum is this share of their mass ...
+VIRTUAL_DECISIVE = 1.0  # ... and at least this (one camera head-on, or more at an angle: a lone grazing view
+# through a gap in the depth pixels is no evidence)
 MAD_TO_SIGMA = 1.4826
 
 
@@ -62,17 +74,19 @@ def _noise_of(points: np.ndarray, distance: np.ndarray, near: np.ndarray) -> Clo
 
 
 def estimate_normals(points: np.ndarray, k: int = NORMAL_NEIGHBOURS, viewpoints: np.ndarray | None = None,
-                     noise: CloudNoise | None = None) -> np.ndarray:
+                     noise: CloudNoise | None = None, whole: bool = True) -> np.ndarray:
     """Unit normals of ``points`` (see the module docstring). ``k``: the smallest neighbourhood;
     ``viewpoints``: the sensor position each point was seen from ((N, 3), or (3,) for one sensor), when known;
-    ``noise``: the cloud's measure, if already taken."""
+    ``noise``: the cloud's measure, if already taken; ``whole``: the points are a whole input in the working
+    frame (Y up), which the virtual cameras may look at from all round (not a part cut out of one, whose
+    open cuts they would look through)."""
     points = np.asarray(points, dtype=np.float64)
     k = min(k, len(points))
     distance, near = cKDTree(points).query(points, k=min(max(k, MAX_NEIGHBOURS, WIDE_NEIGHBOURS), len(points)))
     noise = _noise_of(points, distance[:, :k], near[:, :k]) if noise is None else noise
     chosen, radius = _neighbourhoods(distance, near, k, noise)
     normals = _robust_planes(points, chosen, radius, noise)
-    normals[_propagated_flips(points, normals, chosen, near, noise, viewpoints)] *= -1
+    normals[_propagated_flips(points, normals, chosen, near, noise, viewpoints, whole)] *= -1
     return normals
 
 
@@ -110,10 +124,11 @@ def _robust_planes(points: np.ndarray, near: np.ndarray, radius: np.ndarray, noi
 
 
 def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray, wide: np.ndarray,
-                      noise: CloudNoise, viewpoints: np.ndarray | None) -> np.ndarray:
+                      noise: CloudNoise, viewpoints: np.ndarray | None, whole: bool) -> np.ndarray:
     """Which normals to flip: signs propagated along a minimum spanning tree of surface links, each tree's
-    overall sign voted by the viewpoints (each point's cosine toward its sensor) or else the convexity prior;
-    a point seen at a steep enough angle (VIEW_DECISIVE) faces its sensor whatever its tree says."""
+    overall sign voted by the viewpoints (each point's cosine toward its sensor; a point seen at a steep enough
+    angle, VIEW_DECISIVE, faces its sensor whatever its tree says), else by the convexity prior and then, for a
+    ``whole`` cloud, by the virtual cameras where they agree."""
     n = len(points)
     cols = near[:, 1:min(TREE_NEIGHBOURS + 1, near.shape[1])]
     rows = np.repeat(np.arange(n), cols.shape[1])
@@ -139,21 +154,63 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
         for node, step in zip(order[1:], turn_sign, strict=True):
             sign[node] = sign[parent[node]] * step
     oriented = normals * sign[:, None]
-    if viewpoints is None:
-        vote, offset = _convexity_votes(points, oriented, wide, noise)
-    else:
+    if viewpoints is not None:
         toward = np.broadcast_to(np.asarray(viewpoints, dtype=np.float64), points.shape) - points
         toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-300)
         vote = np.einsum("ij,ij->i", oriented, toward)
-    tree_vote = np.bincount(labels, weights=vote, minlength=count)
-    outward_sign = np.where(tree_vote[labels] < 0, -sign, sign)
-    if viewpoints is not None:
+        outward_sign = _tree_signs(vote, labels, count, sign)
         decisive = np.abs(vote) >= VIEW_DECISIVE
         outward_sign[decisive] = np.sign(vote[decisive]) * sign[decisive]
-    else:  # off a thin wall's mid-plane, or on a bulge, by more than the noise: away from the wide centre
-        clear = np.abs(offset) >= OFFSET_NOISES * noise.noise + 1e-3 * noise.spacing
-        outward_sign[clear] = np.sign(offset[clear]) * sign[clear]
+        return outward_sign < 0
+    vote, offset = _convexity_votes(points, oriented, wide, noise)
+    outward_sign = _tree_signs(vote, labels, count, sign)
+    # off a thin wall's mid-plane, or on a bulge, by more than the noise: away from the wide centre
+    clear = np.abs(offset) >= OFFSET_NOISES * noise.noise + 1e-3 * noise.spacing
+    outward_sign[clear] = np.sign(offset[clear]) * sign[clear]
+    if not whole:
+        return outward_sign < 0
+    # Virtual cameras then vote, from the directions the surface so oriented was seen from (a camera where a
+    # scan's back is missing would look at its inside): a point whose cameras agree (and see it at a fair
+    # angle) faces them, and such points vote their tree's sign; the prior stands only where a tree has none.
+    seen_from = (VIRTUAL_DIRECTIONS[:, 1] >= 0) | ~coverage(normals * outward_sign[:, None]).unseen(VIRTUAL_DIRECTIONS)
+    seen, mass = _virtual_votes(points, oriented, noise, VIRTUAL_DIRECTIONS[seen_from])
+    decisive = (np.abs(seen) >= VIEW_AGREEMENT * mass) & (np.abs(seen) >= VIRTUAL_DECISIVE)
+    voted = (np.bincount(labels, weights=decisive.astype(float), minlength=count) > 0)[labels]
+    outward_sign[voted] = _tree_signs(np.where(decisive, seen, 0.0), labels, count, sign)[voted]
+    outward_sign[decisive] = np.sign(seen[decisive]) * sign[decisive]
     return outward_sign < 0
+
+
+def _tree_signs(vote: np.ndarray, labels: np.ndarray, count: int, sign: np.ndarray) -> np.ndarray:
+    """Each point's propagated ``sign``, turned over where the summed ``vote`` of its tree is negative."""
+    tree_vote = np.bincount(labels, weights=vote, minlength=count)
+    return np.where(tree_vote[labels] < 0, -sign, sign)
+
+
+def _cube_directions() -> np.ndarray:
+    grid = np.array([(x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1) if (x, y, z) != (0, 0, 0)])
+    return grid / np.linalg.norm(grid, axis=1, keepdims=True)
+
+
+VIRTUAL_DIRECTIONS = _cube_directions()  # the virtual cameras: the faces, edges and corners of a cube
+
+
+def _virtual_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise, directions: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Per point, the summed cosine between its normal and the rays to the virtual cameras (one far out in
+    each of ``directions``) that see it, and the summed |cosine| (the votes' mass; 0 where none sees it)."""
+    low, high = points.min(axis=0), points.max(axis=0)
+    centre, reach = (low + high) / 2, VIRTUAL_DISTANCE * float(np.linalg.norm(high - low)) / 2
+    pixel = VIRTUAL_PIXEL * noise.spacing
+    seen, mass = np.zeros(len(points)), np.zeros(len(points))
+    for direction in directions:
+        camera = centre + reach * direction
+        sees = visible(points, None, camera, centre, pixel, VIRTUAL_DEPTH)
+        ray = camera - points[sees]
+        cos = np.einsum("ij,ij->i", normals[sees], ray) / np.maximum(np.linalg.norm(ray, axis=1), 1e-300)
+        seen[sees] += cos
+        mass[sees] += np.abs(cos)
+    return seen, mass
 
 
 def _convexity_votes(points: np.ndarray, normals: np.ndarray, wide: np.ndarray, noise: CloudNoise) -> np.ndarray:
