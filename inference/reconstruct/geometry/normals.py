@@ -200,9 +200,13 @@ def _virtual_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise, d
     """Per point, the summed cosine between its normal and the rays to the virtual cameras (one far out in
     each of ``directions``) that see it, and the summed |cosine| (the votes' mass; 0 where none sees it)."""
     low, high = points.min(axis=0), points.max(axis=0)
-    centre, reach = (low + high) / 2, VIRTUAL_DISTANCE * float(np.linalg.norm(high - low)) / 2
-    pixel = VIRTUAL_PIXEL * noise.spacing
+    diagonal = float(np.linalg.norm(high - low))
+    centre, reach = (low + high) / 2, VIRTUAL_DISTANCE * diagonal / 2
+    # every point duplicated makes the median spacing 0: then the spacing of that many points on the object
+    pixel = VIRTUAL_PIXEL * (noise.spacing if noise.spacing > 0 else diagonal / np.sqrt(len(points)))
     seen, mass = np.zeros(len(points)), np.zeros(len(points))
+    if not pixel > 0:
+        return seen, mass
     for direction in directions:
         camera = centre + reach * direction
         sees = visible(points, None, camera, centre, pixel, VIRTUAL_DEPTH)
