@@ -12,8 +12,7 @@ virtual cameras all round the cloud vote (a point a camera sees faces it), for e
 (a whole surface: the underside of a table top faces the cameras below it, wherever the hull runs); a tree
 they split (a sheet seen from both sides, or a scan's inside seen through its missing back) falls back on a
 convexity prior: points on the convex hull face out of it, and a tree with none of those faces away from its
-wider neighbourhoods' centres. On an open cloud a level sheet the cameras see from both sides (a scan's tray
-floor, its underside unseen) faces up, the scanner's side.
+wider neighbourhoods' centres.
 """
 
 from __future__ import annotations
