@@ -48,8 +48,8 @@ def test_the_noise_measure_follows_the_noise():
 
 
 def test_a_scan_gets_normals_facing_its_viewpoints_or_out_of_its_hull():
-    box = trimesh.creation.box((0.4, 0.3, 0.2))  # in the working frame, Y up, as the virtual cameras take it
-    scan = mesh_scan(box.vertices, box.faces, 8000, ScanSettings(views=3, noise=0.005, up="y", keep_normals=True),
+    box = trimesh.creation.box((0.4, 0.3, 0.2))
+    scan = mesh_scan(box.vertices, box.faces, 8000, ScanSettings(views=3, noise=0.005, up="z", keep_normals=True),
                      seed=1)
     points = scan.cloud.points.astype(np.float64)
     for viewpoints in (None, scan.viewpoints):
@@ -101,31 +101,3 @@ def test_a_whole_table_without_normals_has_its_top_facing_down_underneath():
     underside = (true[:, 1] < -0.9) & (points[:, 1] > 0.4)
     assert np.mean(dot[underside] < 0) < 0.01
     assert np.mean(dot < 0) < 0.015
-
-
-def _tray() -> trimesh.Trimesh:
-    """A tray, Y up: a 0.8 x 0.004 x 0.5 floor inside four 0.08-high walls 0.02 thick (one closed solid each)."""
-    floor = trimesh.creation.box((0.8, 0.004, 0.5))
-    floor.apply_translation((0.0, 0.002, 0.0))
-    parts = [floor]
-    for size, at in [((0.8, 0.08, 0.02), (0.0, 0.04, 0.24)), ((0.8, 0.08, 0.02), (0.0, 0.04, -0.24)),
-                     ((0.02, 0.08, 0.46), (0.39, 0.04, 0.0)), ((0.02, 0.08, 0.46), (-0.39, 0.04, 0.0))]:
-        wall = trimesh.creation.box(size)
-        wall.apply_translation(at)
-        parts.append(wall)
-    return trimesh.util.concatenate(parts)
-
-
-def test_a_scanned_tray_without_normals_has_its_floor_facing_up():
-    """Scanned from above, the thin floor is one open sheet on the bottom of the hull, which the convexity
-    prior turned down (98.6 % of its points, 54 % of all, before); the cameras see it from both sides, so its
-    side is the scanner's, above the support plane (1.2 %, 9.1 % now)."""
-    tray = _tray()
-    scan = mesh_scan(tray.vertices, tray.faces, 12000, ScanSettings(views=3, noise=0.005, up="y", keep_normals=True),
-                     seed=3)
-    work = prepare(scan.cloud.points.astype(np.float64), None, up="y")
-    true = scan.cloud.normals[work.source]
-    floor = (true[:, 1] > 0.9) & (work.points[:, 1] < work.points[:, 1].min() + 0.05)
-    assert floor.sum() > 0.3 * len(true)
-    assert np.mean(work.normals[floor, 1] < 0) < 0.05
-    assert _angles(work.normals, true)[1] < 0.15

@@ -47,7 +47,6 @@ VIRTUAL_DEPTH = 0.5  # pixels behind a pixel's nearest point still seen: the far
 VIEW_AGREEMENT = 0.8  # a point's virtual votes decide when their sum is this share of their mass ...
 VIRTUAL_DECISIVE = 1.0  # ... and at least this (one camera head-on, or more at an angle: a lone grazing view
 # through a gap in the depth pixels is no evidence)
-LEVEL_COS = 0.87  # a normal within 30 degrees of the up axis is level (an open level sheet faces up)
 MAD_TO_SIGMA = 1.4826
 
 
@@ -173,27 +172,12 @@ def _propagated_flips(points: np.ndarray, normals: np.ndarray, near: np.ndarray,
     # Virtual cameras then vote, from the directions the surface so oriented was seen from (a camera where a
     # scan's back is missing would look at its inside): a point whose cameras agree (and see it at a fair
     # angle) faces them, and such points vote their tree's sign; the prior stands only where a tree has none.
-    unseen = coverage(normals * outward_sign[:, None]).unseen(VIRTUAL_DIRECTIONS)
-    seen_from = (VIRTUAL_DIRECTIONS[:, 1] >= 0) | ~unseen
-    toward, away = _virtual_votes(points, oriented, noise, VIRTUAL_DIRECTIONS[seen_from])
-    seen, mass = toward - away, toward + away
+    seen_from = (VIRTUAL_DIRECTIONS[:, 1] >= 0) | ~coverage(normals * outward_sign[:, None]).unseen(VIRTUAL_DIRECTIONS)
+    seen, mass = _virtual_votes(points, oriented, noise, VIRTUAL_DIRECTIONS[seen_from])
     decisive = (np.abs(seen) >= VIEW_AGREEMENT * mass) & (np.abs(seen) >= VIRTUAL_DECISIVE)
     voted = (np.bincount(labels, weights=decisive.astype(float), minlength=count) > 0)[labels]
     outward_sign[voted] = _tree_signs(np.where(decisive, seen, 0.0), labels, count, sign)[voted]
     outward_sign[decisive] = np.sign(seen[decisive]) * sign[decisive]
-    if not unseen.any():  # a closed surface: a face the cameras see from both sides is seen through a gap
-        return outward_sign < 0
-    # On an open cloud (some direction unseen) a level sheet the cameras see from both sides, with no second
-    # face beside it (not a thin wall's), is open: a scan's tray floor or table top whose underside went
-    # unseen, on the hull's bottom, which the prior turned down. Its side is not in its geometry, and a
-    # scanner stands above the support plane, so it faces up; so does every level point of a tree where such
-    # points outnumber the decisive ones (the sheet's rim, its seen-through patches; not its walls, which the
-    # cameras or the prior placed and the tree's propagated signs may not agree with).
-    flat = np.abs(normals[:, 1]) >= LEVEL_COS
-    level = (toward >= VIRTUAL_DECISIVE) & (away >= VIRTUAL_DECISIVE) & flat & ~clear
-    turned = (np.bincount(labels, weights=level.astype(float), minlength=count)
-              > np.bincount(labels, weights=decisive.astype(float), minlength=count))[labels] & flat
-    outward_sign[turned | level] = np.sign(normals[turned | level, 1])
     return outward_sign < 0
 
 
@@ -213,25 +197,24 @@ VIRTUAL_DIRECTIONS = _cube_directions()  # the virtual cameras: the faces, edges
 
 def _virtual_votes(points: np.ndarray, normals: np.ndarray, noise: CloudNoise, directions: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Per point, the summed cosines between its normal and the rays to the virtual cameras (one far out in
-    each of ``directions``) that see it: of those it faces, and (as positive numbers) of those it faces away
-    from; both 0 where none sees it."""
+    """Per point, the summed cosine between its normal and the rays to the virtual cameras (one far out in
+    each of ``directions``) that see it, and the summed |cosine| (the votes' mass; 0 where none sees it)."""
     low, high = points.min(axis=0), points.max(axis=0)
     diagonal = float(np.linalg.norm(high - low))
     centre, reach = (low + high) / 2, VIRTUAL_DISTANCE * diagonal / 2
     # every point duplicated makes the median spacing 0: then the spacing of that many points on the object
     pixel = VIRTUAL_PIXEL * (noise.spacing if noise.spacing > 0 else diagonal / np.sqrt(len(points)))
-    toward, away = np.zeros(len(points)), np.zeros(len(points))
+    seen, mass = np.zeros(len(points)), np.zeros(len(points))
     if not pixel > 0:
-        return toward, away
+        return seen, mass
     for direction in directions:
         camera = centre + reach * direction
         sees = visible(points, None, camera, centre, pixel, VIRTUAL_DEPTH)
         ray = camera - points[sees]
         cos = np.einsum("ij,ij->i", normals[sees], ray) / np.maximum(np.linalg.norm(ray, axis=1), 1e-300)
-        toward[sees] += np.maximum(cos, 0.0)
-        away[sees] += np.maximum(-cos, 0.0)
-    return toward, away
+        seen[sees] += cos
+        mass[sees] += np.abs(cos)
+    return seen, mass
 
 
 def _convexity_votes(points: np.ndarray, normals: np.ndarray, wide: np.ndarray, noise: CloudNoise) -> np.ndarray:
