@@ -61,11 +61,15 @@ def main() -> int:
     parser.add_argument("--every", type=int, default=1, help="every N-th object in name order (a subset)")
     parser.add_argument("--limit", type=int, default=None, help="at most N objects (after --every)")
     parser.add_argument("--no-copies", action="store_true", help="leave out the rotated/scaled copies")
+    parser.add_argument("--only", nargs="+", metavar="NAME", help="just these objects (before --every)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="report folder (a views-V folder per count)")
     args = parser.parse_args()
     entries, shared = devset_and_shared(args.data)
     chosen = [e for e in select(entries, args.split, not args.no_copies)
-              if shared is not None or e.source != "reference"]
+              if (shared is not None or e.source != "reference") and (not args.only or e.name in args.only)]
+    if args.only and len(chosen) < len(set(args.only)):
+        missing = sorted(set(args.only) - {e.name for e in chosen})
+        parser.error(f"--only: not in the {args.split} half of {args.data}: {', '.join(missing)}")
     chosen = sorted(chosen, key=lambda e: e.name)[::args.every][:args.limit]
     curve = []
     pools = WarmPools()

@@ -84,6 +84,18 @@ def test_a_box_seen_from_above_comes_back_whole_on_its_support_plane(pool):
     assert abs(signed_volume(mesh) / 0.24 - 1.0) < 0.1
 
 
+def test_a_long_plate_has_its_two_mirror_planes_and_no_others():
+    """A long flat face matches much of its reflection across planes turned 20-40 degrees from its true ones
+    (0.46-0.70 of the points here, before the relative bar): such planes mirrored a scanned tray's rim into
+    the air. Only the two that match as well as the best are the object's."""
+    for size in ((1.0, 0.06, 0.38), (1.0, 0.04, 0.3), (1.0, 0.1, 0.5)):
+        slab = trimesh.creation.box(size)
+        points, _ = sample_surface(slab.vertices, slab.faces, 8000, seed=0)
+        planes = mirror_planes(points.astype(np.float64), np.array([0.0, 1.0, 0.0]), 0.01)
+        assert len(planes) == 2
+        assert sorted(np.round(np.abs(p.normal), 3).tolist() for p in planes) == [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]
+
+
 def test_a_mirror_symmetric_object_seen_from_one_side_comes_back_symmetric(pool):
     settings = ScanSettings(views=1, elevation_deg=20.0, noise=0.005, keep_normals=True)
     table = _table()

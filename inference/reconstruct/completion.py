@@ -36,6 +36,8 @@ MIRROR_ANGLES = 36  # plane normals tried (half a turn about the up axis)
 MIRROR_OFFSETS = 5  # plane offsets tried per normal, up to MIRROR_SHIFT of the extent from its middle
 MIRROR_SHIFT = 0.02  # (a large flat face matches its reflection at any offset: the extent places the plane)
 MIRROR_APART = 20.0  # degrees between the normals of two mirror planes
+MIRROR_RELATIVE = 0.75  # a plane matching under this share of the best plane's match is not the object's (a
+# tray's long floor matches half its reflection across planes far from its two true ones, which match fully)
 MIRROR_EMPTY = 0.1  # a mirrored part is added when at most this share of its samples has input points near
 MIRROR_FIT = 2.0  # sample spacings: a proper motion reproducing the reflection within this (RMS) writes the copy
 
@@ -107,10 +109,11 @@ class MirrorPlane:
 
 
 def mirror_planes(points: np.ndarray, up: np.ndarray, spacing: float, seed: int = 0) -> list[MirrorPlane]:
-    """The planes through the up axis that map ``MIRROR_MATCH`` of the points or more onto points, best first,
-    each the best of its normals within MIRROR_APART degrees (a table has two: across its length and width).
-    Tried: normals every 5° about ``up``, offsets across the middle of the extent along each; reflections that
-    land where nothing was seen do not match, so a scan's share is below a full cloud's."""
+    """The planes through the up axis that map ``MIRROR_MATCH`` of the points or more onto points (and at least
+    MIRROR_RELATIVE of the best plane's share), best first, each the best of its normals within MIRROR_APART
+    degrees (a table has two: across its length and width). Tried: normals every 5° about ``up``, offsets
+    across the middle of the extent along each; reflections that land where nothing was seen do not match, so
+    a scan's share is below a full cloud's."""
     rng = np.random.default_rng(seed)
     few = points[rng.choice(len(points), min(len(points), MIRROR_POINTS), replace=False)]
     tree = cKDTree(points)
@@ -130,9 +133,10 @@ def mirror_planes(points: np.ndarray, up: np.ndarray, spacing: float, seed: int 
             tried.append(MirrorPlane(normal, float(offset), float(np.mean(distance <= MIRROR_REACH * spacing))))
         best.append(max(tried, key=lambda p: p.match))
     kept: list[MirrorPlane] = []
+    bar = max(MIRROR_MATCH, MIRROR_RELATIVE * max(p.match for p in best))
     for plane in sorted(best, key=lambda p: -p.match):
         apart = all(abs(plane.normal @ k.normal) < np.cos(np.radians(MIRROR_APART)) for k in kept)
-        if plane.match >= MIRROR_MATCH and apart:
+        if plane.match >= bar and apart:
             kept.append(plane)
     return kept
 
