@@ -311,25 +311,5 @@ def _envelope(hr: np.ndarray) -> np.ndarray | None:
     radius = radius[seen[np.abs(np.arange(slices)[:, None] - seen[None]).argmin(axis=1)]]
     steps = np.stack([np.repeat(radius, 2), np.stack([edges[:-1], edges[1:]], axis=1).ravel()], axis=1)
     stairs = np.concatenate([[[0.0, low]], steps, [[0.0, high]]])
-    keep = _simplified(stairs, ENVELOPE_TOLERANCE * (high - low) / slices)
+    keep = greedy_knots(stairs, len(stairs), ENVELOPE_TOLERANCE * (high - low) / slices)
     return stairs[keep] if len(keep) <= ENVELOPE_KNOTS else None
-
-
-def _simplified(line: np.ndarray, tolerance: float) -> np.ndarray:
-    """Sorted indices of the vertices of polyline ``line`` kept so that no dropped vertex lies farther than
-    ``tolerance`` from the simplified line (Ramer-Douglas-Peucker; the ends always kept)."""
-    keep = {0, len(line) - 1}
-    spans = [(0, len(line) - 1)]
-    while spans:
-        a, b = spans.pop()
-        if b - a < 2:
-            continue
-        seg, rel = line[b] - line[a], line[a + 1:b] - line[a]
-        length = float(np.dot(seg, seg))
-        t = np.clip(rel @ seg / length, 0.0, 1.0) if length > 0 else np.zeros(len(rel))
-        dev = np.linalg.norm(rel - t[:, None] * seg, axis=1)
-        i = int(np.argmax(dev))
-        if dev[i] > tolerance:
-            keep.add(a + 1 + i)
-            spans += [(a, a + 1 + i), (a + 1 + i, b)]
-    return np.array(sorted(keep))

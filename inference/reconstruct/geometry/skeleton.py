@@ -87,9 +87,10 @@ def ordered_curve(p: np.ndarray, n: int = 64, window: int = 9) -> np.ndarray:
     return resample(smooth(path, window), n)
 
 
-def greedy_knots(c: np.ndarray, count: int) -> np.ndarray:
+def greedy_knots(c: np.ndarray, count: int, tolerance: float | None = None) -> np.ndarray:
     """Sorted indices of ``count`` points of curve ``c`` (the ends always), inserted one at a time where the
-    polyline through the chosen ones deviates most from the curve."""
+    polyline through the chosen ones deviates most from the curve; with ``tolerance``, fewer once no point
+    deviates more than that (then the Ramer-Douglas-Peucker simplification of ``c``)."""
     chosen = [0, len(c) - 1]
     while len(chosen) < min(count, len(c)):
         chosen.sort()
@@ -105,7 +106,7 @@ def greedy_knots(c: np.ndarray, count: int) -> np.ndarray:
             i = int(np.argmax(dev))
             if dev[i] > best:
                 best, where = float(dev[i]), a + 1 + i
-        if where is None:
+        if where is None or (tolerance is not None and best <= tolerance):
             break
         chosen.append(where)
     return np.array(sorted(chosen))
