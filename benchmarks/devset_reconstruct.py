@@ -114,6 +114,7 @@ def main() -> int:
     parser.add_argument("--limit", type=int, default=None, help="at most N objects (in name order)")
     parser.add_argument("--no-copies", action="store_true", help="leave out the rotated/scaled copies")
     parser.add_argument("--no-reference", action="store_true", help="leave out the reference GLBs of the other half")
+    parser.add_argument("--only", nargs="+", metavar="NAME", help="just these objects (before --limit)")
     parser.add_argument("--workers", type=int, default=1, help="objects at once (default 1)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="report folder")
     args = parser.parse_args()
@@ -122,6 +123,11 @@ def main() -> int:
     chosen = chosen_entries(entries, args.split, not args.no_copies, not args.no_reference and shared is not None)
     if shared is None:
         chosen = [e for e in chosen if e.source != "reference" or e.copy_of is not None]
+    if args.only:
+        missing = sorted(set(args.only) - {e.name for e in chosen})
+        if missing:
+            parser.error(f"--only: not among the chosen objects of {args.data}: {', '.join(missing)}")
+        chosen = [e for e in chosen if e.name in args.only]
     chosen = sorted(chosen, key=lambda e: e.name)[:args.limit]
     config = {"level": "meshes", "method": args.method, "data": str(args.data), "split": args.split,
               "seed": args.seed, "budget_s": args.budget, "cd_points": 100_000, "voxels": 32, "limit": args.limit,

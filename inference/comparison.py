@@ -209,12 +209,24 @@ _UP_TURNS = [np.eye(3)] + [np.array(m, dtype=float) for m in (
     [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], [[0, -1, 0], [1, 0, 0], [0, 0, 1]])]  # X-up <-> Y-up
 
 
-def _rigid(src: np.ndarray, dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Least-squares rotation and translation taking ``src`` onto ``dst`` (Kabsch)."""
+def rigid_motion(src: np.ndarray, dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Least-squares rotation and translation taking ``src`` onto ``dst`` (Kabsch; a proper rotation)."""
     mu_s, mu_d = src.mean(axis=0), dst.mean(axis=0)
     u, _, vt = np.linalg.svd((dst - mu_d).T @ (src - mu_s))
     R = u @ np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt)) or 1.0]) @ vt
     return R, mu_d - R @ mu_s
+
+
+def icp(sample: np.ndarray, tree: cKDTree, R: np.ndarray, T: np.ndarray, iterations: int,
+        cancel: threading.Event | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Rigid ICP from ``x ↦ R·x + T``: ``sample`` moved onto the points of ``tree`` (their nearest), refitted
+    ``iterations`` times."""
+    for _ in range(iterations):
+        if cancel is not None and cancel.is_set():
+            raise Cancelled()
+        _, index = tree.query(sample @ R.T + T, workers=1)
+        R, T = rigid_motion(sample, tree.data[index])
+    return R, T
 
 
 def align_similarity(points: np.ndarray, surface: np.ndarray, iterations: int = 25,
@@ -240,12 +252,8 @@ def align_similarity(points: np.ndarray, surface: np.ndarray, iterations: int = 
     best: tuple[float, np.ndarray, np.ndarray] | None = None
     for turn in _UP_TURNS:
         turned = s * sample @ turn.T
-        R, T = turn, centre - (turned.min(axis=0) + turned.max(axis=0)) / 2
-        for _ in range(iterations):
-            if cancel is not None and cancel.is_set():
-                raise Cancelled()
-            _, index = tree.query(s * sample @ R.T + T, workers=1)
-            R, T = _rigid(s * sample, dst[index])
+        R, T = icp(s * sample, tree, turn, centre - (turned.min(axis=0) + turned.max(axis=0)) / 2, iterations,
+                   cancel)
         error = rms(s * sample @ R.T + T)
         if best is None or error < best[0]:
             best = (error, R, T)

@@ -205,12 +205,20 @@ def table(pool):
     return _cloud(pool, TABLE, n=16384)
 
 
-def test_end_to_end_table_iou_at_least_0_8(pool, table):
-    mesh, points, normals = table
+@pytest.fixture(scope="module")
+def table_reconstruction(pool, table):
+    """The table reconstructed with the planned work to its end (a loaded machine would cut it at the deadline),
+    and the (stage, part) of every progress report."""
+    _, points, normals = table
     stages = []
-    # the planned work to its end (a loaded machine would cut it at the deadline)
     result = reconstruct(points, normals, budget_s=8.0, deadline_s=math.inf, pool=pool,
                          progress=lambda stage, fraction, message, part=None: stages.append((stage, part)))
+    return result, stages
+
+
+def test_end_to_end_table_iou_at_least_0_8(pool, table, table_reconstruction):
+    mesh, points, _ = table
+    result, stages = table_reconstruction
     assert {"input", "decomposition", "parts", "assembly"} <= {s for s, _ in stages}
     assert any(part is not None and part.code for s, part in stages if s == "parts")
     out = pool.map([result.code])[0]
@@ -226,6 +234,17 @@ def test_end_to_end_table_iou_at_least_0_8(pool, table):
         assert part.name == f"{part.label}_{i}"
         assert len(part.point_indices) and part.candidates[0].code
     assert sum(len(p.point_indices) for p in result.parts) == len(points)
+
+
+def test_congruent_legs_are_copies_of_one_search_with_one_size(table_reconstruction):
+    result, _ = table_reconstruction
+    # (one leg's points take in an edge of the top, so it is not congruent to the others and has its own search)
+    legs = [p for p in result.parts if "primitive_type='cylinder'" in p.code]
+    copied = [p for p in legs if p.candidates[0].source == "copied"]
+    assert len(legs) >= 3 and len(copied) >= len(legs) - 1, result.code
+    sizes = {tuple(sorted(_scale(p.code))) for p in legs}
+    assert len(sizes) == 1, sizes  # one radius and one length, written in every leg
+    assert math.isclose(max(next(iter(sizes))), 0.24, rel_tol=0.05)
 
 
 @pytest.mark.xfail(strict=True, reason="with normals estimated (issue 23: spanning tree, then virtual cameras) "

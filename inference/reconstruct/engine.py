@@ -33,8 +33,9 @@ from inference.reconstruct.decompose.label_groups import join_label_groups
 from inference.reconstruct.decompose.learned import learned_hint
 from inference.reconstruct.decompose.whole import whole_revolution
 from inference.reconstruct.fit.boxes import executed_boxes
+from inference.reconstruct.fit.copies import copy_from_solved
 from inference.reconstruct.fit.model_source import model_available
-from inference.reconstruct.fit.scoring import Scored, run_mesh
+from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
 from inference.reconstruct.fit.search import check_method, solve, with_earlier
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
@@ -308,7 +309,11 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
         k += 1
         index = groups[k]
         pts, nrm = job.work.points[index], job.work.normals[index]
-        if job.deadline.is_set():
+        own = job.deadline.is_set() or int(ids[index[0]]) in job.verified  # no copy: boxed, or found before
+        copied = None if own else _copied(job, groups, solved, k)
+        if copied is not None:
+            runs = copied
+        elif job.deadline.is_set():
             if boxed is None:  # every part from here on: their oriented boxes, executed side by side
                 boxed = dict(enumerate(_boxes(job, groups[k:]), start=k))
             runs = boxed[k]
@@ -360,6 +365,15 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     if job.cancelled():
         job.warnings.append("cancelled: parts solved after the request kept their oriented box")
     return solved, labels
+
+
+def _copied(job: _Job, groups: list[np.ndarray], solved: list[list[Candidate]],
+            k: int) -> list[tuple[Candidate, Scored]] | None:
+    """Part ``k``'s runs as the moved programs of an earlier part congruent to it (``fit.copies``), or None."""
+    points = job.work.points
+    scorer = Scorer(points[groups[k]], job.pool, seed=job.seed + k, noise=job.work.noise.noise, unseen=job.unseen)
+    return copy_from_solved(points[groups[k]], [(points[groups[j]], solved[j]) for j in range(k)], scorer,
+                            job.spacing, job.seed)
 
 
 def _join(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[list[Candidate]],

@@ -19,7 +19,8 @@ class Candidate:
 
     ``cd`` is the L2 Chamfer distance to the part's points with both mapped by the points' bounding box
     (centre, longest side 2); ``iou`` the voxel IoU at 32³; ``seconds`` the time spent producing and
-    scoring it; ``source`` one of 'fit', 'model', 'refined', 'box', 'mirrored' (a
+    scoring it; ``source`` one of 'fit', 'model', 'refined', 'box', 'copied' (a congruent solved part's program
+    moved onto this part, ``fit.copies``), 'mirrored' (a
     part's mirror image, completing an unseen side).
     """
 
