@@ -32,6 +32,7 @@ from shape_api.executor.result import merge_parts
 from shape_api.program import HEADER, ProgramFrame, name_stem, part_name, render_program, script_body, with_frame
 from shape_api.transform import Similarity, TransformError, invert_similarity, transform_code
 from shape_api.transform.literals import SNAP_DEGREES, regular_literals
+from shape_api.transform.placements import merged_placements
 from shape_api.transform.rotations import up_of
 
 LITERAL_PRECISION = 1e-3  # lengths are written to this share of the object's size (3 digits in the normalised frame)
@@ -199,6 +200,8 @@ def write_in_frame(code: str, to_caller: Similarity | None, size: float, pool,
                                     tolerance=tolerance)
         except TransformError:
             direct = exact
+    # a part moved twice (a copy's or mirror's motion, then the caller's frame) is placed once
+    exact, direct = merged_placements(exact, digits), merged_placements(direct, EXACT_DIGITS)
     exact, direct = with_frame(exact, frame), with_frame(direct, frame)
     step = LITERAL_PRECISION * size
     tries = [(step, SNAP_DEGREES), (step, 0.0), (step / 10, SNAP_DEGREES), (step / 10, 0.0)]
