@@ -32,6 +32,17 @@ class Deadline:
 NEVER = Deadline(float("inf"))
 
 
+class AnyOf:
+    """Set when any of its events is (the geometric decomposition stops for the caller's cancel, the deadline or
+    a whole-object candidate that was kept)."""
+
+    def __init__(self, *events: threading.Event | Deadline | None) -> None:
+        self.events = [e for e in events if e is not None]
+
+    def is_set(self) -> bool:
+        return any(e.is_set() for e in self.events)
+
+
 def within(deadline: Deadline, work: Callable[[], T]) -> tuple[bool, T | None]:
     """(True, ``work()``) when it ends before ``deadline`` is set, else (False, None) at once: ``work`` runs on
     a thread of its own, which is left to end by itself (every stage it reaches checks the same deadline, so

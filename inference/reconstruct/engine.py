@@ -26,7 +26,7 @@ from inference.reconstruct.completion import (
     mirror_completions,
     mirror_planes,
 )
-from inference.reconstruct.deadline import Deadline, within
+from inference.reconstruct.deadline import AnyOf, Deadline, within
 from inference.reconstruct.decompose.chunks import decompose
 from inference.reconstruct.decompose.joins import join_parts
 from inference.reconstruct.decompose.label_groups import join_label_groups
@@ -35,7 +35,7 @@ from inference.reconstruct.decompose.whole import whole_revolution
 from inference.reconstruct.fit.boxes import executed_boxes
 from inference.reconstruct.fit.copies import copy_from_solved
 from inference.reconstruct.fit.model_source import model_available
-from inference.reconstruct.fit.scoring import Scored, Scorer, run_mesh
+from inference.reconstruct.fit.scoring import Scored, run_mesh
 from inference.reconstruct.fit.search import check_method, solve, with_earlier
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.inputs.cloud import WorkCloud, check_points, prepare
@@ -244,17 +244,6 @@ def _in_time(future: Future, job: _Job):
     return result
 
 
-class _Either:
-    """Set when any of its events is (the geometric decomposition stops for the caller's cancel or for a
-    whole-object candidate that was kept)."""
-
-    def __init__(self, *events: threading.Event | None) -> None:
-        self.events = [e for e in events if e is not None]
-
-    def is_set(self) -> bool:
-        return any(e.is_set() for e in self.events)
-
-
 def _whole_or_geometric(job: _Job, hint: np.ndarray | None) -> np.ndarray:
     """Part ids from a kept whole-object revolution, else from the geometric decomposition (cut along the
     ``hint``'s proposed parts), which runs on a thread meanwhile (while the revolution's programs run and the
@@ -263,7 +252,7 @@ def _whole_or_geometric(job: _Job, hint: np.ndarray | None) -> np.ndarray:
     stop = threading.Event()
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="decompose") as thread:
         geometric = thread.submit(decompose, work.points, work.normals, seed=job.seed, hint=hint,
-                                  cancel=_Either(stop, job.deadline), unseen=job.unseen)
+                                  cancel=AnyOf(stop, job.deadline), unseen=job.unseen)
         try:
             ids = _around_whole(job, stop)
         except BaseException:
@@ -310,7 +299,9 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
         index = groups[k]
         pts, nrm = job.work.points[index], job.work.normals[index]
         own = job.deadline.is_set() or int(ids[index[0]]) in job.verified  # no copy: boxed, or found before
-        copied = None if own else _copied(job, groups, solved, k)
+        copied = None if own else copy_from_solved(
+            pts, [(job.work.points[groups[j]], solved[j]) for j in range(k)], job.pool, job.spacing,
+            job.seed + k, job.work.noise.noise, job.unseen)
         if copied is not None:
             runs = copied
         elif job.deadline.is_set():
@@ -365,15 +356,6 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     if job.cancelled():
         job.warnings.append("cancelled: parts solved after the request kept their oriented box")
     return solved, labels
-
-
-def _copied(job: _Job, groups: list[np.ndarray], solved: list[list[Candidate]],
-            k: int) -> list[tuple[Candidate, Scored]] | None:
-    """Part ``k``'s runs as the moved programs of an earlier part congruent to it (``fit.copies``), or None."""
-    points = job.work.points
-    scorer = Scorer(points[groups[k]], job.pool, seed=job.seed + k, noise=job.work.noise.noise, unseen=job.unseen)
-    return copy_from_solved(points[groups[k]], [(points[groups[j]], solved[j]) for j in range(k)], scorer,
-                            job.spacing, job.seed)
 
 
 def _join(job: _Job, groups: list[np.ndarray], ids: np.ndarray, solved: list[list[Candidate]],

@@ -13,7 +13,7 @@ same section, sizes and knots in every leg.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -137,21 +137,24 @@ def copied_runs(source: Sequence[Candidate], motions: Sequence[Motion], points: 
             for c, s in zip(source, [best, *rest], strict=True) if s.mesh is not None]
 
 
-def copy_from_solved(points: np.ndarray, solved: Sequence[tuple[np.ndarray, Sequence[Candidate]]], scorer: Scorer,
-                     spacing: float, seed: int = 0) -> list[tuple[Candidate, Scored]] | None:
-    """Runs for ``points`` copied from one of the ``solved`` parts (points, candidates best first): of those
-    alike in count and spreads whose best program explains them (voxel IoU COPY_SOURCE_IOU; a part fitted
-    badly is not copied), the COPY_TRIES most alike are tried in turn, and the first congruent one whose
-    moved programs pass ``copied_runs`` (within COPY_CD of its own CD, or of the scorer's floor) gives them;
-    None when none does."""
+def copy_from_solved(points: np.ndarray, solved: Sequence[tuple[np.ndarray, Sequence[Candidate]]], pool,
+                     spacing: float, seed: int = 0, noise: float = 0.0,
+                     unseen: Callable[[np.ndarray], np.ndarray] | None = None) -> list[tuple[Candidate, Scored]] | None:
+    """Runs for the part ``points`` copied from one of the ``solved`` parts (points, candidates best first),
+    scored as the part search scores (``Scorer`` with ``seed``, ``noise``, ``unseen``): of the parts alike in
+    count and spreads whose best program explains them (voxel IoU COPY_SOURCE_IOU; a part fitted badly is not
+    copied), the COPY_TRIES most alike are tried in turn, and the first congruent one whose moved programs
+    pass ``copied_runs`` (within COPY_CD of its own CD, or of the floor) gives them; None when none does."""
     ranked = sorted((d, k) for k, (source_points, candidates) in enumerate(solved)
                     if candidates and candidates[0].iou >= COPY_SOURCE_IOU
                     and (d := alike(source_points, points, spacing)) is not None)
+    scorer = None
     for _, k in ranked[:COPY_TRIES]:
         source_points, candidates = solved[k]
         motion = congruent_motion(source_points, points, spacing, seed)
         if motion is None:
             continue
+        scorer = scorer or Scorer(points, pool, seed=seed, noise=noise, unseen=unseen)
         motions = [motion, *filter(None, [snapped(motion, source_points, points)])]
         runs = copied_runs(candidates, motions, points, scorer, max(COPY_CD * candidates[0].cd, scorer.floor))
         if runs is not None:
