@@ -103,7 +103,7 @@ def test_the_top_family_matches_the_generator_on_held_out_parts(held_out):
 @pytest.mark.parametrize("generator, seed", [("primitive", 910004), ("translation", 910005), ("array", 910006)])
 def test_the_search_with_the_prior_keeps_the_family_of_the_full_search(pool, generator, seed):
     sample = synthesize("part", [(generator, seed)], pool.map, n_points=4096)[0]
-    full = fit_part(sample.points, sample.normals, budget_s=1.0, pool=pool)
+    full = fit_part(sample.points, sample.normals, budget_s=1.0, pool=pool, family_prior=False)
     with_prior = fit_part(sample.points, sample.normals, budget_s=1.0, pool=pool, family_prior=True)
     family = {p: f.name for f in BY_NAME.values() for p in f.proposers} | {"box": "primitive"}
     assert family[with_prior[0].family] == family[full[0].family]
