@@ -8,6 +8,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -289,6 +290,25 @@ def test_cancel_returns_a_verified_program_with_the_remaining_parts_boxed(pool, 
     assert len(result.parts) >= 2 and len(boxed) >= len(result.parts) - 1  # the rest only got their executed box
     assert any("cancel" in w for w in result.warnings)
     assert pool.map([result.code])[0].ok
+
+
+def test_past_the_deadline_a_congruent_part_is_copied_not_boxed(pool, table):
+    _, points, normals = table
+    limit, began = 20.0, time.perf_counter()
+    waited = []
+
+    def progress(stage, fraction, message, part=None):
+        # once the first leg is solved, wait out the deadline: the parts after it are reached past it
+        if stage == "parts" and part is not None and part.family == "cylinder" and not waited:
+            waited.append(time.perf_counter() - began < limit)
+            time.sleep(max(0.0, began + limit + 0.2 - time.perf_counter()))
+
+    result = reconstruct(points, normals, budget_s=40.0, deadline_s=limit, pool=pool, progress=progress)
+    assert waited == [True], "the first leg was solved after the deadline: nothing to copy from"
+    copied = [p for p in result.parts if p.candidates[0].source == "copied"]
+    # (one leg's points take in an edge of the top: not congruent, it keeps its box with the top)
+    assert len(copied) >= 2 and all("primitive_type='cylinder'" in p.code for p in copied), result.code
+    assert any("deadline" in w for w in result.warnings)
 
 
 def test_single_part_is_one_block(pool):

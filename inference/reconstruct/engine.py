@@ -57,6 +57,7 @@ DIGITS = 6
 MAX_EXTRA_PARTS = 6
 DECOMPOSITION_GRACE = 0.1  # of the budget: how long past the deadline a stopped decomposition is waited for
 JOIN_GRACE = 0.1  # of the budget: how long past the deadline the joins of solved parts may still start a round
+COPY_GRACE = 0.1  # of the budget: how long past the deadline a part may still be copied rather than boxed
 
 
 def _noop(stage: str, fraction: float, message: str, part: ReconstructedPart | None = None) -> None:
@@ -293,12 +294,13 @@ def _solve_parts(job: _Job, groups: list[np.ndarray], ids: np.ndarray, labels_of
     extra = 0
     boxed: dict[int, list[tuple[Candidate, Scored]]] | None = None
     pace = Pace()
+    copy_stop = Deadline(job.deadline.at + COPY_GRACE * job.budget, job.cancel)  # a copy costs a box's batch
     k = -1
     while k + 1 < len(groups):
         k += 1
         index = groups[k]
         pts, nrm = job.work.points[index], job.work.normals[index]
-        own = job.deadline.is_set() or int(ids[index[0]]) in job.verified  # no copy: boxed, or found before
+        own = copy_stop.is_set() or int(ids[index[0]]) in job.verified  # no copy: past its grace, or found before
         copied = None if own else copy_from_solved(
             pts, [(job.work.points[groups[j]], solved[j]) for j in range(k)], job.pool, job.spacing,
             job.seed + k, job.work.noise.noise, job.unseen)
