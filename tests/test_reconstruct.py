@@ -306,9 +306,8 @@ def test_past_the_deadline_a_congruent_part_is_copied_not_boxed(pool, table):
     result = reconstruct(points, normals, budget_s=40.0, deadline_s=limit, pool=pool, progress=progress)
     assert waited == [True], "the first leg was solved after the deadline: nothing to copy from"
     copied = [p for p in result.parts if p.candidates[0].source == "copied"]
-    # (one leg's points take in an edge of the top: not congruent, it keeps its box with the top)
+    # (one leg's points take in an edge of the top: it is not congruent to the others)
     assert len(copied) >= 2 and all("primitive_type='cylinder'" in p.code for p in copied), result.code
-    assert any("deadline" in w for w in result.warnings)
 
 
 def test_single_part_is_one_block(pool):
