@@ -24,7 +24,7 @@ from inference.reconstruct.families.primitive import box_code, cylinder_code
 from inference.reconstruct.fit.design_cost import design_cost, literal_count
 from inference.reconstruct.fit.scoring import Mesh, Scored, Scorer, run_together
 from inference.reconstruct.geometry.closed_form import Box, best_fit
-from inference.reconstruct.geometry.frames import principal_axes
+from inference.reconstruct.geometry.frames import similar_sizes, spreads
 from inference.reconstruct.result import Candidate
 
 JOIN_SLACK = 2.0  # a join may at most double the members' CD on their points (the design cost decides below)
@@ -195,23 +195,18 @@ def _merge_adjacent(points: np.ndarray, normals: np.ndarray, parts: list[_Part],
 
 # --- congruent parts in a row or grid ---------------------------------------------------------------------
 
-def _extents(points: np.ndarray) -> np.ndarray:
-    return np.sort(np.sqrt(np.maximum(principal_axes(points)[2], 0.0)))[::-1]
-
-
 def congruent_sets(points: np.ndarray, parts: Sequence[np.ndarray]) -> list[list[int]]:
     """Sets (two or more) of parts alike in point count (CONGRUENT_COUNT) and sorted principal extents
     (CONGRUENT_EXTENT) to the set's largest part, largest parts first."""
     counts = np.array([len(p) for p in parts], dtype=float)
-    extents = [_extents(points[p]) for p in parts]
+    extents = [spreads(points[p]) for p in parts]
     left = sorted(range(len(parts)), key=lambda k: (-counts[k], k))
     out = []
     while left:
         seed_part = left[0]
         near = [k for k in left
-                if abs(counts[k] / counts[seed_part] - 1.0) <= CONGRUENT_COUNT
-                and np.all(np.abs(extents[k] - extents[seed_part])
-                           <= CONGRUENT_EXTENT * extents[seed_part] + 1e-9 * extents[seed_part][0])]
+                if similar_sizes(counts[seed_part], extents[seed_part], counts[k], extents[k], CONGRUENT_COUNT,
+                                 CONGRUENT_EXTENT, 1e-9 * extents[seed_part][0])]
         left = [k for k in left if k not in near]
         if len(near) >= 2:
             out.append(sorted(near))

@@ -24,7 +24,7 @@ from inference.reconstruct.families.primitive import box_code
 from inference.reconstruct.fit.design_cost import rank_by_design
 from inference.reconstruct.fit.scoring import Scored, Scorer
 from inference.reconstruct.geometry.closed_form import fit_box
-from inference.reconstruct.geometry.frames import principal_axes
+from inference.reconstruct.geometry.frames import principal_axes, similar_sizes, spreads
 from inference.reconstruct.result import Candidate
 from shape_api.transform import transform_code
 from shape_api.transform.literals import snap_quaternion
@@ -53,19 +53,13 @@ class Motion:
     match: float
 
 
-def _spreads(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Centroid, principal axes (rows) and the standard deviations along them."""
-    c, axes, variances = principal_axes(points)
-    return c, axes, np.sqrt(np.maximum(variances, 0.0))
-
-
 def alike(source: np.ndarray, target: np.ndarray, spacing: float) -> float | None:
     """How far apart the two parts' sorted principal spreads are (the largest relative difference), or None when
     their point counts or spreads differ by more than COPY_COUNT or COPY_EXTENT (a spacing allowed)."""
-    if len(source) < 3 or len(target) < 3 or abs(len(target) / len(source) - 1.0) > COPY_COUNT:
+    if len(source) < 3 or len(target) < 3:
         return None
-    e_s, e_t = _spreads(source)[2], _spreads(target)[2]
-    if np.any(np.abs(e_t - e_s) > COPY_EXTENT * e_s + spacing):
+    e_s, e_t = spreads(source), spreads(target)
+    if not similar_sizes(len(source), e_s, len(target), e_t, COPY_COUNT, COPY_EXTENT, spacing):
         return None
     return float(np.max(np.abs(e_t - e_s) / np.maximum(e_s, spacing)))
 
@@ -75,8 +69,8 @@ def congruent_motion(source: np.ndarray, target: np.ndarray, spacing: float, see
     are not congruent within the module's tolerances (``spacing``: the cloud's median point spacing)."""
     if alike(source, target, spacing) is None:
         return None
-    c_s, axes_s, _ = _spreads(source)
-    c_t, axes_t, _ = _spreads(target)
+    c_s, axes_s, _ = principal_axes(source)
+    c_t, axes_t, _ = principal_axes(target)
     rng = np.random.default_rng(seed)
     few_s = source[rng.choice(len(source), min(len(source), ICP_POINTS), replace=False)]
     few_t = target[rng.choice(len(target), min(len(target), ICP_POINTS), replace=False)]
@@ -125,7 +119,7 @@ def copied_runs(source: Sequence[Candidate], motions: Sequence[Motion], points: 
     beats a copy of a curved strip that only roughly fits it)."""
     box = box_code(fit_box(points))  # the PCA or world-axis box: the minimum-volume one costs as much as a copy
     tried = scorer.run([_moved(source[0].code, m) for m in motions] + [box])
-    entries = [(source[0].family, m, s) for m, s in zip(motions, tried, strict=False)] + [("box", None, tried[-1])]
+    entries = [(source[0].family, m, s) for m, s in zip(motions, tried[:-1], strict=True)] + [("box", None, tried[-1])]
     bar = min(bar, tried[-1].cd)
     ranked = rank_by_design([e for e in entries if e[2].cd <= bar or e[1] is None],
                             lambda e: e[0], lambda e: e[2].code, lambda e: e[2].cd, scorer.floor)

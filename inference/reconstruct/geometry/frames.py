@@ -41,6 +41,19 @@ def principal_axes(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return c, axes, vals[::-1]
 
 
+def spreads(p: np.ndarray) -> np.ndarray:
+    """Standard deviations of the points along their principal axes, largest first."""
+    return np.sqrt(np.maximum(principal_axes(p)[2], 0.0))
+
+
+def similar_sizes(count_a: int, spreads_a: np.ndarray, count_b: int, spreads_b: np.ndarray, count: float,
+                  extent: float, slack: float) -> bool:
+    """Whether point set b is alike in size to a: its point count within ``count`` of a's (relative) and each
+    sorted principal spread within ``extent`` of a's (relative) plus ``slack`` (absolute)."""
+    return abs(count_b / count_a - 1.0) <= count and bool(np.all(np.abs(spreads_b - spreads_a)
+                                                                 <= extent * spreads_a + slack))
+
+
 def perpendicular(z: np.ndarray) -> np.ndarray:
     """A unit vector square to ``z``: the world axis least along ``z``, crossed with it."""
     z = np.asarray(z, dtype=float) / np.linalg.norm(z)
