@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import trimesh
 
-from benchmarks.proposers import best_proposal, ground_truth, synthesized
+from benchmarks.proposers import N_POINTS, GroundTruth, best_proposal, ground_truth, synthesized
 from inference.metrics import point_to_mesh_distance
 from inference.pointcloud import sample_surface
 from inference.reconstruct.families import revolution
@@ -222,5 +223,32 @@ def test_a_drum_under_an_overhanging_top_keeps_its_step(executor):
              scale=[0.5, 0.5, 0.0125], rotation=flat)])
     gt = ground_truth(executor, part)
     best = best_proposal(executor, gt, revolution.propose(gt.points, gt.normals, np.random.default_rng(0)))
-    # Measured: IoU 0.981 (the envelope, fitted); without the envelope the best is a traced profile at 0.90.
-    assert best is not None and best.iou > 0.95
+    assert best is not None
+    # The step, on the executed surface: the disc (the top 0.025) reaches radius 0.5, the drum below stays
+    # at 0.4. (The 32³ IoU of a disc thinner than a voxel moves with the grid: 0.87-0.98 for the same step.)
+    surface, _ = sample_surface(best.vertices, best.faces, 4000, seed=0)
+    radius, height = np.hypot(surface[:, 0], surface[:, 2]), surface[:, 1]
+    assert radius[height > height.max() - 0.02].max() > 0.48
+    assert radius[np.abs(height) < 0.2].max() < 0.42
+    # Measured: CD 6.1e-4 (the envelope or the section, fitted); the traced mid-line cuts across the step.
+    assert best.cd < 7e-4
+
+
+def test_a_thick_mug_whose_bottom_is_thicker_than_its_wall_is_its_section(executor):
+    """A mug body as a real mesh has it (one closed surface, normals outwards: pybullet's mug): its section is one
+    outline from the axis round the bottom, up the wall, over the rim and down inside to the axis, the bottom
+    twice as thick as the wall, which no mid-line with one wall thickness follows. The outline of the region
+    the points enclose is proposed, and fits best."""
+    outline = [[0.0, 0.0], [0.4, 0.0], [0.4, 1.0], [0.33, 1.0], [0.33, 0.14], [0.0, 0.14]]
+    mug = trimesh.creation.revolve(outline, sections=96)
+    mug.apply_transform(trimesh.transformations.rotation_matrix(0.6, [1.0, 0.3, 0.0]))
+    points, normals = sample_surface(mug.vertices, mug.faces, N_POINTS, seed=0)
+    gt = GroundTruth("", points, normals, np.asarray(mug.vertices, float), np.asarray(mug.faces, np.int64))
+    props = revolution.propose(points, normals, np.random.default_rng(0))
+    sections = [p for p in props if p.note.startswith("section of")]
+    assert sections
+    best = best_proposal(executor, gt, sections)
+    others = best_proposal(executor, gt, [p for p in props if p not in sections])
+    # Measured: the section, fitted, IoU 0.94, CD 8.5e-4; the shell (5 knots, wall 0.07) IoU 0.85, CD 1.9e-3.
+    assert best is not None and best.iou > 0.9
+    assert others is None or best.cd < others.cd

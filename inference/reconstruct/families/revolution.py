@@ -13,6 +13,7 @@ from scipy.spatial import cKDTree
 from inference.reconstruct.families.base import Proposal, guarded
 from inference.reconstruct.geometry import bezier_profile
 from inference.reconstruct.geometry.frames import frame_with_z, principal_axes, quat
+from inference.reconstruct.geometry.section_region import revolved_section
 from inference.reconstruct.geometry.skeleton import greedy_knots, ordered_curve
 from inference.reconstruct.literals import num, vec
 
@@ -198,9 +199,11 @@ def _offset(c: np.ndarray, distance: float) -> np.ndarray:
     return out
 
 
-def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.ndarray, thickness: float) -> str:
+def _code(profile: np.ndarray, codes: list[int], origin: np.ndarray, axis: np.ndarray, thickness: float,
+          closed: bool = False) -> str:
     pts = np.concatenate([profile, np.zeros((len(profile), 1))], axis=1)
-    return (f"create_curve(name='part_profile', control_points={vec(pts)}, handle_type={codes})\n"
+    loop = ", closed=True" if closed else ""
+    return (f"create_curve(name='part_profile', control_points={vec(pts)}, handle_type={codes}{loop})\n"
             f"bezier_rotation(name='part', profile_name='part_profile', location={vec(origin)}, "
             f"rotation={quat(frame_with_z(axis))}, thickness={num(thickness)})\n")
 
@@ -269,6 +272,7 @@ def _fit(p: np.ndarray, n: np.ndarray, rng: np.random.Generator, max_asymmetry: 
         out.append(_fitted(hr, envelope - low, 0.0, low, origin, axis, scale, f"envelope of {len(envelope)} knots"))
         code = _code(envelope - low, _knot_codes(envelope, corners=True), origin + axis * low[1], axis, 0.0)
         out.append((False, Proposal(FAMILY, code, f"envelope of {len(envelope)} knots, wall 0 as traced")))
+    out += _sectioned(hr, origin, axis, scale)
     # A profile folding back on itself (a rim's loosely held end hooked back along the wall, as traced or as
     # fitted) is proposed only when every knot count's does.
     return [p for folded, p in out if not folded] or [p for _, p in out]
@@ -288,6 +292,22 @@ def _fitted(hr: np.ndarray, prof: np.ndarray, thickness: float, bottom: np.ndarr
             Proposal(FAMILY, _code(fitted.knots, fitted.codes, base, axis, fitted.thickness),
                      f"{what}, wall {fitted.thickness:.3g} "
                      + ("as traced" if np.isinf(fitted.miss) else f"fitted, median miss {fitted.miss:.2g}")))
+
+
+def _sectioned(hr: np.ndarray, origin: np.ndarray, axis: np.ndarray, scale: float) -> list[tuple[bool, Proposal]]:
+    """The outline of the region the section's points enclose, as traced and (when it reaches the axis)
+    fitted: a thick wall whose thickness changes (a mug's wall and bottom) is one solid, not a shell."""
+    found = revolved_section(hr)
+    if found is None:
+        return []
+    corners, closed = found
+    low = np.array([0.0, corners[:, 1].min()])
+    what = f"section of {len(corners)} corners"
+    traced = (False, Proposal(FAMILY, _code(corners - low, _knot_codes(corners, corners=True), origin + axis * low[1],
+                                            axis, 0.0, closed), f"{what}, wall 0 as traced"))
+    if closed:
+        return [traced]
+    return [_fitted(hr, corners - low, 0.0, low, origin, axis, scale, what), traced]
 
 
 def _envelope(hr: np.ndarray) -> np.ndarray | None:
