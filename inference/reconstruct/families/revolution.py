@@ -307,7 +307,8 @@ def _sectioned(hr: np.ndarray, origin: np.ndarray, axis: np.ndarray, scale: floa
                                             axis, 0.0, closed), f"{what}, wall 0 as traced"))
     if closed:
         return [traced]
-    return [_fitted(hr, corners - low, 0.0, low, origin, axis, scale, what), traced]
+    fitted = _fitted(hr, corners - low, 0.0, low, origin, axis, scale, what)
+    return [traced] if fitted[1].code == traced[1].code else [fitted, traced]
 
 
 def _envelope(hr: np.ndarray) -> np.ndarray | None:
