@@ -295,7 +295,8 @@ def _fitted(hr: np.ndarray, prof: np.ndarray, thickness: float, bottom: np.ndarr
 
 
 def _sectioned(hr: np.ndarray, origin: np.ndarray, axis: np.ndarray, scale: float) -> list[tuple[bool, Proposal]]:
-    """The outline of the region the section's points enclose, as traced and (when it reaches the axis)
+    """The outline of the region the section's points enclose, a polygon (every knot a corner: a smooth knot
+    overshoots across a thin wall), as traced and (when it reaches the axis) its corners least-squares
     fitted: a thick wall whose thickness changes (a mug's wall and bottom) is one solid, not a shell."""
     found = revolved_section(hr)
     if found is None:
@@ -303,12 +304,15 @@ def _sectioned(hr: np.ndarray, origin: np.ndarray, axis: np.ndarray, scale: floa
     corners, closed = found
     low = np.array([0.0, corners[:, 1].min()])
     what = f"section of {len(corners)} corners"
-    traced = (False, Proposal(FAMILY, _code(corners - low, _knot_codes(corners, corners=True), origin + axis * low[1],
-                                            axis, 0.0, closed), f"{what}, wall 0 as traced"))
-    if closed:
-        return [traced]
-    fitted = _fitted(hr, corners - low, 0.0, low, origin, axis, scale, what)
-    return [traced] if fitted[1].code == traced[1].code else [fitted, traced]
+    codes = [1, 1] * len(corners)
+    out = [(False, Proposal(FAMILY, _code(corners - low, codes, origin + axis * low[1], axis, 0.0, closed),
+                            f"{what}, wall 0 as traced"))]
+    if not closed:
+        fitted = bezier_profile.fit(hr - low, corners - low, codes, 0.0, scale)
+        if np.isfinite(fitted.miss) and not bezier_profile.folds(fitted.knots, codes):
+            out.append((False, Proposal(FAMILY, _code(fitted.knots, codes, origin + axis * low[1], axis, 0.0),
+                                        f"{what}, wall 0 fitted, median miss {fitted.miss:.2g}")))
+    return out
 
 
 def _envelope(hr: np.ndarray) -> np.ndarray | None:

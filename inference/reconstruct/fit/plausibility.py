@@ -33,7 +33,9 @@ FREE_FORM = frozenset({"translation", "loop", "bridge_loop", "fill_grid", "revol
 FOLD_COS = -0.5  # cos 120 degrees
 FOLD_SHARE = 0.01
 WELD = 1e-7  # of the mesh's size: vertices this close are one
-PIERCE = 1e-9  # of the mesh's size: signed distances within it are on the plane
+PIERCE = 1e-3  # of the mesh's size: signed distances within it are on the plane
+# (1e-9 counted float32 noise: a polygon section revolved solid, a coincident double shell, crossed itself at
+# its fans by under 1e-4 of the size; a crumpled sweep crosses by far more)
 JUDGED = 3  # free-form candidates per part given the crossing test (it costs 0.1-1 s a sweep)
 PAIR_CHUNK = 200_000  # triangle pairs tested at once
 LARGE_FACE_QUANTILE = 0.95  # faces larger than this share of them are searched one by one
