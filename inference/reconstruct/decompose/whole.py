@@ -17,7 +17,6 @@ from scipy.spatial import cKDTree
 
 from inference.pointcloud import sample_surface
 from inference.reconstruct.families import revolution
-from inference.reconstruct.fit.plausibility import Judge
 from inference.reconstruct.fit.scoring import Scorer
 from inference.reconstruct.geometry.closed_form import cylinder_axes
 from inference.reconstruct.geometry.frames import principal_axes
@@ -192,11 +191,7 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     runs = [s for s in scorer.run([p.code for p in proposals]) if s.mesh is not None]
     if not runs:
         return None
-    # the part's search would refuse a crossing or folded surface and leave the whole object its box
-    judge = Judge()
-    best = next((s for s in sorted(runs, key=lambda s: s.cd) if judge.plausible(revolution.FAMILY, s.mesh)), None)
-    if best is None:
-        return None
+    best = min(runs, key=lambda s: s.cd)
     explained = explained_by(best.mesh, points, spacing, seed)
     if explained is None:
         return None
