@@ -133,7 +133,7 @@ def revolved_section(hr: np.ndarray) -> tuple[np.ndarray, bool] | None:
     closed = curve is None
     if closed:
         curve = np.vstack([loop, loop[:1]])
-    keep = greedy_knots(curve, MAX_CORNERS + 2, TOLERANCE)
+    keep = greedy_knots(curve, len(curve), TOLERANCE)  # every corner the tolerance needs, then counted
     corners = _straightened(low + cell * curve[keep], closed, cell)
     if len(corners) > MAX_CORNERS or not _seen(low + cell * curve, hr, cell):
         return None
