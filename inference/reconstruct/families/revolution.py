@@ -305,12 +305,12 @@ def _sectioned(hr: np.ndarray, origin: np.ndarray, axis: np.ndarray, scale: floa
     low = np.array([0.0, corners[:, 1].min()])
     what = f"section of {len(corners)} corners"
     codes = [1, 1] * len(corners)
-    out = [(False, Proposal(FAMILY, _code(corners - low, codes, origin + axis * low[1], axis, 0.0, closed),
-                            f"{what}, wall 0 as traced"))]
+    base = origin + axis * low[1]
+    out = [(False, Proposal(FAMILY, _code(corners - low, codes, base, axis, 0.0, closed), f"{what}, wall 0 as traced"))]
     if not closed:
         fitted = bezier_profile.fit(hr - low, corners - low, codes, 0.0, scale)
         if np.isfinite(fitted.miss) and not bezier_profile.folds(fitted.knots, codes):
-            out.append((False, Proposal(FAMILY, _code(fitted.knots, codes, origin + axis * low[1], axis, 0.0),
+            out.append((False, Proposal(FAMILY, _code(fitted.knots, codes, base, axis, 0.0),
                                         f"{what}, wall 0 fitted, median miss {fitted.miss:.2g}")))
     return out
 

@@ -16,7 +16,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from inference.reconstruct.geometry.skeleton import greedy_knots
+from inference.reconstruct.geometry.skeleton import arc_length, greedy_knots, polygon_area, resample
 
 CELLS = 96  # cells along the section's larger side
 LINKS = 8  # nearest neighbours each point (and its mirror image) is joined to ...
@@ -141,9 +141,9 @@ def revolved_section(hr: np.ndarray) -> tuple[np.ndarray, bool] | None:
 
 
 def _snapped(corners: np.ndarray, closed: bool, hr: np.ndarray, cell: float) -> np.ndarray:
-    """The corners where the sides, each moved onto the points along its middle, meet (an open outline's
-    ends where its first and last sides meet the axis): a grid outline lies up to a cell outside the points.
-    A side with few points near it, or a corner that would move more than MOVE cells, stays."""
+    """The corners where the sides, each moved onto the points along its middle, meet: a grid outline lies up
+    to a cell outside the points. A side with few points near it, or a corner that would move more than MOVE
+    cells, stays."""
     count = len(corners)
     sides = []
     for k in range(count if closed else count - 1):
@@ -163,19 +163,20 @@ def _snapped(corners: np.ndarray, closed: bool, hr: np.ndarray, cell: float) -> 
             d = u
         normal = np.array([-d[1], d[0]])
         sides.append((a + normal * float(np.median((hr[near] - a) @ normal)), d))
+    # each corner where the sides before and after it meet; an open outline's ends where its first and last
+    # sides meet the axis
+    befores, afters = (sides[-1:] + sides[:-1], sides) if closed else ([_AXIS] + sides, sides + [_AXIS])
     out = corners.copy()
-    for k in range(count):
-        if closed:
-            meet = _meeting(sides[k - 1], sides[k])
-        elif k == 0 or k == count - 1:
-            meet = _meeting(sides[0 if k == 0 else -1], (np.zeros(2), np.array([0.0, 1.0])))
-        else:
-            meet = _meeting(sides[k - 1], sides[k])
+    for k, (before, after) in enumerate(zip(befores, afters, strict=True)):
+        meet = _meeting(before, after)
         if meet is not None and np.linalg.norm(meet - corners[k]) <= MOVE * cell:
             out[k] = meet
     if not closed:
         out[[0, -1], 0] = 0.0
     return out
+
+
+_AXIS = (np.zeros(2), np.array([0.0, 1.0]))  # the line x = 0 (point, direction)
 
 
 def _meeting(one: tuple[np.ndarray, np.ndarray], other: tuple[np.ndarray, np.ndarray]) -> np.ndarray | None:
@@ -190,9 +191,7 @@ def _meeting(one: tuple[np.ndarray, np.ndarray], other: tuple[np.ndarray, np.nda
 
 def _thickness(loop: np.ndarray) -> float:
     """A closed polygon's mean thickness: twice its area over its perimeter (cells, for a grid outline)."""
-    x, y = loop[:, 0], loop[:, 1]
-    area = 0.5 * abs(float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)))
-    return 2.0 * area / float(np.linalg.norm(np.roll(loop, -1, axis=0) - loop, axis=1).sum())
+    return 2.0 * polygon_area(loop) / float(np.linalg.norm(np.roll(loop, -1, axis=0) - loop, axis=1).sum())
 
 
 def _straightened(corners: np.ndarray, closed: bool, cell: float) -> np.ndarray:
@@ -241,9 +240,7 @@ def _off_axis_run(loop: np.ndarray, on_axis: np.ndarray) -> np.ndarray | None:
 def _seen(curve: np.ndarray, hr: np.ndarray, cell: float) -> bool:
     """Whether SEEN_SHARE of the outline off the axis (sampled a cell apart) lies within ON_POINTS cells of
     a point."""
-    along = np.concatenate([a + (b - a) * (np.arange(k) / k)[:, None]
-                            for a, b in zip(curve[:-1], curve[1:], strict=True)
-                            for k in [max(1, int(np.linalg.norm(b - a) / cell))]])
+    along = resample(curve, int(arc_length(curve)[-1] / cell) + 2)
     along = along[along[:, 0] > 0.5 * cell]
     if len(along) == 0:
         return False

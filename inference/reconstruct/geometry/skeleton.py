@@ -61,6 +61,12 @@ def arc_length(c: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(c, axis=0), axis=1))])
 
 
+def polygon_area(poly: np.ndarray) -> float:
+    """The area a closed 2D polygon (its vertices in order, the first not repeated) encloses."""
+    x, y = poly[:, 0], poly[:, 1]
+    return float(abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) / 2)
+
+
 def resample(c: np.ndarray, n: int) -> np.ndarray:
     """``n`` points evenly spaced by arc length along polyline ``c``."""
     s = arc_length(c)

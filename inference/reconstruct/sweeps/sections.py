@@ -11,7 +11,7 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 from inference.reconstruct.geometry.closed_form import fit_circle
-from inference.reconstruct.geometry.skeleton import sector_edges
+from inference.reconstruct.geometry.skeleton import polygon_area, sector_edges
 from inference.reconstruct.literals import num, vec
 from inference.reconstruct.sweeps.skeleton import Skeleton, section_points
 
@@ -106,7 +106,7 @@ def polygon_corners(outline: np.ndarray, q: np.ndarray) -> np.ndarray | None:
     if len(outline) < 3:
         return None
     hull = outline[ConvexHull(outline).vertices]
-    area = _area(hull)
+    area = polygon_area(hull)
     while len(hull) > 3:
         prev, nxt = np.roll(hull, 1, axis=0), np.roll(hull, -1, axis=0)
         cut = np.abs(np.cross(hull - prev, nxt - prev)) / 2
@@ -148,11 +148,6 @@ def _side_distances(q: np.ndarray, corners: np.ndarray) -> np.ndarray:
                                                                                  1e-18), 0, 1)
     foot = a[None] + t[:, :, None] * d[None]
     return np.linalg.norm(q[:, None, :] - foot, axis=2)
-
-
-def _area(poly: np.ndarray) -> float:
-    x, y = poly[:, 0], poly[:, 1]
-    return float(abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) / 2)
 
 
 def _polygon_error(q: np.ndarray, corners: np.ndarray) -> float:
