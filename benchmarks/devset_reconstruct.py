@@ -101,7 +101,9 @@ def overall(name: str, rows: list[dict]) -> None:
     if seconds:
         print(f"  seconds              median {statistics.median(seconds):.1f}, max {max(seconds):.1f} "
               "(reconstruction + one execution)")
-    print("  parts that cross themselves or fold: not counted (main has no checker for it yet)")
+    implausible = [(r["id"], part) for r in rows for part in r.get("implausible") or ()]
+    print(f"  parts that cross themselves or fold: {len(implausible)}   target 0: {verdict(not implausible)}"
+          + "".join(f"\n    {name}: {part}" for name, part in implausible))
 
 
 def main() -> int:

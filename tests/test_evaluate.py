@@ -305,3 +305,34 @@ def test_eval_on_a_local_ray_instance_matches_the_local_loop(tmp_path):
             assert row[figure] == local[key][figure]
     assert (tmp_path / "ray" / "previews" / "slab.obj.npz").exists()
     assert "--ray local" in json.loads((tmp_path / "ray" / "run.json").read_text())["command"]
+
+
+def _ring_sweep_program(corners: list[list[float]]) -> Program:
+    return Program("from bpy_lib import *\ndelete_all()\n"
+                   "create_circle(name='ring_section', radius=0.03, center='MEDIAN')\n"
+                   f"create_curve(name='ring', profile_name='ring_section', control_points={corners}, "
+                   "handle_type=[0, 0, 0, 0, 0, 0, 0, 0], closed=True, thickness=0.0, fill_caps='both')\n", 1)
+
+
+def test_records_name_the_parts_whose_mesh_crosses_itself(tmp_path):
+    folder = tmp_path / "in"
+    folder.mkdir()
+    counts = {"eight": 500, "ring": 600}  # the method tells the inputs apart by their point counts
+    for name, count in counts.items():
+        save_points(folder / f"{name}.npz", PointCloud(np.random.default_rng(0).normal(size=(count, 3))))
+    corners = [[-0.4, -0.2, 0.0], [0.4, -0.2, 0.0], [0.4, 0.2, 0.0], [-0.4, 0.2, 0.0]]
+
+    def method(points, normals, part_ids=None):
+        # the same four corners: around the rectangle, or in a figure eight's order (its sides cross)
+        order = [0, 2, 1, 3] if len(points) == counts["eight"] else [0, 1, 2, 3]
+        return _ring_sweep_program([corners[k] for k in order])
+
+    out = tmp_path / "report"
+    start_run(out, {"level": "meshes", "method": "test", "data": None, "split": None, "seed": 0, "budget_s": 1.0,
+                    "cd_points": 5000, "voxels": 32, "limit": None, "workers": 1, "command": "(test)"})
+    assert evaluate(mesh_samples([folder]), method, out, cd_points=5000) == 2
+    rows = {r["id"]: r for r in read_results(out)}
+    assert rows["eight.npz"]["implausible"] == ["ring: crosses itself"]
+    assert rows["ring.npz"]["implausible"] == []
+    report = write_report(out).read_text()
+    assert "| 1 (ring: crosses itself) |" in report and "| 0 |" in report

@@ -128,8 +128,9 @@ def test_a_nearly_straight_row_is_a_lattice_and_its_pieces_one_by_one():
     assert np.abs(np.array(located) - centres).max() < 0.005  # each piece where its sphere is
 
 
-def test_a_bent_row_is_joined_not_forced_onto_a_straight_line():
-    # Congruent spheres on a shallow arc: evenly spaced, nearly in a row, but up to 0.03 off any straight one.
+def test_a_bent_row_at_equal_turns_is_an_arc_not_forced_onto_a_straight_line():
+    # Congruent spheres on a shallow arc: evenly spaced, nearly in a row, but up to 0.03 off any straight one;
+    # equal turns of 0.14 rad about the arc's centre, which array_rotate writes exactly
     rng = np.random.default_rng(0)
     unit = rng.normal(size=(600, 3))
     unit = 0.04 * unit / np.linalg.norm(unit, axis=1, keepdims=True)
@@ -137,5 +138,47 @@ def test_a_bent_row_is_joined_not_forced_onto_a_straight_line():
     centres = np.stack([np.cos(angles), np.sin(angles), 0 * angles], axis=1) * 0.8
     points = np.concatenate([unit + c for c in centres])
     props = array.propose(points, None, np.random.default_rng(0))
-    assert props and all("join_obj" in p.code and "array_1d" not in p.code for p in props)
-    assert all(p.code.count("create_primitive") == 6 for p in props)
+    rings = [p for p in props if "array_rotate(name='part', count=6," in p.code]
+    assert rings and not [p for p in props if "array_1d" in p.code]
+    assert len(props) == len(rings) + array.JOINED_KINDS  # and the pieces one by one
+    turn = float(re.search(r"rotation_angle=([-\d.]+)", rings[0].code)[1])
+    assert turn * np.pi == pytest.approx(0.14, abs=2e-3)
+    origin = [float(v) for v in re.search(r"rotation_origin=\[([^\]]+)\]", rings[0].code)[1].split(",")]
+    assert np.abs(origin).max() < 0.01 and "rotation_axis" not in rings[0].code  # about world Z, the default
+
+
+def _tilted_leg_ring(executor, count: int, up_turn: list[float] | None):
+    """``count`` tilted legs round an axis (world Z, or Z turned by ``up_turn``: a quaternion) at equal turns."""
+    calls = [call("create_primitive", name=N(), primitive_type="cylinder", scale=[0.03, 0.03, 0.3],
+                  rotation=[0.985, 0.0, 0.174, 0.0], location=[0.25, 0.0, 0.0], apply=True),
+             call("array_rotate", name=N(), count=count, rotation_angle=round(2.0 / count, 4),
+                  rotation_origin=[0.0, 0.0, 0.0])]
+    if up_turn is not None:
+        calls.append(call("transform_object", name=N(), rotation=up_turn))
+    return ground_truth(executor, PartCalls("legs", calls), normalise=False)
+
+
+@pytest.mark.parametrize(("count", "up_turn"), [(3, None), (5, [0.9, 0.3, -0.2, 0.25])])
+def test_legs_round_an_axis_are_one_array_rotate(executor, count, up_turn):
+    gt = _tilted_leg_ring(executor, count, up_turn)
+    props = [p for p in array.propose(gt.points, gt.normals, np.random.default_rng(0)) if "join_obj" not in p.code]
+    assert props and all(f"array_rotate(name='part', count={count}," in p.code for p in props)
+    assert all(("rotation_mode='QUATERNION'" in p.code) == (up_turn is not None) for p in props)
+    best = best_proposal(executor, gt, props)
+    assert best is not None and "cylinder" in best.proposal.note
+    assert best.cd < 1e-4, best.cd
+
+
+def test_louvres_stacked_closer_than_their_length_are_one_row(executor):
+    # 8 slats 0.8 long, tilted 40 degrees, 0.1 apart: their size is 8 spacings, their extent along the row 0.07
+    calls = [call("create_primitive", name=N(), primitive_type="cube", scale=[0.4, 0.05, 0.006],
+                  rotation=[0.94, 0.342, 0.0, 0.0], apply=True),
+             call("array_1d", name=N(), fit_type="FIXED_COUNT", count=8, constant_offset=[0.0, 0.0, 0.1])]
+    gt = ground_truth(executor, PartCalls("louvres", calls), normalise=False)
+    props = array.propose(gt.points, gt.normals, np.random.default_rng(0))
+    assert props and all("array_1d(name='part', fit_type='FIXED_COUNT', count=8," in p.code for p in props)
+    offset = np.array([float(v) for v in re.search(r"constant_offset=\[([^\]]+)\]", props[0].code)[1].split(",")])
+    assert np.linalg.norm(np.abs(offset) - [0.0, 0.0, 0.1]) < 0.003
+    best = best_proposal(executor, gt, props)
+    # measured: a thin elliptic cylinder or the box, CD 1.8e-4 (slats 0.012 thick)
+    assert best is not None and best.cd < 3e-4, (best.proposal.note, best.cd)

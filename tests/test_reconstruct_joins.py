@@ -84,3 +84,23 @@ def test_a_row_of_six_cylinders_reconstructs_as_one_array_part(pool):
     assert len(result.parts) == 1 and len(arrays) == 1
     assert next(lit.value for lit in arrays[0].literals if lit.arg == "count") == 6
     assert result.iou >= 0.8
+
+
+def _star_leg(turn: float, length: float = 0.18) -> str:
+    """A box leg from the hub outwards, turned by ``turn`` radians about +Y (the legs meet at the hub)."""
+    c, s = np.cos(turn), np.sin(turn)
+    return (f"create_primitive(name='leg', primitive_type='cube', location=[{0.2 * c}, 0.0, {-0.2 * s}], "
+            f"scale=[{length}, 0.02, 0.03], rotation=[{np.cos(turn / 2)}, 0.0, {np.sin(turn / 2)}, 0.0])\n")
+
+
+def test_the_legs_of_a_star_base_meeting_at_its_hub_become_one_turned_array(pool):
+    turns = [2 * np.pi * k / 5 for k in range(5)]
+    truth = [_star_leg(t) for t in turns]
+    fitted = [_star_leg(t + 0.01 * (k % 2), 0.18 * (1 + 0.01 * k)) for k, t in enumerate(turns)]
+    points, normals, groups, best = _solved(pool, truth, fitted, "box")
+    joins = join_parts(points, normals, groups, best, pool, median_spacing(points))
+    assert [j.members for j in joins] == [(0, 1, 2, 3, 4)]
+    code = joins[0].candidate.code
+    assert [s.func for s in call_sites(code)] == ["create_primitive", "array_rotate"]
+    # five equal turns about the world's up axis (+Y: Z turned by -90 degrees about X) through the hub
+    assert "count=5, rotation_angle=0.4," in code and "rotation_axis=[-0.5, 0.0, 0.0]" in code

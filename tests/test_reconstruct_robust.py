@@ -13,7 +13,7 @@ from executed_clouds import executed_cloud, executed_mesh
 from inference.reconstruct import reconstruct
 from inference.reconstruct.decompose.whole import revolved_core
 from inference.reconstruct.fit.plausibility import Judge, Welded, crosses_itself, folds
-from inference.reconstruct.fit.scoring import Scorer
+from inference.reconstruct.fit.scoring import Mesh, Scorer
 from inference.reconstruct.fit.search import propose, solve
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
 from inference.reconstruct.inputs.cloud import prepare
@@ -178,6 +178,31 @@ def test_a_self_crossing_sweep_is_told_from_a_clean_one(pool):
     ring, eight = Welded.of(executed_mesh(pool, RING)), Welded.of(executed_mesh(pool, EIGHT))
     assert crosses_itself(eight) and not crosses_itself(ring)
     assert not folds(ring) and not folds(eight)
+
+
+def _grid_faces(rows: int, columns: int) -> np.ndarray:
+    """Two triangles a cell of a rows x columns vertex grid (row-major), wound one way."""
+    a = np.arange(rows * columns).reshape(rows, columns)[:-1, :-1].ravel()
+    return np.concatenate([np.column_stack([a, a + 1, a + columns + 1]),
+                           np.column_stack([a, a + columns + 1, a + columns])])
+
+
+def test_a_sheet_folded_back_on_itself_folds_and_a_coarse_flat_cylinder_does_not():
+    # a strip 30 vertices long, 5 across, then folded back over itself at its far edge (a hairpin)
+    u, v = np.meshgrid(np.linspace(0, 1, 30), np.linspace(0, 0.2, 9), indexing="ij")
+    out_and_back = np.where(v <= 0.1, v, 0.2 - v)  # across: out to 0.1, then back over the same ground
+    sheet = np.column_stack([u.ravel(), out_and_back.ravel(), np.where(v.ravel() <= 0.1, 0.0, 0.002)])
+    assert folds(Welded.of(Mesh(sheet, _grid_faces(30, 9))))
+    # a 32-segment elliptic cylinder of 16:450 turns by 140 degrees at two side edges of each narrow end
+    t = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    ring = np.column_stack([16 * np.cos(t), 450 * np.sin(t)])
+    vertices = np.vstack([np.column_stack([ring, np.full(32, z)]) for z in (-160.0, 160.0)]
+                         + [[0, 0, -160], [0, 0, 160]])
+    k, k1 = np.arange(32), (np.arange(32) + 1) % 32
+    faces = np.concatenate([np.column_stack([k, k1, k1 + 32]), np.column_stack([k, k1 + 32, k + 32]),
+                            np.column_stack([np.full(32, 64), k1, k]),
+                            np.column_stack([np.full(32, 65), k + 32, k1 + 32])])
+    assert not folds(Welded.of(Mesh(vertices, faces)))
 
 
 @pytest.mark.worker

@@ -9,6 +9,7 @@ from executed_clouds import executed_cloud
 from scipy.spatial import cKDTree
 
 from inference.reconstruct import reconstruct
+from inference.reconstruct.decompose import whole
 from inference.reconstruct.decompose.whole import revolved_core, whole_revolution
 from inference.reconstruct.fit.scoring import run_mesh
 from inference.reconstruct.inputs.cloud import prepare
@@ -127,3 +128,23 @@ def test_a_floor_lamp_is_not_one_revolution(pool):
         assert (found is not None) == kept
         if kept:
             assert found.share > 0.95
+
+
+def test_a_clean_revolution_may_leave_a_fifth_of_the_points_to_other_parts(pool):
+    """A revolution whose executed surface lies on the points (CLEAN_SURFACE of it) is kept explaining
+    LOOSE_SHARE of them (a wheel whose tread lugs are the rest); one whose surface strays needs EXPLAINED_SHARE."""
+    run = pool.map([HEADER + VASE])[0]
+    mesh = run_mesh(run.parts)
+    on, _ = executed_cloud(pool, VASE, 8000)
+    spacing = _spacing(on)
+    rng = np.random.default_rng(0)
+    lugs = on[rng.choice(len(on), 1800)] + np.array([1.0, 0.0, 0.0])  # 18 % of the points, off the surface
+    points = np.concatenate([on, lugs])
+    assert whole.explained_by(mesh, points, spacing, 0) is None
+    explained = whole.explained_by(mesh, points, spacing, 0, loose=True)
+    assert explained is not None and len(explained) < whole.EXPLAINED_SHARE * len(points)
+    # with its foot unseen (measured: 94.6 % of the surface near the points, under CLEAN_SURFACE) the same
+    # share is not enough, though EXPLAINED_SHARE still is
+    footless = on[on[:, 1] > np.quantile(on[:, 1], 0.08)]
+    assert whole.explained_by(mesh, np.concatenate([footless, lugs[:1600]]), spacing, 0, loose=True) is None
+    assert whole.explained_by(mesh, np.concatenate([footless, lugs[:1000]]), spacing, 0, loose=True) is not None

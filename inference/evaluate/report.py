@@ -97,6 +97,13 @@ def _count(value: float | None) -> str:
     return "-" if value is None else f"{value:g}"
 
 
+def _implausible(parts: list[str] | None) -> str:
+    """The count of a sample's implausible parts and their names ('-' where its program did not execute)."""
+    if parts is None:
+        return "-"
+    return str(len(parts)) + (f" ({', '.join(parts)})" if parts else "")
+
+
 def _seconds(value: float | None) -> str:
     return "-" if value is None else f"{value:.2f}"
 
@@ -123,6 +130,7 @@ def _metric_table(groups: dict[str, Summary], total: Summary, level: str) -> lis
              ("literals (median)", lambda s: _count(s.literals_median)),
              ("characters (median)", lambda s: _count(s.characters_median)),
              ("literals ÷ reference (median)", lambda s: _ratio(s.literals_ratio_median)),
+             ("parts that fold or cross themselves", lambda s: str(s.implausible_parts)),
              ("samples", lambda s: str(s.samples)), ("failures", lambda s: str(s.failures)),
              ("occupancy (solid/surface)", lambda s: f"{s.modes.get('solid', 0)}/{s.modes.get('surface', 0)}")]
     body = [f"| {label} | " + " | ".join(cell(groups[g]) for g in names) + f" | {cell(total)} |"
@@ -152,16 +160,17 @@ def _published(references: tuple[Published, ...], names: list[str], level: str) 
 
 def _file_table(rows: list[dict], total: Summary) -> list[str]:
     lines = ["## Meshes: each file against its own surface (or its own points)", "",
-             "| file | IoU % | F-score@1% % | normal cons. | CD ×10⁻² | parts | literals | characters | calls "
-             "| literals ÷ ref. | seconds | occupancy | ok |", "|---" * 13 + "|"]
+             "| file | IoU % | F-score@1% % | normal cons. | CD ×10⁻² | parts | implausible | literals | characters "
+             "| calls | literals ÷ ref. | seconds | occupancy | ok |", "|---" * 14 + "|"]
     for r in rows:
         lines.append(f"| {r['file']} | {_pct(r.get('iou') or 0.0)} | {_pct(r.get('fscore') or 0.0)} | "
                      f"{_ratio(r.get('normal_consistency'))} | {_cd(r.get('cd'))} | {r.get('parts', 0)} | "
+                     f"{_implausible(r.get('implausible'))} | "
                      f"{_count(r.get('literals'))} | {_count(r.get('characters'))} | {_count(r.get('calls'))} | "
                      f"{_ratio(r.get('literals_ratio'))} | {_seconds(r.get('seconds'))} | {r.get('iou_mode') or '-'} "
                      f"| {'yes' if r.get('ok') else 'no'} |")
     lines.append(f"| **All** | {_pct(total.iou)} | {_pct(total.fscore)} | {_ratio(total.normal_consistency)} | "
-                 f"{_cd(total.cd)} | | {_count(total.literals_median)} (median) | "
+                 f"{_cd(total.cd)} | | {total.implausible_parts} | {_count(total.literals_median)} (median) | "
                  f"{_count(total.characters_median)} (median) | | {_ratio(total.literals_ratio_median)} (median) | "
                  f"{_seconds(total.seconds_median)} (median) | | {total.samples - total.failures}/{total.samples} |")
     return lines + [""]

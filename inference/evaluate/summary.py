@@ -1,7 +1,8 @@
 """Figures from evaluation records: means per family/category and overall, time percentiles, the worst samples.
 
 Mean IoU and F-score count every sample (a failure scores 0); mean CD and normal consistency are over the
-samples whose program executed, and failures are counted beside it. Program sizes are medians. "All" is the
+samples whose program executed, and failures are counted beside it. Program sizes are medians; parts whose
+mesh folds or crosses itself are counted over all samples. "All" is the
 mean over samples, not over groups.
 """
 
@@ -31,6 +32,7 @@ class Summary:
     literals_median: float | None = None
     characters_median: float | None = None
     literals_ratio_median: float | None = None  # over samples with a reference program
+    implausible_parts: int = 0  # executed parts whose mesh folds or crosses itself, over all samples
 
 
 def summarise(rows: list[dict]) -> Summary:
@@ -49,7 +51,8 @@ def summarise(rows: list[dict]) -> Summary:
         normal_consistency=_mean(r.get("normal_consistency") for r in rows if r.get("ok")),
         literals_median=_median(r.get("literals") for r in rows),
         characters_median=_median(r.get("characters") for r in rows),
-        literals_ratio_median=_median(r.get("literals_ratio") for r in rows))
+        literals_ratio_median=_median(r.get("literals_ratio") for r in rows),
+        implausible_parts=sum(len(r.get("implausible") or ()) for r in rows))
 
 
 def _mean(values) -> float | None:

@@ -10,6 +10,7 @@ JOIN_SLACK times theirs (or under the sampling floor) either way.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -39,6 +40,7 @@ MERGE_ROUNDS = 2
 FIT_POINTS = 400  # points of a union its closed-form primitive is fitted to
 FIT_SAMPLES = 160  # surface samples of that primitive
 FIT_AXES = 2  # cylinder axis candidates
+PRIMITIVE_TYPE = re.compile(r"primitive_type='(\w+)'")
 
 
 @dataclass(frozen=True)
@@ -213,6 +215,17 @@ def congruent_sets(points: np.ndarray, parts: Sequence[np.ndarray]) -> list[list
     return out
 
 
+def _in_kind(members: Sequence[_Part], proposals: list[Proposal]) -> list[Proposal]:
+    """The array proposals whose element is the primitive every member was solved as, when they agree (four
+    legs each solved as a box are an array of boxes: a cylinder may explain legs cut with bits of their rails
+    by CD, but it is not what they are); all of them otherwise."""
+    kinds = {tuple(PRIMITIVE_TYPE.findall(m.candidate.code)) for m in members}
+    if len(kinds) != 1 or len(next(iter(kinds))) != 1:
+        return proposals
+    kind = next(iter(kinds))[0]
+    return [p for p in proposals if PRIMITIVE_TYPE.findall(p.code)[:1] == [kind]] or proposals
+
+
 def _arrays(points: np.ndarray, normals: np.ndarray, parts: list[_Part], pool, rng: np.random.Generator,
             seed: int, stop: Stop | None) -> list[_Part]:
     """Each congruent set whose union the array proposer writes as a line or grid of one element, when the
@@ -225,7 +238,11 @@ def _arrays(points: np.ndarray, normals: np.ndarray, parts: list[_Part], pool, r
             break
         chosen = [parts[k] for k in members]
         index = _union(chosen)
-        proposals = [p for p in array.propose(points[index], normals[index], rng) if "array_" in p.code]
+        proposals = array.propose(points[index], normals[index], rng)
+        if not any("array_" in p.code for p in proposals):  # members that touch (legs at a hub) are one piece
+            members_at = [np.searchsorted(index, part.index) for part in chosen]  # of the union, but a ring
+            proposals = array.ring_of(points[index], members_at, rng)
+        proposals = _in_kind(chosen, [p for p in proposals if "array_" in p.code])
         if proposals:
             sets.append(members)
             offers.append(_offer(points[index], chosen, proposals, pool, seed))

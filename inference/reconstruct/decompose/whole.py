@@ -40,6 +40,10 @@ EXPLAINED_SHARE = 0.85  # the revolution must explain this share of the object's
 # shade, pole and base at once spans a cone where there are no points (measured on training objects: vessels
 # 0.975-1.0, lamps 0.41-0.87)
 SURFACE_SHARE = 0.93
+# a revolution whose surface lies this cleanly on the points may explain LOOSE_SHARE of them only: a wheel's
+# tread lugs or a bolt head's flats are the rest, left to the parts around it
+CLEAN_SURFACE = 0.95
+LOOSE_SHARE = 0.8
 SURFACE_SAMPLES = 8192
 # points the proposals are told apart on: the fitted profiles differ by less than the sampling floor of
 # the per-part scorer's 1,024
@@ -192,23 +196,26 @@ def whole_revolution(points: np.ndarray, normals: np.ndarray, pool, seed: int, s
     if not runs:
         return None
     best = min(runs, key=lambda s: s.cd)
-    explained = explained_by(best.mesh, points, spacing, seed)
+    explained = explained_by(best.mesh, points, spacing, seed, loose=True)
     if explained is None:
         return None
     return Whole(explained, best.code, best.cd, len(explained) / len(points))
 
 
 def explained_by(mesh, points: np.ndarray, spacing: float, seed: int, around: np.ndarray | None = None,
-                 share: float = EXPLAINED_SHARE) -> np.ndarray | None:
+                 share: float = EXPLAINED_SHARE, loose: bool = False) -> np.ndarray | None:
     """The indices of ``points`` within EXPLAIN_FAR ``spacing`` of the executed ``mesh``'s surface when they
     are at least ``share`` of them and SURFACE_SHARE of the surface lies that near them (or near the
-    ``around`` points: a face hidden behind a neighbouring part), else None."""
+    ``around`` points: a face hidden behind a neighbouring part), else None. With ``loose``, LOOSE_SHARE of
+    the points are enough where CLEAN_SURFACE of the surface lies near them."""
     samples, _ = sample_surface(mesh.vertices, mesh.faces, SURFACE_SAMPLES, seed=seed, normals=False)
     dist, _ = cKDTree(samples).query(points)
     explained = np.flatnonzero(dist <= EXPLAIN_FAR * spacing)
-    if len(explained) < share * len(points):
+    if len(explained) < min(share, LOOSE_SHARE if loose else share) * len(points):
         return None
     seen, _ = cKDTree(points if around is None else around).query(samples)
-    if np.mean(seen <= EXPLAIN_FAR * spacing) < SURFACE_SHARE:
+    surface = np.mean(seen <= EXPLAIN_FAR * spacing)
+    clean = len(explained) >= share * len(points) or surface >= CLEAN_SURFACE
+    if surface < SURFACE_SHARE or not clean:
         return None
     return explained

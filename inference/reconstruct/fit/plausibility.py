@@ -9,8 +9,9 @@ always remain.
   each other (each crosses the other's plane and their segments on the common line overlap). Coplanar or
   merely touching triangles do not count, so a coincident double shell (a solid revolution of thickness 0)
   is not a crossing; separate pieces (two objects of one program) may overlap.
-- **folds**: more than FOLD_SHARE of the edges between exactly two faces join faces whose normals are more
-  than 120 degrees apart (a surface turning back on itself; one sharp rim is a design, crumpling is spread).
+- **folds**: more than FOLD_SHARE of the edges between exactly two faces, and at least FOLD_MIN_EDGES, join
+  faces whose normals are more than 120 degrees apart (a surface turning back on itself; one sharp rim is a
+  design, crumpling is spread).
 A third rule, "surface where no points are" (precision at 1 % of the object's size under 0.8), was tried and
 left out: a part's faces where it meets another part carry no points, so it rejected sound parts of objects
 (the reference lamp and table lost 0.06-0.13 IoU with it).
@@ -32,6 +33,8 @@ from inference.reconstruct.fit.scoring import Mesh
 FREE_FORM = frozenset({"translation", "loop", "bridge_loop", "fill_grid", "revolution"})
 FOLD_COS = -0.5  # cos 120 degrees
 FOLD_SHARE = 0.01
+FOLD_MIN_EDGES = 8  # a fold is a line of turned edges: a coarse mesh's few sharp ones are its tessellation (a
+# 32-segment elliptic cylinder of 16:450 turns by 140 degrees at the two side edges of each narrow end)
 WELD = 1e-7  # of the mesh's size: vertices this close are one
 PIERCE = 1e-3  # of the mesh's size: signed distances within it are on the plane
 # (1e-9 counted float32 noise: a polygon section revolved solid, a coincident double shell, crossed itself at
@@ -89,7 +92,8 @@ def folds(mesh: Welded) -> bool:
     twins = np.all(np.sort(f[a], axis=1) == np.sort(f[b], axis=1), axis=1)
     cos = np.einsum("ij,ij->i", mesh.normals[a], mesh.normals[b])
     seen = np.any(mesh.normals[a] != 0, axis=1) & np.any(mesh.normals[b] != 0, axis=1) & ~twins
-    return bool(np.count_nonzero(seen & (cos < FOLD_COS)) > FOLD_SHARE * max(int(seen.sum()), 1))
+    turned = np.count_nonzero(seen & (cos < FOLD_COS))
+    return bool(turned > FOLD_SHARE * max(int(seen.sum()), 1) and turned >= FOLD_MIN_EDGES)
 
 
 def crosses_itself(mesh: Welded) -> bool:
@@ -194,14 +198,16 @@ class Judge:
         key = id(mesh)
         if key not in self._verdicts:
             crossing = len(self._verdicts) < JUDGED
-            self._verdicts[key] = "not judged" if self.deadline.is_set() else self._judge(mesh, crossing)
+            self._verdicts[key] = "not judged" if self.deadline.is_set() else defect(mesh, crossing)
         return self._verdicts[key]
 
-    @staticmethod
-    def _judge(mesh: Mesh, crossing: bool) -> str | None:
-        welded = Welded.of(mesh)
-        if folds(welded):
-            return "folds"
-        if crossing and crosses_itself(welded):
-            return "crosses itself"
-        return None
+
+def defect(mesh: Mesh, crossing: bool = True) -> str | None:
+    """Why an executed mesh is not a plausible surface: 'folds', 'crosses itself' (tested with ``crossing``
+    only: it is the costly one), or None."""
+    welded = Welded.of(mesh)
+    if folds(welded):
+        return "folds"
+    if crossing and crosses_itself(welded):
+        return "crosses itself"
+    return None

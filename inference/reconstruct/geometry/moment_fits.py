@@ -11,6 +11,8 @@ import numpy as np
 from inference.reconstruct.geometry.frames import principal_axes, quat
 from inference.reconstruct.literals import vec
 
+VOLUME_LOW = 2.0  # percentile: the extents the box volume is measured between (legs cut with bits of a rail)
+
 
 @dataclass(frozen=True)
 class PrimitiveFit:
@@ -52,13 +54,14 @@ def _turn(axis: int, angle: float) -> np.ndarray:
 
 def _box(p: np.ndarray) -> PrimitiveFit:
     """The oriented box: principal axes turned about each axis in turn (4°, 1°, 0.25° steps) while the box
-    volume shrinks (principal axes of a box's points wobble when two extents are close); half-extents from
-    robust percentiles."""
+    volume (between the VOLUME_LOW and 100 - VOLUME_LOW percentiles) shrinks (principal axes of a box's points
+    wobble when two extents are close); half-extents from robust percentiles."""
     _, axes, _ = principal_axes(p)
     sub = p[:: max(1, len(p) // 1500)]
 
-    def volume(rows: np.ndarray) -> float:
-        return float(np.prod(np.ptp(sub @ rows.T, axis=0)))
+    def volume(rows: np.ndarray) -> float:  # of robust extents: a few stray points must not turn the box
+        lo, hi = np.percentile(sub @ rows.T, [VOLUME_LOW, 100 - VOLUME_LOW], axis=0)
+        return float(np.prod(hi - lo))
 
     best = volume(axes)
     for step in np.radians([4.0, 1.0, 0.25]):
