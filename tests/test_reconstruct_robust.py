@@ -12,7 +12,7 @@ from executed_clouds import executed_cloud, executed_mesh
 
 from inference.reconstruct import reconstruct
 from inference.reconstruct.decompose.whole import revolved_core
-from inference.reconstruct.fit.plausibility import Judge, Welded, crosses_itself, folds
+from inference.reconstruct.fit.plausibility import Judge, Welded, crosses_itself, folds, free_form_names
 from inference.reconstruct.fit.scoring import Mesh, Scorer
 from inference.reconstruct.fit.search import propose, solve
 from inference.reconstruct.geometry.neighbourhoods import median_spacing
@@ -203,6 +203,13 @@ def test_a_sheet_folded_back_on_itself_folds_and_a_coarse_flat_cylinder_does_not
                             np.column_stack([np.full(32, 64), k1, k]),
                             np.column_stack([np.full(32, 65), k + 32, k1 + 32])])
     assert not folds(Welded.of(Mesh(vertices, faces)))
+
+
+def test_only_the_free_form_parts_of_a_program_are_judged():
+    code = ("from bpy_lib import *\n\n# part_1: leg\ncreate_primitive(name='leg_1', primitive_type='cone', "
+            "scale=[0.5, 0.5, 0.05])\narray_rotate(name='leg_1', count=3, rotation_angle=0.667)\n\n# part_2: rail\n"
+            + EIGHT.replace("'part_section'", "'section_2'").replace("name='part'", "name='rail_2'"))
+    assert free_form_names(code) == {"section_2", "rail_2"}
 
 
 @pytest.mark.worker

@@ -18,7 +18,7 @@ from inference.evaluate.methods import Method
 from inference.evaluate.per_thread import PerThread
 from inference.evaluate.results import append_result
 from inference.evaluate.samples import Sample, file_name
-from inference.reconstruct.fit.plausibility import defect
+from inference.reconstruct.fit.plausibility import defect, free_form_names
 from inference.scoring import CD_POINTS, VOXELS, score, surface_points
 from shape_api.executor.result import merge_parts
 from shape_api.program import ProgramStats, program_stats
@@ -84,8 +84,8 @@ def run_sample(sample: Sample, method: Method, executor, out: Path, cd_points: i
     """One sample's record: ``id``, its family/category/file, ``iou``, ``cd``, ``fscore`` (at TAU) with its
     ``precision`` and ``recall``, ``normal_consistency``, ``seconds`` (reconstruction plus one execution of the
     program), ``parts``, the program's ``literals``, ``characters`` and ``calls`` with their ``*_ratio`` to the
-    sample's reference program (null without one), ``implausible`` (the executed parts whose mesh folds or
-    crosses itself, as 'name: why'), ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
+    sample's reference program (null without one), ``implausible`` (the executed free-form parts whose mesh
+    folds or crosses itself, as 'name: why'), ``ok``, ``program`` (relative to ``out``), ``iou_mode``,
     ``error``, and ``scan`` (its settings) for a simulated scan. Failures have ``ok`` false, IoU and F-score 0
     and CD null. Also writes the program and a gallery preview."""
     row = {"id": sample.id, sample.group_key: sample.group, "iou": 0.0, "cd": None, "fscore": 0.0,
@@ -120,8 +120,9 @@ def _measure(sample: Sample, method: Method, executor, out: Path, row: dict, cd_
     if not result.parts:
         row["error"] = "program failed: it left no mesh objects in the scene"
         return None
+    judged = free_form_names(program.code)
     row["implausible"] = sorted(f"{name}: {why}" for name, part in result.parts.items()
-                                if (why := defect(part)) is not None)
+                                if name in judged and (why := defect(part)) is not None)
     prediction = merge_parts(result.parts, sorted(result.parts), canonical=True)
     try:
         measured = score(prediction, _reference(sample, executor), n_points=cd_points, resolution=voxels)

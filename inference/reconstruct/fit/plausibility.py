@@ -1,9 +1,10 @@
 """Plausible surfaces only: an executed candidate whose mesh crosses itself or folds back is not a fit, however
 low its CD (a free-form sweep or bridge can bend to any point set and explain it by a crumpled shell).
 
-Only the free-form families are judged (FREE_FORM): a closed-form primitive, a boolean or an array of them,
-and the cutlery calls are closed, convex-piece surfaces by construction, and the oriented-box fallback must
-always remain.
+Only the free-form families are judged (FREE_FORM; in a program, the parts calling more than
+CLOSED_FORM_CALLS: ``free_form_names``): a closed-form primitive, a boolean or an array of them, and the
+cutlery calls are closed, convex-piece surfaces by construction (a flat cone's rim turns by over 120 degrees
+by design), and the oriented-box fallback must always remain.
 
 - **crosses itself**: two triangles of one connected piece of the mesh that share no (welded) vertex pierce
   each other (each crosses the other's plane and their segments on the common line overlap). Coplanar or
@@ -29,8 +30,13 @@ from scipy.spatial import cKDTree
 
 from inference.reconstruct.deadline import NEVER, Deadline
 from inference.reconstruct.fit.scoring import Mesh
+from shape_api.program import call_sites, parse_blocks
 
 FREE_FORM = frozenset({"translation", "loop", "bridge_loop", "fill_grid", "revolution"})
+# the calls of the closed-form families: a program part made of these alone is not judged
+CLOSED_FORM_CALLS = frozenset({"create_primitive", "array", "array_1d", "array_2d", "array_3d", "array_rotate",
+                               "boolean_operation", "join_obj", "transform_object", "rebase_object", "bevel",
+                               "delete_obj", "create_spoon", "create_fork"})
 FOLD_COS = -0.5  # cos 120 degrees
 FOLD_SHARE = 0.01
 FOLD_MIN_EDGES = 8  # a fold is a line of turned edges: a coarse mesh's few sharp ones are its tessellation (a
@@ -211,3 +217,15 @@ def defect(mesh: Mesh, crossing: bool = True) -> str | None:
     if crossing and crosses_itself(welded):
         return "crosses itself"
     return None
+
+
+def free_form_names(code: str) -> set[str]:
+    """The object names given in ``code``'s part blocks that call anything beyond CLOSED_FORM_CALLS (a sweep,
+    a revolution, a bridge, a filled grid): the parts the plausibility rules judge, as the part search does."""
+    names: set[str] = set()
+    lines = code.splitlines()
+    for block in parse_blocks(code):  # its lines with its first (a script without part comments starts there)
+        text = "\n".join(lines[block.start_line - 1:block.end_line])
+        if {site.func for site in call_sites(text)} - CLOSED_FORM_CALLS:
+            names.update(block.names)
+    return names
