@@ -174,7 +174,7 @@ def ring(centres: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray, np.n
         return None
     c, axes, _ = principal_axes(centres)
     axis = _snapped(axes[2], 0.0)
-    u, v = frame_with_z(axis)[:, 0], frame_with_z(axis)[:, 1]
+    u, v = frame_with_z(axis)[:, :2].T
     local = centres - c
     xy = np.column_stack([local @ u, local @ v])
     middle, radius = fit_circle(xy)
